@@ -1,0 +1,586 @@
+//! Collision checking with parry3d: self-collision, robot against the environment, distances and
+//! straight-line motion validation.
+//!
+//! [`CollisionModel`] holds the robot's primitives, grouped by the rigid frame of the planning
+//! group that carries them (see [`crate::kinematics`]), and the list of pairs still to test after
+//! the allowed-collision matrix. Pairs of primitives that ride on the same frame never change
+//! relative pose; they are tested once when the robot is loaded. [`CollisionWorld`] adds an
+//! environment: primitives on the root frame (the WAIST) are tested against it once, when the
+//! world is built.
+//!
+//! # Performance
+//! A check is: frame poses (one isometry product per group joint), one transformed point per
+//! primitive (its bounding-sphere centre), a sphere–sphere test per self pair and a sphere–box test
+//! per primitive and obstacle (the broad phase), and parry's exact test only for the pairs whose
+//! bounds overlap. Full primitive poses are computed only for those pairs. See
+//! `docs/PERFORMANCE.md` for measured times.
+
+use std::sync::Arc;
+
+use nalgebra::{Point3, Vector3};
+use parry3d::shape::SharedShape;
+
+use crate::acm::Acm;
+use crate::environment::{Environment, PreparedObstacle};
+use crate::error::{Result, RobotError};
+use crate::kinematics::GroupChain;
+use crate::math::{Iso, parry_shape, to_parry};
+use crate::model::{Geometry, Primitive, RobotModel};
+use crate::robot::Robot;
+
+/// Default Cartesian resolution of [`CollisionWorld::check_motion`]: no point of any link moves
+/// more than this between two checked states.
+pub const DEFAULT_MOTION_RESOLUTION: f64 = 0.010;
+
+/// One robot collision primitive.
+#[derive(Clone)]
+pub struct RobotCollider {
+    /// The link it belongs to.
+    pub link: usize,
+    /// The primitive's `<collision name>`, if any.
+    pub part: Option<String>,
+    /// The group frame it rides on.
+    pub frame: usize,
+    /// Pose of the parry shape in that frame.
+    pub offset: Iso,
+    /// The primitive (before parry's axis correction).
+    pub primitive: Primitive,
+    /// The parry shape.
+    pub shape: SharedShape,
+    /// Radius of its bounding sphere, centred at `offset.translation`.
+    pub radius: f64,
+}
+
+/// The robot's collision geometry and the pairs to test.
+#[derive(Clone)]
+pub struct CollisionModel {
+    colliders: Vec<RobotCollider>,
+    /// Pairs of colliders on different frames whose links are not allowed to collide.
+    self_pairs: Vec<[u32; 2]>,
+    /// Pairs on the same frame (constant relative pose): tested once at load.
+    rigid_pairs: Vec<[u32; 2]>,
+    /// Colliders that move with some group joint.
+    moving: Vec<u32>,
+    /// Colliders on the root frame.
+    fixed: Vec<u32>,
+    /// For each group joint: the largest distance from its axis origin to any point of any
+    /// primitive it moves (1 for a prismatic joint: displacement per metre).
+    reach: Vec<f64>,
+}
+
+impl std::fmt::Debug for CollisionModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CollisionModel")
+            .field("colliders", &self.colliders.len())
+            .field("self_pairs", &self.self_pairs.len())
+            .field("rigid_pairs", &self.rigid_pairs.len())
+            .finish()
+    }
+}
+
+impl CollisionModel {
+    /// Builds the collision model of `model` for the frames of `chain`, skipping the pairs `acm`
+    /// allows.
+    pub fn new(model: &RobotModel, chain: &GroupChain, acm: &Acm) -> Result<Self> {
+        let mut colliders = Vec::new();
+        for (l, link) in model.links().iter().enumerate() {
+            for g in &link.collision {
+                match g {
+                    Geometry::Primitive {
+                        name,
+                        origin,
+                        shape,
+                    } => {
+                        let (parry, correction) = parry_shape(shape);
+                        colliders.push(RobotCollider {
+                            link: l,
+                            part: name.clone(),
+                            frame: chain.link_frame(l),
+                            offset: chain.link_offset(l) * origin * correction,
+                            primitive: *shape,
+                            shape: parry,
+                            radius: shape.bounding_radius(),
+                        });
+                    }
+                    Geometry::Mesh { .. } => {
+                        return Err(RobotError::MeshCollision(link.name.clone()));
+                    }
+                }
+            }
+        }
+        let mut self_pairs = Vec::new();
+        let mut rigid_pairs = Vec::new();
+        for i in 0..colliders.len() {
+            for j in i + 1..colliders.len() {
+                let (a, b) = (&colliders[i], &colliders[j]);
+                let (la, lb) = (&model.links()[a.link].name, &model.links()[b.link].name);
+                if a.link == b.link
+                    || acm.allows_parts(la, a.part.as_deref(), lb, b.part.as_deref())
+                {
+                    continue;
+                }
+                if a.frame == b.frame {
+                    rigid_pairs.push([i as u32, j as u32]);
+                } else {
+                    self_pairs.push([i as u32, j as u32]);
+                }
+            }
+        }
+        let moving = (0..colliders.len())
+            .filter(|&c| colliders[c].frame != 0)
+            .map(|c| c as u32)
+            .collect();
+        let fixed = (0..colliders.len())
+            .filter(|&c| colliders[c].frame == 0)
+            .map(|c| c as u32)
+            .collect();
+
+        // Reach of each group joint: frame-to-frame distances along the chain plus the primitive's
+        // offset and bounding radius.
+        let n_joints = chain.frame_count() - 1;
+        let mut reach = vec![0.0f64; n_joints];
+        for (k, r) in reach.iter_mut().enumerate() {
+            if chain.is_prismatic(k) {
+                *r = 1.0;
+                continue;
+            }
+            let jf = k + 1;
+            for c in &colliders {
+                if !chain.frame_is_ancestor(jf, c.frame) {
+                    continue;
+                }
+                let mut d = c.offset.translation.vector.norm() + c.radius;
+                let mut f = c.frame;
+                while f != jf {
+                    let kk = f - 1;
+                    d += chain.joint_offset(kk).translation.vector.norm() + chain.max_travel(kk);
+                    f = chain.parent_of_frame(f);
+                }
+                *r = r.max(d);
+            }
+        }
+        Ok(CollisionModel {
+            colliders,
+            self_pairs,
+            rigid_pairs,
+            moving,
+            fixed,
+            reach,
+        })
+    }
+
+    /// All primitives.
+    pub fn colliders(&self) -> &[RobotCollider] {
+        &self.colliders
+    }
+
+    /// Number of self-collision pairs tested per check.
+    pub fn self_pair_count(&self) -> usize {
+        self.self_pairs.len()
+    }
+
+    /// The per-joint reach used to bound motion (see [`CollisionWorld::check_motion`]).
+    pub fn reach(&self) -> &[f64] {
+        &self.reach
+    }
+
+    /// Fails if two primitives that can never move apart collide at the fixed pose.
+    pub(crate) fn check_rigid_pairs(&self, robot: &Robot) -> Result<()> {
+        for &[i, j] in &self.rigid_pairs {
+            let (a, b) = (&self.colliders[i as usize], &self.colliders[j as usize]);
+            if intersects(&a.offset, &a.shape, &b.offset, &b.shape) {
+                let links = robot.model().links();
+                let label = |c: &RobotCollider| match &c.part {
+                    Some(p) => format!("{} ({p})", links[c.link].name),
+                    None => links[c.link].name.clone(),
+                };
+                return Err(RobotError::FixedPoseInCollision(label(a), label(b)));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn intersects(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> bool {
+    // Every pair of our primitives is supported by parry's default dispatcher; treat an
+    // unsupported pair as a collision (never as free).
+    parry3d::query::intersection_test(&to_parry(p1), s1.as_ref(), &to_parry(p2), s2.as_ref())
+        .unwrap_or(true)
+}
+
+fn distance(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
+    parry3d::query::distance(&to_parry(p1), s1.as_ref(), &to_parry(p2), s2.as_ref())
+        .map(f64::from)
+        .unwrap_or(0.0)
+}
+
+/// What collides with what.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+pub struct Contact {
+    /// A robot link.
+    pub a: String,
+    /// Another robot link, or an obstacle.
+    pub b: String,
+    /// `true` when `b` is an obstacle, `false` for self-collision.
+    pub environment: bool,
+}
+
+/// The result of a distance query.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct DistanceReport {
+    /// Smallest distance between any two bodies that are checked (0 when in collision).
+    pub distance: f64,
+    /// The robot link of the closest pair.
+    pub a: String,
+    /// The other body of the closest pair.
+    pub b: String,
+    /// Whether `b` is an obstacle.
+    pub environment: bool,
+}
+
+/// The result of [`CollisionWorld::check_motion`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct MotionCheck {
+    /// Whether every checked state is collision-free.
+    pub valid: bool,
+    /// How many states were checked.
+    pub states_checked: usize,
+    /// Number of interpolation steps the resolution requires (states = steps + 1 when valid).
+    pub steps: usize,
+    /// The interpolation parameter in `[0, 1]` of the first invalid state found, if any.
+    pub invalid_at: Option<f64>,
+}
+
+/// Reusable buffers for checks (one per thread).
+#[derive(Clone, Debug)]
+pub struct Scratch {
+    frames: Vec<Iso>,
+    centres: Vec<Point3<f64>>,
+    q: Vec<f64>,
+}
+
+/// A robot in an environment: answers "is this configuration free?" and related queries.
+/// Immutable and `Send + Sync`; share it between planner threads.
+#[derive(Clone, Debug)]
+pub struct CollisionWorld {
+    robot: Arc<Robot>,
+    obstacles: Vec<PreparedObstacle>,
+    /// Collisions between root-frame primitives and obstacles (constant for this world).
+    static_contacts: Vec<Contact>,
+}
+
+enum Visit {
+    Stop,
+    Continue,
+}
+
+impl CollisionWorld {
+    /// Validates `env` and builds the world.
+    pub fn new(robot: Arc<Robot>, env: &Environment) -> Result<Self> {
+        let obstacles = env.prepare()?;
+        let cm = robot.collision_model();
+        let mut static_contacts = Vec::new();
+        for &c in &cm.fixed {
+            let col = &cm.colliders[c as usize];
+            for o in &obstacles {
+                if intersects(&col.offset, &col.shape, &o.pose, &o.shape) {
+                    static_contacts.push(Contact {
+                        a: robot.model().links()[col.link].name.clone(),
+                        b: o.name.clone(),
+                        environment: true,
+                    });
+                }
+            }
+        }
+        static_contacts.sort();
+        static_contacts.dedup();
+        Ok(CollisionWorld {
+            robot,
+            obstacles,
+            static_contacts,
+        })
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Arc<Robot> {
+        &self.robot
+    }
+
+    /// The prepared obstacles.
+    pub fn obstacles(&self) -> &[PreparedObstacle] {
+        &self.obstacles
+    }
+
+    /// Fresh buffers sized for this robot.
+    pub fn scratch(&self) -> Scratch {
+        let cm = self.robot.collision_model();
+        Scratch {
+            frames: vec![Iso::identity(); self.robot.chain().frame_count()],
+            centres: vec![Point3::origin(); cm.colliders.len()],
+            q: vec![0.0; self.robot.dof()],
+        }
+    }
+
+    /// Whether configuration `q` is free of self- and environment collisions.
+    /// Validates `q` (length, finite, limits).
+    pub fn is_valid(&self, q: &[f64]) -> Result<bool> {
+        self.robot.validate("joints", q)?;
+        Ok(self.is_valid_unchecked(q, &mut self.scratch()))
+    }
+
+    /// The hot path of [`CollisionWorld::is_valid`]: `q` must already be valid for the group.
+    pub fn is_valid_unchecked(&self, q: &[f64], s: &mut Scratch) -> bool {
+        if !self.static_contacts.is_empty() {
+            return false;
+        }
+        let mut hit = false;
+        self.visit_collisions(q, s, |_, _, _| {
+            hit = true;
+            Visit::Stop
+        });
+        !hit
+    }
+
+    /// Every colliding pair at `q` (robot link names; obstacle names for the environment).
+    pub fn contacts(&self, q: &[f64]) -> Result<Vec<Contact>> {
+        self.robot.validate("joints", q)?;
+        let links = self.robot.model().links();
+        let cm = self.robot.collision_model();
+        let mut out = self.static_contacts.clone();
+        self.visit_collisions(q, &mut self.scratch(), |a, b, env| {
+            let an = links[cm.colliders[a].link].name.clone();
+            let (bn, environment) = if env {
+                (self.obstacles[b].name.clone(), true)
+            } else {
+                (links[cm.colliders[b].link].name.clone(), false)
+            };
+            out.push(Contact {
+                a: an,
+                b: bn,
+                environment,
+            });
+            Visit::Continue
+        });
+        out.sort();
+        out.dedup();
+        Ok(out)
+    }
+
+    fn visit_collisions(
+        &self,
+        q: &[f64],
+        s: &mut Scratch,
+        mut f: impl FnMut(usize, usize, bool) -> Visit,
+    ) {
+        let chain = self.robot.chain();
+        let cm = self.robot.collision_model();
+        chain.frames_into(q, &mut s.frames);
+        for (c, col) in cm.colliders.iter().enumerate() {
+            s.centres[c] = s.frames[col.frame] * Point3::from(col.offset.translation.vector);
+        }
+        // Environment first: it is the common cause of an invalid state while planning.
+        for &c in &cm.moving {
+            let col = &cm.colliders[c as usize];
+            let centre = s.centres[c as usize].coords;
+            for (oi, o) in self.obstacles.iter().enumerate() {
+                if sphere_box_sq_distance(&centre, &o.aabb_min, &o.aabb_max)
+                    > col.radius * col.radius
+                {
+                    continue;
+                }
+                let pose = s.frames[col.frame] * col.offset;
+                if intersects(&pose, &col.shape, &o.pose, &o.shape) {
+                    if let Visit::Stop = f(c as usize, oi, true) {
+                        return;
+                    }
+                }
+            }
+        }
+        for &[i, j] in &cm.self_pairs {
+            let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
+            let r = a.radius + b.radius;
+            if (s.centres[i as usize] - s.centres[j as usize]).norm_squared() > r * r {
+                continue;
+            }
+            let pa = s.frames[a.frame] * a.offset;
+            let pb = s.frames[b.frame] * b.offset;
+            if intersects(&pa, &a.shape, &pb, &b.shape) {
+                if let Visit::Stop = f(i as usize, j as usize, false) {
+                    return;
+                }
+            }
+        }
+    }
+
+    /// The smallest distance between any checked pair of bodies at `q` (0 when in collision), and
+    /// which pair realises it.
+    pub fn distance(&self, q: &[f64]) -> Result<DistanceReport> {
+        self.robot.validate("joints", q)?;
+        let links = self.robot.model().links();
+        let cm = self.robot.collision_model();
+        let chain = self.robot.chain();
+        let mut s = self.scratch();
+        chain.frames_into(q, &mut s.frames);
+        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
+        let mut best = DistanceReport {
+            distance: f64::INFINITY,
+            a: String::new(),
+            b: String::new(),
+            environment: false,
+        };
+        let consider = |d: f64, a: &str, b: &str, env: bool, best: &mut DistanceReport| {
+            if d < best.distance {
+                *best = DistanceReport {
+                    distance: d.max(0.0),
+                    a: a.to_string(),
+                    b: b.to_string(),
+                    environment: env,
+                };
+            }
+        };
+        for col in &cm.colliders {
+            let p = pose(col);
+            let centre = p.translation.vector;
+            for o in &self.obstacles {
+                let lower =
+                    sphere_box_sq_distance(&centre, &o.aabb_min, &o.aabb_max).sqrt() - col.radius;
+                if lower >= best.distance {
+                    continue;
+                }
+                let d = distance(&p, &col.shape, &o.pose, &o.shape);
+                consider(d, &links[col.link].name, &o.name, true, &mut best);
+            }
+        }
+        for &[i, j] in &cm.self_pairs {
+            let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
+            let (pa, pb) = (pose(a), pose(b));
+            let lower =
+                (pa.translation.vector - pb.translation.vector).norm() - a.radius - b.radius;
+            if lower >= best.distance {
+                continue;
+            }
+            let d = distance(&pa, &a.shape, &pb, &b.shape);
+            consider(
+                d,
+                &links[a.link].name,
+                &links[b.link].name,
+                false,
+                &mut best,
+            );
+        }
+        Ok(best)
+    }
+
+    /// Validates the straight joint-space segment from `qa` to `qb` at [`DEFAULT_MOTION_RESOLUTION`].
+    pub fn check_motion(&self, qa: &[f64], qb: &[f64]) -> Result<MotionCheck> {
+        self.check_motion_with(qa, qb, DEFAULT_MOTION_RESOLUTION)
+    }
+
+    /// Validates the straight joint-space segment from `qa` to `qb`, both ends included.
+    ///
+    /// The segment is cut into `n` equal steps such that no point of any primitive moves more than
+    /// `resolution` metres between two consecutive checked states: a point at distance `r_k` from
+    /// joint `k`'s axis moves at most `r_k · |Δq_k|` when joint `k` turns by `Δq_k`, so the bound is
+    /// `Σ_k reach_k · |Δq_k| / n ≤ resolution`, with `reach_k` the largest distance from joint `k`
+    /// to any primitive it carries (computed once per robot). States are visited in bisection order
+    /// (ends, middle, quarters, ...) so that a collision is usually found early.
+    pub fn check_motion_with(
+        &self,
+        qa: &[f64],
+        qb: &[f64],
+        resolution: f64,
+    ) -> Result<MotionCheck> {
+        self.robot.validate("from", qa)?;
+        self.robot.validate("to", qb)?;
+        if !(resolution.is_finite() && resolution > 0.0) {
+            return Err(RobotError::NonFinite {
+                field: "resolution".into(),
+                value: resolution,
+            });
+        }
+        Ok(self.check_motion_unchecked(qa, qb, resolution, &mut self.scratch()))
+    }
+
+    /// Number of steps [`CollisionWorld::check_motion_with`] uses for a segment.
+    pub fn motion_steps(&self, qa: &[f64], qb: &[f64], resolution: f64) -> usize {
+        let reach = self.robot.collision_model().reach();
+        let travel: f64 = qa
+            .iter()
+            .zip(qb)
+            .zip(reach)
+            .map(|((a, b), r)| (b - a).abs() * r)
+            .sum();
+        ((travel / resolution).ceil() as usize).max(1)
+    }
+
+    /// The hot path of [`CollisionWorld::check_motion_with`] (inputs already validated).
+    pub fn check_motion_unchecked(
+        &self,
+        qa: &[f64],
+        qb: &[f64],
+        resolution: f64,
+        s: &mut Scratch,
+    ) -> MotionCheck {
+        let n = self.motion_steps(qa, qb, resolution);
+        let mut q = std::mem::take(&mut s.q);
+        q.resize(qa.len(), 0.0);
+        let mut result = MotionCheck {
+            valid: true,
+            states_checked: 0,
+            steps: n,
+            invalid_at: None,
+        };
+        let mut test = |i: usize, s: &mut Scratch| -> bool {
+            let t = i as f64 / n as f64;
+            if i == n {
+                q.copy_from_slice(qb);
+            } else {
+                for k in 0..qa.len() {
+                    q[k] = qa[k] + t * (qb[k] - qa[k]);
+                }
+            }
+            result.states_checked += 1;
+            let free = self.is_valid_unchecked(&q, s);
+            if !free {
+                result.invalid_at = Some(t);
+            }
+            free
+        };
+        // Ends first, then the middles of ever smaller intervals (breadth first): every interior
+        // state is visited exactly once.
+        let mut ok = test(0, s) && test(n, s);
+        let mut intervals = std::collections::VecDeque::from([(0usize, n)]);
+        while ok {
+            let Some((lo, hi)) = intervals.pop_front() else {
+                break;
+            };
+            if hi - lo < 2 {
+                continue;
+            }
+            let mid = lo + (hi - lo) / 2;
+            ok = test(mid, s);
+            intervals.push_back((lo, mid));
+            intervals.push_back((mid, hi));
+        }
+        drop(test);
+        s.q = q;
+        result.valid = ok;
+        result
+    }
+}
+
+#[inline]
+fn sphere_box_sq_distance(c: &Vector3<f64>, min: &Vector3<f64>, max: &Vector3<f64>) -> f64 {
+    let mut d = 0.0;
+    for i in 0..3 {
+        let v = if c[i] < min[i] {
+            min[i] - c[i]
+        } else if c[i] > max[i] {
+            c[i] - max[i]
+        } else {
+            0.0
+        };
+        d += v * v;
+    }
+    d
+}

@@ -1,0 +1,171 @@
+//! The robot's surroundings: the table and scene objects as solid primitives in the robot's root
+//! frame (WAIST for HIRO).
+//!
+//! Shapes follow MoveIt's `shape_msgs/SolidPrimitive`: a `type` and a `dimensions` array —
+//! `box`: `[x, y, z]` full side lengths; `sphere`: `[radius]`; `cylinder`: `[height, radius]`, the
+//! height along the object's +z, centred on its pose.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, RobotError};
+use crate::math::{Iso, Pose, parry_aabb, parry_shape};
+use crate::model::Primitive;
+
+/// The kind of a solid primitive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SolidPrimitiveType {
+    /// `dimensions = [x, y, z]`.
+    Box,
+    /// `dimensions = [radius]`.
+    Sphere,
+    /// `dimensions = [height, radius]`.
+    Cylinder,
+}
+
+/// A MoveIt-style solid primitive.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolidPrimitive {
+    /// Which shape.
+    #[serde(rename = "type")]
+    pub kind: SolidPrimitiveType,
+    /// Its dimensions, in the order MoveIt uses.
+    pub dimensions: Vec<f64>,
+}
+
+impl SolidPrimitive {
+    /// A box with full side lengths.
+    pub fn cuboid(x: f64, y: f64, z: f64) -> Self {
+        SolidPrimitive {
+            kind: SolidPrimitiveType::Box,
+            dimensions: vec![x, y, z],
+        }
+    }
+
+    /// A sphere.
+    pub fn sphere(radius: f64) -> Self {
+        SolidPrimitive {
+            kind: SolidPrimitiveType::Sphere,
+            dimensions: vec![radius],
+        }
+    }
+
+    /// A cylinder along +z: height first, then radius.
+    pub fn cylinder(height: f64, radius: f64) -> Self {
+        SolidPrimitive {
+            kind: SolidPrimitiveType::Cylinder,
+            dimensions: vec![height, radius],
+        }
+    }
+
+    /// Validates the dimensions and converts to a [`Primitive`]. `field` names the shape in errors.
+    pub fn to_primitive(&self, field: &str) -> Result<Primitive> {
+        let names: &[&str] = match self.kind {
+            SolidPrimitiveType::Box => &["x", "y", "z"],
+            SolidPrimitiveType::Sphere => &["radius"],
+            SolidPrimitiveType::Cylinder => &["height", "radius"],
+        };
+        if self.dimensions.len() != names.len() {
+            return Err(RobotError::InvalidShape {
+                field: format!("{field}.dimensions"),
+                message: format!(
+                    "a {:?} takes {} dimensions ({}), got {}",
+                    self.kind,
+                    names.len(),
+                    names.join(", "),
+                    self.dimensions.len()
+                )
+                .to_lowercase(),
+            });
+        }
+        for (i, (&v, name)) in self.dimensions.iter().zip(names).enumerate() {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(RobotError::InvalidShape {
+                    field: format!("{field}.dimensions[{i}]"),
+                    message: format!("{name} must be positive and finite, got {v}"),
+                });
+            }
+        }
+        let d = &self.dimensions;
+        Ok(match self.kind {
+            SolidPrimitiveType::Box => Primitive::Box {
+                size: [d[0], d[1], d[2]],
+            },
+            SolidPrimitiveType::Sphere => Primitive::Sphere { radius: d[0] },
+            SolidPrimitiveType::Cylinder => Primitive::Cylinder {
+                radius: d[1],
+                length: d[0],
+            },
+        })
+    }
+}
+
+/// One named obstacle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Obstacle {
+    /// A name for reports (`table`, `mug`, `bowl`, ...).
+    pub name: String,
+    /// Its shape.
+    pub shape: SolidPrimitive,
+    /// The pose of the shape's centre in the robot's root frame.
+    pub pose: Pose,
+}
+
+/// Everything around the robot.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Environment {
+    /// The obstacles.
+    pub obstacles: Vec<Obstacle>,
+}
+
+/// An obstacle validated and converted for collision queries.
+#[derive(Clone)]
+pub struct PreparedObstacle {
+    /// Its name.
+    pub name: String,
+    /// Its primitive.
+    pub primitive: Primitive,
+    /// The parry shape.
+    pub shape: parry3d::shape::SharedShape,
+    /// Pose of the parry shape in the root frame.
+    pub pose: Iso,
+    /// World bounding box, minimum corner.
+    pub aabb_min: nalgebra::Vector3<f64>,
+    /// World bounding box, maximum corner.
+    pub aabb_max: nalgebra::Vector3<f64>,
+}
+
+impl std::fmt::Debug for PreparedObstacle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PreparedObstacle")
+            .field("name", &self.name)
+            .field("primitive", &self.primitive)
+            .finish()
+    }
+}
+
+impl Environment {
+    /// Validates every obstacle (finite pose, unit quaternion, positive dimensions) and prepares it.
+    pub fn prepare(&self) -> Result<Vec<PreparedObstacle>> {
+        self.obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let field = format!("obstacles[{i}]");
+                let primitive = o.shape.to_primitive(&format!("{field}.shape"))?;
+                let pose = o.pose.to_iso(&format!("{field}.pose"))?;
+                let (shape, correction) = parry_shape(&primitive);
+                let pose = pose * correction;
+                let (aabb_min, aabb_max) = parry_aabb(&shape, &pose);
+                Ok(PreparedObstacle {
+                    name: o.name.clone(),
+                    primitive,
+                    shape,
+                    pose,
+                    aabb_min,
+                    aabb_max,
+                })
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,236 @@
+//! Inverse kinematics of the grasp frame for the planning group.
+//!
+//! Levenberg–Marquardt on the 6-D pose error (position in metres, orientation as the rotation
+//! vector of `R_target · Rᵀ`), with the damping adapted per step, every step clamped to the joint
+//! limits, and seeded random restarts inside the limits. A solution is accepted within
+//! [`IkOptions::position_tolerance`] and [`IkOptions::orientation_tolerance`] (defaults 0.1 mm and
+//! 0.1°). Up to [`IkOptions::max_solutions`] solutions are returned, pairwise distinct by more than
+//! [`IkOptions::distinct_threshold`] in some joint; optionally only collision-free ones.
+//!
+//! # Performance
+//! One iteration is a group forward kinematics, a 6 × 7 Jacobian and a 6 × 6 Cholesky solve; a
+//! restart typically converges in 10–30 iterations. See `docs/PERFORMANCE.md`.
+
+use nalgebra::{DVector, Matrix6, Matrix6xX, Vector6};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use crate::collision::CollisionWorld;
+use crate::error::Result;
+use crate::math::Iso;
+use crate::robot::Robot;
+
+/// Options of an IK query.
+#[derive(Clone, Debug)]
+pub struct IkOptions {
+    /// Stop after this many distinct solutions.
+    pub max_solutions: usize,
+    /// Number of starts (the first from `initial` if given, the rest random).
+    pub attempts: usize,
+    /// Iterations per start.
+    pub iterations: usize,
+    /// Accepted position error, metres.
+    pub position_tolerance: f64,
+    /// Accepted orientation error, radians.
+    pub orientation_tolerance: f64,
+    /// Two solutions are distinct when some joint differs by more than this (radians).
+    pub distinct_threshold: f64,
+    /// Seed of the random restarts.
+    pub seed: u64,
+    /// Optional first start (group values).
+    pub initial: Option<Vec<f64>>,
+}
+
+impl Default for IkOptions {
+    fn default() -> Self {
+        IkOptions {
+            max_solutions: 1,
+            attempts: 64,
+            iterations: 100,
+            position_tolerance: 1e-4,
+            orientation_tolerance: 0.1f64.to_radians(),
+            distinct_threshold: 0.1,
+            seed: 0,
+            initial: None,
+        }
+    }
+}
+
+/// One IK solution.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IkSolution {
+    /// Group joint values.
+    pub joints: Vec<f64>,
+    /// Remaining position error, metres.
+    pub position_error: f64,
+    /// Remaining orientation error, radians.
+    pub orientation_error: f64,
+}
+
+/// Solves IK for the grasp frame of `robot` at `target` (root frame). When `world` is given, only
+/// collision-free solutions are returned. An empty vector means no solution was found within the
+/// attempts.
+pub fn solve(
+    robot: &Robot,
+    target: &Iso,
+    opts: &IkOptions,
+    world: Option<&CollisionWorld>,
+) -> Result<Vec<IkSolution>> {
+    for (i, v) in target.translation.vector.iter().enumerate() {
+        crate::math::check_finite(&format!("target.position[{i}]"), *v)?;
+    }
+    if let Some(init) = &opts.initial {
+        robot.validate("initial", init)?;
+    }
+    let n = robot.dof();
+    let limits = &robot.group().limits;
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let mut solutions: Vec<IkSolution> = Vec::new();
+    let mut scratch = world.map(CollisionWorld::scratch);
+    let mut ws = Workspace::new(robot);
+    for attempt in 0..opts.attempts {
+        if solutions.len() >= opts.max_solutions {
+            break;
+        }
+        let start: Vec<f64> = match (&opts.initial, attempt) {
+            (Some(init), 0) => init.clone(),
+            _ => limits
+                .iter()
+                .map(|l| rng.random_range(l.lower..=l.upper))
+                .collect(),
+        };
+        let Some(sol) = ws.descend(robot, target, start, opts) else {
+            continue;
+        };
+        if solutions.iter().any(|s| {
+            s.joints
+                .iter()
+                .zip(&sol.joints)
+                .all(|(a, b)| (a - b).abs() <= opts.distinct_threshold)
+        }) {
+            continue;
+        }
+        if let (Some(w), Some(s)) = (world, scratch.as_mut()) {
+            if !w.is_valid_unchecked(&sol.joints, s) {
+                continue;
+            }
+        }
+        solutions.push(sol);
+    }
+    debug_assert!(solutions.iter().all(|s| s.joints.len() == n));
+    Ok(solutions)
+}
+
+struct Workspace {
+    frames: Vec<Iso>,
+    jac: Matrix6xX<f64>,
+}
+
+/// Characteristic length that puts orientation errors (rad) on the scale of position errors (m).
+const ORIENTATION_WEIGHT: f64 = 0.1;
+
+impl Workspace {
+    fn new(robot: &Robot) -> Self {
+        Workspace {
+            frames: vec![Iso::identity(); robot.chain().frame_count()],
+            jac: Matrix6xX::zeros(robot.dof()),
+        }
+    }
+
+    fn error(&mut self, robot: &Robot, target: &Iso, q: &[f64]) -> Vector6<f64> {
+        let chain = robot.chain();
+        chain.frames_into(q, &mut self.frames);
+        let tip = chain.link_pose(&self.frames, robot.group().tip_link);
+        let dp = target.translation.vector - tip.translation.vector;
+        let dr = (target.rotation * tip.rotation.inverse()).scaled_axis();
+        Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
+    }
+
+    fn cost(e: &Vector6<f64>) -> f64 {
+        e.fixed_rows::<3>(0).norm_squared()
+            + (ORIENTATION_WEIGHT * e.fixed_rows::<3>(3).norm()).powi(2)
+    }
+
+    fn descend(
+        &mut self,
+        robot: &Robot,
+        target: &Iso,
+        mut q: Vec<f64>,
+        opts: &IkOptions,
+    ) -> Option<IkSolution> {
+        let limits = &robot.group().limits;
+        let n = q.len();
+        let mut lambda = 1e-3;
+        let mut e = self.error(robot, target, &q);
+        let mut cost = Self::cost(&e);
+        let w = Vector6::new(
+            1.0,
+            1.0,
+            1.0,
+            ORIENTATION_WEIGHT,
+            ORIENTATION_WEIGHT,
+            ORIENTATION_WEIGHT,
+        );
+        let mut trial = vec![0.0; n];
+        for _ in 0..opts.iterations {
+            let pe = e.fixed_rows::<3>(0).norm();
+            let oe = e.fixed_rows::<3>(3).norm();
+            if pe <= opts.position_tolerance && oe <= opts.orientation_tolerance {
+                return Some(IkSolution {
+                    joints: q,
+                    position_error: pe,
+                    orientation_error: oe,
+                });
+            }
+            // Jacobian at q (frames were filled by the last call to `error` at q).
+            robot
+                .chain()
+                .jacobian_into(&self.frames, robot.group().tip_link, &mut self.jac);
+            let mut jw = self.jac.clone();
+            for r in 0..6 {
+                jw.row_mut(r).scale_mut(w[r]);
+            }
+            let ew = e.component_mul(&w);
+            // dq = Jwᵀ (Jw Jwᵀ + λ I)⁻¹ ew
+            let jjt: Matrix6<f64> = &jw * jw.transpose();
+            let mut improved = false;
+            for _ in 0..8 {
+                let a = jjt + Matrix6::identity() * lambda;
+                let Some(chol) = a.cholesky() else {
+                    lambda *= 10.0;
+                    continue;
+                };
+                let y = chol.solve(&ew);
+                let dq: DVector<f64> = jw.transpose() * y;
+                let scale = (0.5 / dq.amax()).min(1.0);
+                for k in 0..n {
+                    trial[k] = (q[k] + scale * dq[k]).clamp(limits[k].lower, limits[k].upper);
+                }
+                let et = self.error(robot, target, &trial);
+                let ct = Self::cost(&et);
+                if ct < cost {
+                    q.copy_from_slice(&trial);
+                    e = et;
+                    cost = ct;
+                    lambda = (lambda * 0.3).max(1e-9);
+                    improved = true;
+                    break;
+                }
+                lambda *= 10.0;
+            }
+            if !improved {
+                break;
+            }
+            // Leave `frames` at the accepted q for the next Jacobian.
+            e = self.error(robot, target, &q);
+        }
+        let pe = e.fixed_rows::<3>(0).norm();
+        let oe = e.fixed_rows::<3>(3).norm();
+        (pe <= opts.position_tolerance && oe <= opts.orientation_tolerance).then_some(IkSolution {
+            joints: q,
+            position_error: pe,
+            orientation_error: oe,
+        })
+    }
+}

@@ -1,0 +1,346 @@
+//! [`Robot`]: a model, its planning group, fixed pose, named poses, allowed-collision matrix and
+//! collision geometry, loaded from a `robot.toml` side file (the role MoveIt's SRDF plays).
+//!
+//! A `Robot` is immutable and `Send + Sync`; share it with `Arc<Robot>`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::acm::Acm;
+use crate::collision::CollisionModel;
+use crate::error::{Result, RobotError};
+use crate::kinematics::GroupChain;
+use crate::math::{Iso, check_finite};
+use crate::model::{JointLimits, RobotModel};
+
+/// The contents of `robot.toml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// URDF path, relative to the config file.
+    pub urdf: PathBuf,
+    /// Allowed-collision matrix path, relative to the config file.
+    pub acm: PathBuf,
+    /// Acceleration limits by joint name (rad/s² or m/s²).
+    #[serde(default)]
+    pub acceleration_limits: BTreeMap<String, f64>,
+    /// The planning group.
+    pub group: GroupConfig,
+    /// Values of joints outside the group; unlisted joints are held at 0.
+    #[serde(default)]
+    pub fixed_pose: BTreeMap<String, f64>,
+    /// Named group configurations.
+    #[serde(default)]
+    pub named_poses: BTreeMap<String, Vec<f64>>,
+}
+
+/// The planning group section of `robot.toml`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GroupConfig {
+    /// Group name, e.g. `left_arm_waist`.
+    pub name: String,
+    /// Joint names in group order.
+    pub joints: Vec<String>,
+    /// The link whose pose IK solves for (the grasp frame).
+    pub tip_link: String,
+}
+
+impl RobotConfig {
+    /// Reads and parses a config file.
+    pub fn from_file(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        toml::from_str(&text).map_err(|e| RobotError::Config {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+    }
+}
+
+/// A planning group resolved against a model.
+#[derive(Clone, Debug)]
+pub struct PlanningGroup {
+    /// Group name.
+    pub name: String,
+    /// Joint names in group order.
+    pub joint_names: Vec<String>,
+    /// Joint indices in group order.
+    pub joints: Vec<usize>,
+    /// Model variable index of each group joint.
+    pub variables: Vec<usize>,
+    /// Limits of each group joint (acceleration always present).
+    pub limits: Vec<JointLimits>,
+    /// The tip (grasp frame) link index.
+    pub tip_link: usize,
+    /// The tip link's name.
+    pub tip_link_name: String,
+}
+
+/// The HIRO robot (or any robot described the same way), ready for kinematics and collision checks.
+#[derive(Debug)]
+pub struct Robot {
+    model: RobotModel,
+    group: PlanningGroup,
+    fixed: Vec<f64>,
+    named_poses: BTreeMap<String, Vec<f64>>,
+    chain: GroupChain,
+    acm: Acm,
+    collision: CollisionModel,
+}
+
+/// Directory of the assets shipped with the source tree (`<workspace>/assets`).
+pub fn assets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets")
+}
+
+impl Robot {
+    /// Loads the HIRO robot from `assets/hiro/robot.toml` in the source tree.
+    pub fn hiro() -> Result<Self> {
+        Self::load(&assets_dir().join("hiro/robot.toml"))
+    }
+
+    /// Loads a robot from a `robot.toml` file (URDF and ACM paths relative to it).
+    pub fn load(config_path: &Path) -> Result<Self> {
+        let config = RobotConfig::from_file(config_path)?;
+        let dir = config_path.parent().unwrap_or(Path::new("."));
+        let model = RobotModel::from_urdf_file(&dir.join(&config.urdf))?;
+        let acm = Acm::from_file(&dir.join(&config.acm))?;
+        Self::from_parts(model, &config, acm)
+    }
+
+    /// Builds a robot from its parts; validates that every named joint and link exists.
+    pub fn from_parts(model: RobotModel, config: &RobotConfig, acm: Acm) -> Result<Self> {
+        acm.validate(&model)?;
+        let (group, fixed) = resolve_group(&model, config)?;
+        let mut named_poses = BTreeMap::new();
+        for (name, q) in &config.named_poses {
+            check_group_values(&group, &format!("named_poses.{name}"), q)?;
+            named_poses.insert(name.clone(), q.clone());
+        }
+        let chain = GroupChain::new(&model, &group.joints, &fixed);
+        let collision = CollisionModel::new(&model, &chain, &acm)?;
+        let robot = Robot {
+            model,
+            group,
+            fixed,
+            named_poses,
+            chain,
+            acm,
+            collision,
+        };
+        robot.collision.check_rigid_pairs(&robot)?;
+        Ok(robot)
+    }
+
+    /// The kinematic model.
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+
+    /// The planning group.
+    pub fn group(&self) -> &PlanningGroup {
+        &self.group
+    }
+
+    /// Number of joints in the planning group.
+    pub fn dof(&self) -> usize {
+        self.group.joints.len()
+    }
+
+    /// The full variable vector with the group joints at 0 and the rest at the fixed pose.
+    pub fn fixed_pose(&self) -> &[f64] {
+        &self.fixed
+    }
+
+    /// A named group configuration (`home`, `zero`, ...).
+    pub fn named_pose(&self, name: &str) -> Option<&[f64]> {
+        self.named_poses.get(name).map(Vec::as_slice)
+    }
+
+    /// All named poses.
+    pub fn named_poses(&self) -> &BTreeMap<String, Vec<f64>> {
+        &self.named_poses
+    }
+
+    /// The reduced kinematic chain of the group.
+    pub fn chain(&self) -> &GroupChain {
+        &self.chain
+    }
+
+    /// The allowed-collision matrix.
+    pub fn acm(&self) -> &Acm {
+        &self.acm
+    }
+
+    /// The robot's collision geometry.
+    pub fn collision_model(&self) -> &CollisionModel {
+        &self.collision
+    }
+
+    /// Checks a group configuration: right length, finite, within limits. `field` names it in errors.
+    pub fn validate(&self, field: &str, q: &[f64]) -> Result<()> {
+        check_group_values(&self.group, field, q)
+    }
+
+    /// Expands group values into a full variable vector (the rest at the fixed pose).
+    pub fn full_configuration(&self, q: &[f64]) -> Vec<f64> {
+        let mut full = self.fixed.clone();
+        for (k, &v) in self.group.variables.iter().enumerate() {
+            full[v] = q[k];
+        }
+        full
+    }
+
+    /// Forward kinematics: pose of every link in the root frame (indexed like `model().links()`).
+    pub fn fk(&self, q: &[f64]) -> Result<Vec<Iso>> {
+        self.validate("joints", q)?;
+        let mut frames = vec![Iso::identity(); self.chain.frame_count()];
+        self.chain.frames_into(q, &mut frames);
+        let mut out = vec![Iso::identity(); self.model.links().len()];
+        self.chain.link_poses_into(&frames, &mut out);
+        Ok(out)
+    }
+
+    /// Forward kinematics of the grasp frame (the group's tip link).
+    pub fn grasp_pose(&self, q: &[f64]) -> Result<Iso> {
+        self.validate("joints", q)?;
+        Ok(self.grasp_pose_unchecked(q))
+    }
+
+    /// Grasp frame pose without validating `q` (caller guarantees length and finiteness).
+    pub fn grasp_pose_unchecked(&self, q: &[f64]) -> Iso {
+        let mut frames = [Iso::identity(); 16];
+        let n = self.chain.frame_count();
+        if n <= frames.len() {
+            self.chain.frames_into(q, &mut frames[..n]);
+            self.chain.link_pose(&frames[..n], self.group.tip_link)
+        } else {
+            let mut frames = vec![Iso::identity(); n];
+            self.chain.frames_into(q, &mut frames);
+            self.chain.link_pose(&frames, self.group.tip_link)
+        }
+    }
+
+    /// The geometric Jacobian of the grasp frame (6 × dof; linear rows first) in the root frame.
+    pub fn jacobian(&self, q: &[f64]) -> Result<nalgebra::Matrix6xX<f64>> {
+        self.validate("joints", q)?;
+        let mut frames = vec![Iso::identity(); self.chain.frame_count()];
+        self.chain.frames_into(q, &mut frames);
+        Ok(self.chain.jacobian(&frames, self.group.tip_link))
+    }
+}
+
+fn resolve_group(model: &RobotModel, config: &RobotConfig) -> Result<(PlanningGroup, Vec<f64>)> {
+    let gc = &config.group;
+    if gc.joints.is_empty() {
+        return Err(RobotError::Model(format!(
+            "group `{}` has no joints",
+            gc.name
+        )));
+    }
+    let mut joints = Vec::new();
+    let mut variables = Vec::new();
+    let mut limits = Vec::new();
+    for name in &gc.joints {
+        let j = model.joint_id(name)?;
+        let joint = &model.joints()[j];
+        let Some(v) = joint.variable else {
+            return Err(RobotError::Model(format!("group joint `{name}` is fixed")));
+        };
+        if joints.contains(&j) {
+            return Err(RobotError::Model(format!(
+                "group joint `{name}` is listed twice"
+            )));
+        }
+        let mut l = joint.limits;
+        if let Some(a) = config.acceleration_limits.get(name) {
+            l.acceleration = Some(*a);
+        }
+        match l.acceleration {
+            Some(a) if a.is_finite() && a > 0.0 => {}
+            _ => {
+                return Err(RobotError::Model(format!(
+                    "group joint `{name}` needs a positive acceleration limit (urdf or acceleration_limits)"
+                )));
+            }
+        }
+        if !(l.velocity.is_finite() && l.velocity > 0.0) {
+            return Err(RobotError::Model(format!(
+                "group joint `{name}` needs a positive velocity limit"
+            )));
+        }
+        joints.push(j);
+        variables.push(v);
+        limits.push(l);
+    }
+    let tip_link = model.link_id(&gc.tip_link)?;
+    let mut fixed = vec![0.0; model.variables().len()];
+    for (name, value) in &config.fixed_pose {
+        let j = model.joint_id(name)?;
+        let joint = &model.joints()[j];
+        let field = format!("fixed_pose.{name}");
+        check_finite(&field, *value)?;
+        let Some(v) = joint.variable else {
+            return Err(RobotError::Model(format!("{field}: joint is fixed")));
+        };
+        if joints.contains(&j) {
+            return Err(RobotError::Model(format!(
+                "{field}: joint belongs to the planning group"
+            )));
+        }
+        if *value < joint.limits.lower || *value > joint.limits.upper {
+            return Err(RobotError::OutOfLimits {
+                field,
+                joint: name.clone(),
+                value: *value,
+                lower: joint.limits.lower,
+                upper: joint.limits.upper,
+            });
+        }
+        fixed[v] = *value;
+    }
+    for (name, a) in &config.acceleration_limits {
+        model.joint_id(name)?;
+        check_finite(&format!("acceleration_limits.{name}"), *a)?;
+    }
+    let group = PlanningGroup {
+        name: gc.name.clone(),
+        joint_names: gc.joints.clone(),
+        joints,
+        variables,
+        limits,
+        tip_link,
+        tip_link_name: gc.tip_link.clone(),
+    };
+    Ok((group, fixed))
+}
+
+fn check_group_values(group: &PlanningGroup, field: &str, q: &[f64]) -> Result<()> {
+    if q.len() != group.joints.len() {
+        return Err(RobotError::WrongJointCount {
+            field: field.to_string(),
+            expected: group.joints.len(),
+            got: q.len(),
+        });
+    }
+    for (k, &v) in q.iter().enumerate() {
+        let f = format!("{field}[{k}]");
+        check_finite(&f, v)?;
+        let l = &group.limits[k];
+        if v < l.lower || v > l.upper {
+            return Err(RobotError::OutOfLimits {
+                field: f,
+                joint: group.joint_names[k].clone(),
+                value: v,
+                lower: l.lower,
+                upper: l.upper,
+            });
+        }
+    }
+    Ok(())
+}
