@@ -1,1 +1,87 @@
-//! Shared helpers of the integration tests.
+//! Helpers shared by the integration tests: locating `../shared`, reading reference meshes, seeded
+//! random configurations and a small table scene.
+
+use std::path::PathBuf;
+
+use rand::Rng;
+use robot::{Environment, Obstacle, Pose, Robot, SolidPrimitive};
+
+/// The `shared/` folder beside the checkout (or `AAD_SHARED_DIR`), if present. Prints why a test
+/// is skipped when it is not.
+pub fn shared_dir(test: &str) -> Option<PathBuf> {
+    let dir = std::env::var_os("AAD_SHARED_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared"));
+    if dir.join("reference/hiro").is_dir() {
+        Some(dir)
+    } else {
+        println!(
+            "skipping {test}: reference data not found at {} (set AAD_SHARED_DIR)",
+            dir.display()
+        );
+        None
+    }
+}
+
+/// The reference HiroNX.urdf.
+pub fn reference_urdf(shared: &std::path::Path) -> PathBuf {
+    shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config/models/HiroNX.urdf")
+}
+
+/// Every vertex position of a COLLADA file (all `<float_array id="...positions-array">`), in the
+/// file's own frame. The files' `<up_axis>` tag is wrong and is ignored, as ROS tools do.
+pub fn dae_vertices(path: &std::path::Path) -> Vec<[f64; 3]> {
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| panic!("read {}: {e}", path.display()));
+    let mut out = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(i) = rest.find("<float_array") {
+        rest = &rest[i..];
+        let head_end = rest.find('>').expect("tag end");
+        let head = &rest[..head_end];
+        let body_end = rest.find("</float_array>").expect("closing tag");
+        if head.contains("positions-array") {
+            let nums: Vec<f64> = rest[head_end + 1..body_end]
+                .split_whitespace()
+                .map(|v| v.parse().expect("number"))
+                .collect();
+            assert_eq!(nums.len() % 3, 0, "positions come in triples");
+            out.extend(nums.chunks(3).map(|c| [c[0], c[1], c[2]]));
+        }
+        rest = &rest[body_end..];
+    }
+    out
+}
+
+/// A random group configuration within the limits.
+pub fn random_q(robot: &Robot, rng: &mut impl Rng) -> Vec<f64> {
+    robot
+        .group()
+        .limits
+        .iter()
+        .map(|l| rng.random_range(l.lower..=l.upper))
+        .collect()
+}
+
+/// A box obstacle.
+pub fn cuboid(name: &str, size: [f64; 3], position: [f64; 3]) -> Obstacle {
+    Obstacle {
+        name: name.into(),
+        shape: SolidPrimitive::cuboid(size[0], size[1], size[2]),
+        pose: Pose {
+            position,
+            orientation: [0.0, 0.0, 0.0, 1.0],
+        },
+    }
+}
+
+/// OpenRAVE's HIRO table (0.6 × 1.2 × 0.03 top, near edge 0.15 m in front of the waist) with its top
+/// surface at height `top_z` in the WAIST frame.
+pub fn table(top_z: f64) -> Obstacle {
+    cuboid("table", [0.6, 1.2, 0.03], [0.45, 0.0, top_z - 0.015])
+}
+
+/// An environment of the given obstacles.
+pub fn env(obstacles: Vec<Obstacle>) -> Environment {
+    Environment { obstacles }
+}

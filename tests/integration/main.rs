@@ -1,1 +1,7 @@
-//! The single integration-test binary.
+//! The single integration-test binary of the workspace (one binary links once; see ripgrep).
+//! Each module tests one area end to end on real assets.
+
+mod bad_input;
+mod collision;
+mod kinematics;
+mod reference;

@@ -1,0 +1,116 @@
+//! Development aid: compares the primitive model with the reference meshes (`../shared`) on random
+//! configurations of the planning group: how often each says "in self-collision", and on which
+//! pairs the primitives are conservative. Run: `cargo run --release -p robot --example meshstats`.
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use parry3d::math::Point;
+use parry3d::shape::TriMesh;
+use rand::{Rng, SeedableRng};
+use robot::model::{Geometry, RobotModel};
+
+fn dae_vertices(path: &std::path::Path) -> Vec<[f64; 3]> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut out = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(i) = rest.find("<float_array") {
+        rest = &rest[i..];
+        let head_end = rest.find('>').unwrap();
+        let body_end = rest.find("</float_array>").unwrap();
+        if rest[..head_end].contains("positions-array") {
+            let nums: Vec<f64> = rest[head_end + 1..body_end]
+                .split_whitespace()
+                .map(|v| v.parse().unwrap())
+                .collect();
+            out.extend(nums.chunks(3).map(|c| [c[0], c[1], c[2]]));
+        }
+        rest = &rest[body_end..];
+    }
+    out
+}
+
+fn main() {
+    let shared = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
+    let urdf = shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config/models/HiroNX.urdf");
+    let reference = RobotModel::from_urdf_file(&urdf).unwrap();
+    let robot = Arc::new(robot::Robot::hiro().unwrap());
+    let world = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default()).unwrap();
+    let ours = robot.model();
+    // One trimesh per link, in the link frame (triangles are consecutive vertex triples).
+    let meshes: Vec<Option<TriMesh>> = ours
+        .links()
+        .iter()
+        .map(|l| {
+            let r = reference.link_id(&l.name).ok()?;
+            let Some(Geometry::Mesh { origin, filename }) = reference.links()[r].collision.first()
+            else {
+                return None;
+            };
+            let path = urdf
+                .parent()
+                .unwrap()
+                .join(filename.trim_start_matches("package://hironx_moveit_config/models/"));
+            let v = dae_vertices(&path);
+            let pts: Vec<Point<f32>> = v
+                .iter()
+                .map(|p| (origin * nalgebra::Point3::new(p[0], p[1], p[2])).cast::<f32>())
+                .collect();
+            let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
+                .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+                .collect();
+            TriMesh::new(pts, idx).ok()
+        })
+        .collect();
+    let names: Vec<&str> = ours.links().iter().map(|l| l.name.as_str()).collect();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let n = 2000;
+    let (mut prim_bad, mut mesh_bad) = (0, 0);
+    let mut fp: BTreeMap<(String, String), usize> = BTreeMap::new();
+    let mut fnn = 0;
+    for _ in 0..n {
+        let q: Vec<f64> = robot
+            .group()
+            .limits
+            .iter()
+            .map(|l| rng.random_range(l.lower..=l.upper))
+            .collect();
+        let contacts = world.contacts(&q).unwrap();
+        let poses = robot.fk(&q).unwrap();
+        let mut mesh_hit = false;
+        for c in &contacts {
+            let (a, b) = (
+                names.iter().position(|x| *x == c.a).unwrap(),
+                names.iter().position(|x| *x == c.b).unwrap(),
+            );
+            let hit = match (&meshes[a], &meshes[b]) {
+                (Some(ma), Some(mb)) => {
+                    parry3d::query::intersection_test(&poses[a].cast(), ma, &poses[b].cast(), mb)
+                        .unwrap_or(true)
+                }
+                _ => true,
+            };
+            if hit {
+                mesh_hit = true;
+            } else {
+                *fp.entry((c.a.clone(), c.b.clone())).or_default() += 1;
+            }
+        }
+        if !contacts.is_empty() {
+            prim_bad += 1;
+        }
+        if mesh_hit {
+            mesh_bad += 1;
+        }
+        if mesh_hit && contacts.is_empty() {
+            fnn += 1;
+        }
+    }
+    println!(
+        "primitives say invalid: {prim_bad}/{n}; meshes confirm a contact: {mesh_bad}/{n}; mesh-only: {fnn}"
+    );
+    let mut v: Vec<_> = fp.into_iter().collect();
+    v.sort_by_key(|x| std::cmp::Reverse(x.1));
+    for (k, c) in v.iter().take(12) {
+        println!("  {c:5} primitive-only {} / {}", k.0, k.1);
+    }
+}

@@ -1,0 +1,243 @@
+//! Collision checking against a small table scene, motion checks and the allowed-collision matrix.
+
+use std::sync::Arc;
+
+use aad_tests::{cuboid, env, random_q, table};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use robot::acm::Acm;
+use robot::{CollisionWorld, Environment, Obstacle, Robot, SolidPrimitive, assets_dir};
+
+fn hiro() -> Arc<Robot> {
+    Arc::new(Robot::hiro().unwrap())
+}
+
+#[test]
+fn home_pose_fingers_hit_a_table_at_waist_height_but_not_a_lower_one() {
+    let robot = hiro();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    // HIRO's initial pose puts the hand just above a tabletop ~0.1 m below the waist; at waist
+    // height (OpenRAVE's scene) the fingers go through it.
+    let high = CollisionWorld::new(robot.clone(), &env(vec![table(0.0)])).unwrap();
+    let contacts = high.contacts(&home).unwrap();
+    assert!(!contacts.is_empty());
+    assert!(
+        contacts.iter().all(|c| c.environment && c.b == "table"),
+        "{contacts:?}"
+    );
+    assert!(
+        contacts.iter().any(|c| c.a.starts_with("LHAND_JOINT")),
+        "{contacts:?}"
+    );
+    assert!(!high.is_valid(&home).unwrap());
+    assert_eq!(high.distance(&home).unwrap().distance, 0.0);
+
+    let low = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1)])).unwrap();
+    assert!(low.is_valid(&home).unwrap());
+    assert!(low.contacts(&home).unwrap().is_empty());
+    let d = low.distance(&home).unwrap();
+    assert!(d.distance > 0.0 && d.distance < 0.2, "{d:?}");
+}
+
+#[test]
+fn the_open_hand_straddles_a_mug_sized_cylinder_but_hits_a_wider_one() {
+    let robot = hiro();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let grasp = robot.grasp_pose(&home).unwrap();
+    // A cylinder centred on the grasp frame, its axis along the grasp frame's x: the fingers
+    // close along y, the hand approaches along z.
+    let along_x = nalgebra::UnitQuaternion::from_axis_angle(
+        &nalgebra::Vector3::y_axis(),
+        std::f64::consts::FRAC_PI_2,
+    );
+    let pose = robot::Pose::from_iso(
+        &(grasp * nalgebra::Isometry3::from_parts(Default::default(), along_x)),
+    );
+    let mug = |diameter: f64| Obstacle {
+        name: "mug".into(),
+        shape: SolidPrimitive::cylinder(0.10, diameter / 2.0),
+        pose,
+    };
+    for (d, free) in [(0.060, true), (0.066, true), (0.072, false)] {
+        let w = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), mug(d)])).unwrap();
+        let contacts = w.contacts(&home).unwrap();
+        assert_eq!(contacts.is_empty(), free, "diameter {d}: {contacts:?}");
+        if !free {
+            assert!(contacts.iter().all(|c| c.b == "mug"), "{contacts:?}");
+            assert!(
+                contacts.iter().any(|c| c.a.starts_with("LHAND_JOINT")),
+                "{contacts:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn objects_on_the_table_are_hit_and_missed_as_expected() {
+    let robot = hiro();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let hand = robot.grasp_pose(&home).unwrap().translation.vector;
+    let scene = |x: f64, y: f64| {
+        let mut obs = vec![table(-0.1)];
+        for (i, (dx, dy)) in [
+            (0.0, 0.0),
+            (0.1, 0.3),
+            (0.2, -0.3),
+            (0.3, 0.1),
+            (0.25, -0.1),
+        ]
+        .iter()
+        .enumerate()
+        {
+            obs.push(cuboid(
+                &format!("box{i}"),
+                [0.15, 0.15, 0.1],
+                [x + dx, y + dy, -0.05],
+            ));
+        }
+        env(obs)
+    };
+    // A box wider than the open hand right under it: the fingers touch its top.
+    let w = CollisionWorld::new(robot.clone(), &scene(hand.x, hand.y)).unwrap();
+    let c = w.contacts(&home).unwrap();
+    assert!(
+        c.iter()
+            .any(|c| c.b == "box0" && c.a.starts_with("LHAND_JOINT")),
+        "{c:?}"
+    );
+    assert!(!w.is_valid(&home).unwrap());
+    // Shift everything 0.25 m away from the hand: free.
+    let w = CollisionWorld::new(robot.clone(), &scene(hand.x + 0.25, hand.y - 0.45)).unwrap();
+    assert!(
+        w.is_valid(&home).unwrap(),
+        "{:?}",
+        w.contacts(&home).unwrap()
+    );
+}
+
+#[test]
+fn self_collision_is_detected_and_named() {
+    let robot = hiro();
+    let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
+    // Shoulder turned inwards, arm forward, elbow folded: the forearm and wrist end in the chest.
+    let q = [0.0, -1.5, -1.6, -2.7, 0.0, 0.0, 0.0];
+    let contacts = world.contacts(&q).unwrap();
+    assert!(contacts.iter().all(|c| !c.environment));
+    for link in ["LARM_JOINT3_Link", "LARM_JOINT4_Link", "LARM_JOINT5_Link"] {
+        assert!(
+            contacts
+                .iter()
+                .any(|c| c.a == "CHEST_JOINT0_Link" && c.b == link),
+            "{link}: {contacts:?}"
+        );
+    }
+    assert!(!world.is_valid(&q).unwrap());
+    // The named poses are free.
+    for name in ["home", "zero"] {
+        let q = robot.named_pose(name).unwrap();
+        assert!(
+            world.is_valid(q).unwrap(),
+            "{name}: {:?}",
+            world.contacts(q).unwrap()
+        );
+    }
+}
+
+#[test]
+fn check_motion_rejects_a_segment_through_an_obstacle_with_free_ends() {
+    let robot = hiro();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let hand = robot.grasp_pose(&home).unwrap().translation.vector;
+    // A thin post where the hand is at home; the waist swings the hand through it.
+    let post = cuboid("post", [0.02, 0.02, 0.3], [hand.x, hand.y, hand.z]);
+    let world = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), post])).unwrap();
+    let mut a = home.clone();
+    let mut b = home.clone();
+    a[0] = 0.5;
+    b[0] = -0.5;
+    assert!(world.is_valid(&a).unwrap() && world.is_valid(&b).unwrap());
+    assert!(!world.is_valid(&home).unwrap());
+    let m = world.check_motion(&a, &b).unwrap();
+    assert!(!m.valid, "{m:?}");
+    assert!(m.invalid_at.is_some());
+    // Without the post the same motion is free and every state was checked.
+    let free = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1)])).unwrap();
+    let m = free.check_motion(&a, &b).unwrap();
+    assert!(m.valid, "{m:?}");
+    assert_eq!(m.states_checked, m.steps + 1);
+}
+
+#[test]
+fn check_motion_steps_bound_the_cartesian_displacement() {
+    let robot = hiro();
+    let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
+    let cm = robot.collision_model();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..50 {
+        let qa = random_q(&robot, &mut rng);
+        let qb = random_q(&robot, &mut rng);
+        let res = 0.01;
+        let n = world.motion_steps(&qa, &qb, res);
+        let at =
+            |t: f64| -> Vec<f64> { qa.iter().zip(&qb).map(|(a, b)| a + t * (b - a)).collect() };
+        // Largest displacement of any corner or end point of any primitive between two steps,
+        // measured on a finer grid inside each step.
+        let points = |q: &[f64]| -> Vec<nalgebra::Point3<f64>> {
+            let poses = robot.fk(q).unwrap();
+            let mut pts = Vec::new();
+            for link in robot.model().links().iter().enumerate() {
+                for g in &link.1.collision {
+                    let robot::model::Geometry::Primitive { origin, shape, .. } = g else {
+                        continue;
+                    };
+                    let p = poses[link.0] * origin;
+                    let r = shape.bounding_radius();
+                    for s in [
+                        [1.0, 1.0, 1.0],
+                        [-1.0, 1.0, -1.0],
+                        [1.0, -1.0, -1.0],
+                        [-1.0, -1.0, 1.0],
+                    ] {
+                        pts.push(
+                            p * nalgebra::Point3::new(s[0] * r, s[1] * r, s[2] * r) / 3f64.sqrt(),
+                        );
+                    }
+                }
+            }
+            pts
+        };
+        for i in 0..n.min(20) {
+            let p0 = points(&at(i as f64 / n as f64));
+            let p1 = points(&at((i + 1) as f64 / n as f64));
+            let worst = p0
+                .iter()
+                .zip(&p1)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            assert!(
+                worst <= res + 1e-12,
+                "step {i}/{n}: a point moved {worst} m"
+            );
+        }
+        assert!(cm.reach().iter().all(|r| *r > 0.0));
+    }
+}
+
+#[test]
+fn the_committed_allowed_collision_matrix_is_current() {
+    let path = assets_dir().join("hiro/hiro.acm.toml");
+    let committed = Acm::from_file(&path).unwrap();
+    let (samples, seed) = committed.provenance();
+    let robot = Robot::hiro().unwrap();
+    let (fresh, report) = Acm::generate(robot.model(), samples, seed).unwrap();
+    assert_eq!(
+        fresh, committed,
+        "assets/hiro/hiro.acm.toml is stale: regenerate with `cargo run --release -p robot-cli -- acm --write`"
+    );
+    assert!(report.adjacent >= 23 && report.never > 0);
+    // Adjacent links are allowed; arm links against the chest are still checked.
+    assert!(committed.allows("CHEST_JOINT0_Link", "WAIST"));
+    assert!(!committed.allows("CHEST_JOINT0_Link", "LARM_JOINT1_Link"));
+    assert!(!committed.allows("CHEST_JOINT0_Link", "LARM_JOINT5_Link"));
+    assert!(!committed.allows("WAIST", "LHAND_JOINT1_Link"));
+}
