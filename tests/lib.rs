@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests: locating `../shared`, reading reference meshes, seeded
 //! random configurations and a small table scene.
 
+#![allow(clippy::unwrap_used)]
+
 use std::path::PathBuf;
 
 use rand::Rng;

@@ -1,6 +1,8 @@
 //! The single integration-test binary of the workspace (one binary links once; see ripgrep).
 //! Each module tests one area end to end on real assets.
 
+#![allow(clippy::unwrap_used)]
+
 mod bad_input;
 mod collision;
 mod kinematics;

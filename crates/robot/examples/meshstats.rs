@@ -1,6 +1,8 @@
 //! Development aid: compares the primitive model with the reference meshes (`../shared`) on random
 //! configurations of the planning group: how often each says "in self-collision", and on which
 //! pairs the primitives are conservative. Run: `cargo run --release -p robot --example meshstats`.
+
+#![allow(clippy::unwrap_used)]
 use std::collections::BTreeMap;
 use std::sync::Arc;
 

@@ -51,16 +51,40 @@ pub struct RobotCollider {
     pub radius: f64,
 }
 
+/// A sphere, in its link's frame, that contains every primitive of the link.
+#[derive(Clone, Debug)]
+struct LinkBound {
+    frame: usize,
+    centre: Point3<f64>,
+    radius: f64,
+    colliders: std::ops::Range<usize>,
+}
+
+#[derive(Clone, Debug)]
+struct LinkPair {
+    a: u32,
+    b: u32,
+    /// For the `k`-th collider of link `a`: bit `m` set when it is tested against the `m`-th
+    /// collider of link `b`.
+    enabled: Vec<u64>,
+}
+
 /// The robot's collision geometry and the pairs to test.
 #[derive(Clone)]
 pub struct CollisionModel {
     colliders: Vec<RobotCollider>,
-    /// Pairs of colliders on different frames whose links are not allowed to collide.
+    /// Pairs of colliders on different frames whose links are not allowed to collide, grouped by
+    /// link pair (see `link_pairs`).
     self_pairs: Vec<[u32; 2]>,
+    /// Bounding sphere of each link with geometry, in its frame.
+    bounds: Vec<LinkBound>,
+    /// Link pairs (indices into `bounds`) with at least one collider pair to test, and the range of
+    /// `self_pairs` that belongs to each.
+    link_pairs: Vec<LinkPair>,
+    /// Indices into `bounds` of the links that move with some group joint.
+    moving_bounds: Vec<u32>,
     /// Pairs on the same frame (constant relative pose): tested once at load.
     rigid_pairs: Vec<[u32; 2]>,
-    /// Colliders that move with some group joint.
-    moving: Vec<u32>,
     /// Colliders on the root frame.
     fixed: Vec<u32>,
     /// For each group joint: the largest distance from its axis origin to any point of any
@@ -108,27 +132,79 @@ impl CollisionModel {
                 }
             }
         }
+        // Colliders are contiguous per link: one bounding sphere per link.
+        let mut bounds: Vec<LinkBound> = Vec::new();
+        for (c, col) in colliders.iter().enumerate() {
+            match bounds.last_mut() {
+                Some(b) if colliders[b.colliders.start].link == col.link => b.colliders.end = c + 1,
+                _ => bounds.push(LinkBound {
+                    frame: col.frame,
+                    centre: Point3::origin(),
+                    radius: 0.0,
+                    colliders: c..c + 1,
+                }),
+            }
+        }
+        for b in &mut bounds {
+            let cols = &colliders[b.colliders.clone()];
+            let n = cols.len() as f64;
+            let centre = cols
+                .iter()
+                .map(|c| c.offset.translation.vector)
+                .sum::<Vector3<f64>>()
+                / n;
+            b.centre = Point3::from(centre);
+            b.radius = cols
+                .iter()
+                .map(|c| (c.offset.translation.vector - centre).norm() + c.radius)
+                .fold(0.0, f64::max);
+        }
         let mut self_pairs = Vec::new();
         let mut rigid_pairs = Vec::new();
-        for i in 0..colliders.len() {
-            for j in i + 1..colliders.len() {
-                let (a, b) = (&colliders[i], &colliders[j]);
-                let (la, lb) = (&model.links()[a.link].name, &model.links()[b.link].name);
-                if a.link == b.link
-                    || acm.allows_parts(la, a.part.as_deref(), lb, b.part.as_deref())
-                {
-                    continue;
+        let mut link_pairs = Vec::new();
+        for (ia, ba) in bounds.iter().enumerate() {
+            for (ib, bb) in bounds.iter().enumerate().skip(ia + 1) {
+                let start = self_pairs.len();
+                for i in ba.colliders.clone() {
+                    for j in bb.colliders.clone() {
+                        let (a, b) = (&colliders[i], &colliders[j]);
+                        let (la, lb) = (&model.links()[a.link].name, &model.links()[b.link].name);
+                        if acm.allows_parts(la, a.part.as_deref(), lb, b.part.as_deref()) {
+                            continue;
+                        }
+                        if a.frame == b.frame {
+                            rigid_pairs.push([i as u32, j as u32]);
+                        } else {
+                            self_pairs.push([i as u32, j as u32]);
+                        }
+                    }
                 }
-                if a.frame == b.frame {
-                    rigid_pairs.push([i as u32, j as u32]);
-                } else {
-                    self_pairs.push([i as u32, j as u32]);
+                if self_pairs.len() > start {
+                    let mut enabled = vec![0u64; ba.colliders.len()];
+                    for &[i, j] in &self_pairs[start..] {
+                        let (i, j) = (
+                            i as usize - ba.colliders.start,
+                            j as usize - bb.colliders.start,
+                        );
+                        enabled[i] |= 1 << j;
+                    }
+                    link_pairs.push(LinkPair {
+                        a: ia as u32,
+                        b: ib as u32,
+                        enabled,
+                    });
                 }
             }
         }
-        let moving = (0..colliders.len())
-            .filter(|&c| colliders[c].frame != 0)
-            .map(|c| c as u32)
+        if let Some(b) = bounds.iter().find(|b| b.colliders.len() > 64) {
+            return Err(RobotError::Model(format!(
+                "link `{}` has more than 64 collision primitives",
+                model.links()[colliders[b.colliders.start].link].name
+            )));
+        }
+        let moving_bounds = (0..bounds.len())
+            .filter(|&b| bounds[b].frame != 0)
+            .map(|b| b as u32)
             .collect();
         let fixed = (0..colliders.len())
             .filter(|&c| colliders[c].frame == 0)
@@ -162,8 +238,10 @@ impl CollisionModel {
         Ok(CollisionModel {
             colliders,
             self_pairs,
+            bounds,
+            link_pairs,
+            moving_bounds,
             rigid_pairs,
-            moving,
             fixed,
             reach,
         })
@@ -174,9 +252,14 @@ impl CollisionModel {
         &self.colliders
     }
 
-    /// Number of self-collision pairs tested per check.
+    /// Number of primitive pairs the self-collision check may test.
     pub fn self_pair_count(&self) -> usize {
         self.self_pairs.len()
+    }
+
+    /// Number of link pairs the self-collision broad phase tests.
+    pub fn link_pair_count(&self) -> usize {
+        self.link_pairs.len()
     }
 
     /// The per-joint reach used to bound motion (see [`CollisionWorld::check_motion`]).
@@ -255,7 +338,12 @@ pub struct MotionCheck {
 #[derive(Clone, Debug)]
 pub struct Scratch {
     frames: Vec<Iso>,
+    /// World centre of each link's bounding sphere.
     centres: Vec<Point3<f64>>,
+    /// World centre of each collider's bounding sphere, valid when its link's stamp is current.
+    collider_centres: Vec<Point3<f64>>,
+    link_stamp: Vec<u32>,
+    stamp: u32,
     q: Vec<f64>,
 }
 
@@ -316,7 +404,10 @@ impl CollisionWorld {
         let cm = self.robot.collision_model();
         Scratch {
             frames: vec![Iso::identity(); self.robot.chain().frame_count()],
-            centres: vec![Point3::origin(); cm.colliders.len()],
+            centres: vec![Point3::origin(); cm.bounds.len()],
+            collider_centres: vec![Point3::origin(); cm.colliders.len()],
+            link_stamp: vec![0; cm.bounds.len()],
+            stamp: 0,
             q: vec![0.0; self.robot.dof()],
         }
     }
@@ -375,38 +466,105 @@ impl CollisionWorld {
         let chain = self.robot.chain();
         let cm = self.robot.collision_model();
         chain.frames_into(q, &mut s.frames);
-        for (c, col) in cm.colliders.iter().enumerate() {
-            s.centres[c] = s.frames[col.frame] * Point3::from(col.offset.translation.vector);
+        for (b, lb) in cm.bounds.iter().enumerate() {
+            s.centres[b] = s.frames[lb.frame] * lb.centre;
+        }
+        // Collider centres are computed per link, at most once per check.
+        s.stamp = s.stamp.wrapping_add(1);
+        if s.stamp == 0 {
+            s.link_stamp.fill(u32::MAX);
+            s.stamp = 1;
+        }
+        fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
+            if s.link_stamp[b] != s.stamp {
+                s.link_stamp[b] = s.stamp;
+                let lb = &cm.bounds[b];
+                let frame = s.frames[lb.frame];
+                for c in lb.colliders.clone() {
+                    s.collider_centres[c] =
+                        frame * Point3::from(cm.colliders[c].offset.translation.vector);
+                }
+            }
         }
         // Environment first: it is the common cause of an invalid state while planning.
-        for &c in &cm.moving {
-            let col = &cm.colliders[c as usize];
-            let centre = s.centres[c as usize].coords;
+        for &b in &cm.moving_bounds {
+            let lb = &cm.bounds[b as usize];
+            let lc = s.centres[b as usize].coords;
             for (oi, o) in self.obstacles.iter().enumerate() {
-                if sphere_box_sq_distance(&centre, &o.aabb_min, &o.aabb_max)
-                    > col.radius * col.radius
-                {
+                if sphere_box_sq_distance(&lc, &o.aabb_min, &o.aabb_max) > lb.radius * lb.radius {
                     continue;
                 }
-                let pose = s.frames[col.frame] * col.offset;
-                if intersects(&pose, &col.shape, &o.pose, &o.shape) {
-                    if let Visit::Stop = f(c as usize, oi, true) {
-                        return;
+                ensure(cm, s, b as usize);
+                for c in lb.colliders.clone() {
+                    let col = &cm.colliders[c];
+                    let cc = s.collider_centres[c];
+                    if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                        > col.radius * col.radius
+                        || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
+                    {
+                        continue;
+                    }
+                    let pose = s.frames[col.frame] * col.offset;
+                    if intersects(&pose, &col.shape, &o.pose, &o.shape) {
+                        if let Visit::Stop = f(c, oi, true) {
+                            return;
+                        }
                     }
                 }
             }
         }
-        for &[i, j] in &cm.self_pairs {
-            let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
-            let r = a.radius + b.radius;
-            if (s.centres[i as usize] - s.centres[j as usize]).norm_squared() > r * r {
+        for lp in &cm.link_pairs {
+            let (ia, ib) = (lp.a as usize, lp.b as usize);
+            let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
+            let r = ba.radius + bb.radius;
+            if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
                 continue;
             }
-            let pa = s.frames[a.frame] * a.offset;
-            let pb = s.frames[b.frame] * b.offset;
-            if intersects(&pa, &a.shape, &pb, &b.shape) {
-                if let Visit::Stop = f(i as usize, j as usize, false) {
-                    return;
+            ensure(cm, s, ia);
+            ensure(cm, s, ib);
+            // Colliders of each link that reach the other link's sphere (links have at most 64).
+            let near = |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> u64 {
+                let mut mask = 0u64;
+                for (k, c) in own.colliders.clone().enumerate() {
+                    let r = cm.colliders[c].radius + other_r;
+                    if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
+                        mask |= 1 << k;
+                    }
+                }
+                mask
+            };
+            let (ma, mb) = (near(s, ba, ib, bb.radius), near(s, bb, ia, ba.radius));
+            if ma == 0 || mb == 0 {
+                continue;
+            }
+            let mut rows = ma;
+            while rows != 0 {
+                let ka = rows.trailing_zeros() as usize;
+                rows &= rows - 1;
+                let mut cols = lp.enabled[ka] & mb;
+                while cols != 0 {
+                    let kb = cols.trailing_zeros() as usize;
+                    cols &= cols - 1;
+                    let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
+                    let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+                    let r = a.radius + b.radius;
+                    if (s.collider_centres[i] - s.collider_centres[j]).norm_squared() > r * r {
+                        continue;
+                    }
+                    let pa = s.frames[a.frame] * a.offset;
+                    let pb = s.frames[b.frame] * b.offset;
+                    // Cheap exact rejections before parry: one primitive misses the other's bounding
+                    // sphere.
+                    if sphere_misses(&a.primitive, &pa, &s.collider_centres[j], b.radius)
+                        || sphere_misses(&b.primitive, &pb, &s.collider_centres[i], a.radius)
+                    {
+                        continue;
+                    }
+                    if intersects(&pa, &a.shape, &pb, &b.shape) {
+                        if let Visit::Stop = f(i, j, false) {
+                            return;
+                        }
+                    }
                 }
             }
         }
@@ -562,11 +720,36 @@ impl CollisionWorld {
             intervals.push_back((lo, mid));
             intervals.push_back((mid, hi));
         }
-        drop(test);
         s.q = q;
         result.valid = ok;
         result
     }
+}
+
+/// Whether a sphere (world centre, radius) certainly misses primitive `p` whose parry shape sits
+/// at `pose` (parry's frame: a cylinder runs along +y there). Exact for every primitive kind.
+#[inline]
+fn sphere_misses(p: &Primitive, pose: &Iso, centre: &Point3<f64>, radius: f64) -> bool {
+    let l = pose.inverse_transform_point(centre).coords;
+    let d2 = match *p {
+        Primitive::Box { size } => {
+            let half = Vector3::new(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
+            sphere_box_sq_distance(&l, &-half, &half)
+        }
+        Primitive::Sphere { radius: r } => (l.norm() - r).max(0.0).powi(2),
+        Primitive::Cylinder { radius: r, length } => {
+            let dr = (l.x.hypot(l.z) - r).max(0.0);
+            let dy = (l.y.abs() - 0.5 * length).max(0.0);
+            dr * dr + dy * dy
+        }
+        Primitive::Capsule { radius: r, length } => {
+            let z = l.z.clamp(-0.5 * length, 0.5 * length);
+            ((l - Vector3::new(0.0, 0.0, z)).norm() - r)
+                .max(0.0)
+                .powi(2)
+        }
+    };
+    d2 > radius * radius
 }
 
 #[inline]

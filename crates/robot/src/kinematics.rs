@@ -86,6 +86,7 @@ impl GroupChain {
             .collect();
         let n_frames = group_joints.len() + 1;
         let mut frame_ancestor = vec![vec![false; n_frames]; n_frames];
+        #[allow(clippy::needless_range_loop)] // indexes a column of a square matrix
         for b in 0..n_frames {
             let mut f = b;
             loop {

@@ -108,37 +108,6 @@ pub fn angle_between(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
     a.angle_to(b)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn pose_round_trip_and_validation() {
-        let iso = iso_from_xyz_rpy([0.1, -0.2, 0.3], [0.3, -0.2, 1.0]);
-        let pose = Pose::from_iso(&iso);
-        let back = pose.to_iso("pose").unwrap();
-        assert!((back.translation.vector - iso.translation.vector).norm() < 1e-12);
-        assert!(back.rotation.angle_to(&iso.rotation) < 1e-12);
-
-        let bad = Pose {
-            position: [0.0, f64::NAN, 0.0],
-            orientation: [0.0, 0.0, 0.0, 1.0],
-        };
-        let err = bad.to_iso("goal").unwrap_err().to_string();
-        assert!(err.contains("goal.position[1]"), "{err}");
-
-        let bad = Pose {
-            position: [0.0; 3],
-            orientation: [0.0, 0.0, 0.0, 2.0],
-        };
-        let err = bad.to_iso("goal").unwrap_err().to_string();
-        assert!(
-            err.contains("goal.orientation") && err.contains("unit norm"),
-            "{err}"
-        );
-    }
-}
-
 /// Builds the parry shape of a primitive and the correction from the primitive's frame to the
 /// parry shape's frame. parry's cylinder runs along +y; URDF and MoveIt cylinders run along +z,
 /// so a cylinder gets a +90° rotation about x. Every other shape needs none.
@@ -173,4 +142,35 @@ pub fn parry_aabb(shape: &parry3d::shape::SharedShape, pose: &Iso) -> (Vector3<f
         aabb.mins.coords.cast::<f64>(),
         aabb.maxs.coords.cast::<f64>(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pose_round_trip_and_validation() {
+        let iso = iso_from_xyz_rpy([0.1, -0.2, 0.3], [0.3, -0.2, 1.0]);
+        let pose = Pose::from_iso(&iso);
+        let back = pose.to_iso("pose").unwrap();
+        assert!((back.translation.vector - iso.translation.vector).norm() < 1e-12);
+        assert!(back.rotation.angle_to(&iso.rotation) < 1e-12);
+
+        let bad = Pose {
+            position: [0.0, f64::NAN, 0.0],
+            orientation: [0.0, 0.0, 0.0, 1.0],
+        };
+        let err = bad.to_iso("goal").unwrap_err().to_string();
+        assert!(err.contains("goal.position[1]"), "{err}");
+
+        let bad = Pose {
+            position: [0.0; 3],
+            orientation: [0.0, 0.0, 0.0, 2.0],
+        };
+        let err = bad.to_iso("goal").unwrap_err().to_string();
+        assert!(
+            err.contains("goal.orientation") && err.contains("unit norm"),
+            "{err}"
+        );
+    }
 }

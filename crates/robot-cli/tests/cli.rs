@@ -1,0 +1,149 @@
+//! End-to-end tests of the `aad-robot` binary: JSON in, JSON out, clear errors, exit codes.
+
+#![allow(clippy::unwrap_used)]
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, serde_json::Value) {
+    let out = Command::new(env!("CARGO_BIN_EXE_aad-robot"))
+        .args(args)
+        .output()
+        .expect("run aad-robot");
+    let stdout = String::from_utf8(out.stdout).expect("utf-8");
+    let json = serde_json::from_str(&stdout).unwrap_or_else(|e| panic!("not json ({e}): {stdout}"));
+    (out.status.code().unwrap_or(-1), json)
+}
+
+fn scene_file(name: &str, json: &str) -> std::path::PathBuf {
+    let path = std::env::temp_dir().join(format!("aad-robot-{}-{name}.json", std::process::id()));
+    std::fs::write(&path, json).expect("write scene");
+    path
+}
+
+const TABLE_AT_WAIST: &str = r#"{"obstacles": [{"name": "table",
+    "shape": {"type": "box", "dimensions": [0.6, 1.2, 0.03]},
+    "pose": {"position": [0.45, 0.0, -0.015], "orientation": [0, 0, 0, 1]}}]}"#;
+
+#[test]
+fn fk_then_ik_round_trips_through_json() {
+    let (code, fk) = run(&["fk", "--joints", "home", "--all-links"]);
+    assert_eq!(code, 0, "{fk}");
+    assert_eq!(fk["grasp_link"], "LARM_GRASP_Link");
+    assert!(fk["links"]["LARM_JOINT5_Link"]["position"].is_array());
+    let pose = fk["grasp_pose"].to_string();
+    let (code, ik) = run(&["ik", "--pose", &pose, "--max-solutions", "3", "--seed", "1"]);
+    assert_eq!(code, 0, "{ik}");
+    assert_eq!(ik["found"], true);
+    let sols = ik["solutions"].as_array().expect("solutions");
+    assert!(!sols.is_empty());
+    for s in sols {
+        assert!(s["position_error"].as_f64().expect("number") <= 1e-4);
+        // Each solution's FK lands on the same pose.
+        let q = s["joints"].to_string();
+        let (_, back) = run(&["fk", "--joints", &q]);
+        let a = back["grasp_pose"]["position"].as_array().expect("position");
+        let b = fk["grasp_pose"]["position"].as_array().expect("position");
+        for (x, y) in a.iter().zip(b) {
+            assert!((x.as_f64().expect("x") - y.as_f64().expect("y")).abs() < 2e-4);
+        }
+    }
+}
+
+#[test]
+fn check_names_the_colliding_pairs() {
+    let scene = scene_file("table", TABLE_AT_WAIST);
+    let (code, out) = run(&[
+        "check",
+        "--joints",
+        "home",
+        "--scene",
+        scene.to_str().expect("path"),
+    ]);
+    assert_eq!(code, 0, "{out}");
+    assert_eq!(out["valid"], false);
+    let contacts = out["contacts"].as_array().expect("contacts");
+    assert!(
+        contacts
+            .iter()
+            .all(|c| c["b"] == "table" && c["environment"] == true),
+        "{out}"
+    );
+    assert!(
+        contacts
+            .iter()
+            .any(|c| c["a"].as_str().expect("a").starts_with("LHAND_JOINT")),
+        "{out}"
+    );
+    let (code, out) = run(&["check", "--joints", "home"]);
+    assert_eq!(code, 0);
+    assert_eq!(out["valid"], true);
+    assert!(out["closest"]["distance"].as_f64().expect("distance") > 0.0);
+}
+
+#[test]
+fn bad_input_is_a_json_error_naming_the_field() {
+    for (args, needle) in [
+        (
+            vec!["fk", "--joints", "[0, 0, 0]"],
+            "expected 7 joint values, got 3",
+        ),
+        (
+            vec!["fk", "--joints", "[0, 0, 0, 0, 0, 0, \"x\"]"],
+            "joints",
+        ),
+        (
+            vec!["fk", "--joints", "[0, 0, 0, 0.5, 0, 0, 0]"],
+            "LARM_JOINT2",
+        ),
+        (
+            vec![
+                "ik",
+                "--pose",
+                r#"{"position": [0.3, 0.1, 0.0], "orientation": [0, 0, 0, 3]}"#,
+            ],
+            "pose.orientation",
+        ),
+        (vec!["ik", "--pose", r#"{"position": [0.3, 0.1]}"#], "pose"),
+        (vec!["acm", "--samples", "0"], "samples"),
+    ] {
+        let (code, out) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        let msg = out["error"]
+            .as_str()
+            .unwrap_or_else(|| panic!("{args:?}: {out}"));
+        assert!(msg.contains(needle), "{args:?}: {msg}");
+    }
+    let bad = scene_file(
+        "bad",
+        r#"{"obstacles": [{"name": "b", "shape": {"type": "cylinder", "dimensions": [0.1, -1]},
+            "pose": {"position": [0.4, 0, 0], "orientation": [0, 0, 0, 1]}}]}"#,
+    );
+    let (code, out) = run(&[
+        "check",
+        "--joints",
+        "home",
+        "--scene",
+        bad.to_str().expect("path"),
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        out["error"]
+            .as_str()
+            .expect("error")
+            .contains("obstacles[0].shape.dimensions[1]"),
+        "{out}"
+    );
+}
+
+#[test]
+fn an_unreachable_pose_exits_1_with_no_solutions() {
+    let (code, out) = run(&[
+        "ik",
+        "--pose",
+        r#"{"position": [1.5, 0, 0], "orientation": [0, 0, 0, 1]}"#,
+        "--attempts",
+        "4",
+    ]);
+    assert_eq!(code, 1, "{out}");
+    assert_eq!(out["found"], false);
+}
