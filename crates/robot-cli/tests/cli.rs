@@ -20,10 +20,6 @@ fn scene_file(name: &str, json: &str) -> std::path::PathBuf {
     path
 }
 
-const TABLE_AT_WAIST: &str = r#"{"obstacles": [{"name": "table",
-    "shape": {"type": "box", "dimensions": [0.6, 1.2, 0.03]},
-    "pose": {"position": [0.45, 0.0, -0.015], "orientation": [0, 0, 0, 1]}}]}"#;
-
 #[test]
 fn fk_then_ik_round_trips_through_json() {
     let (code, fk) = run(&["fk", "--joints", "home", "--all-links"]);
@@ -51,14 +47,12 @@ fn fk_then_ik_round_trips_through_json() {
 
 #[test]
 fn check_names_the_colliding_pairs() {
-    let scene = scene_file("table", TABLE_AT_WAIST);
-    let (code, out) = run(&[
-        "check",
-        "--joints",
-        "home",
-        "--scene",
-        scene.to_str().expect("path"),
-    ]);
+    // The README's example scene: a table at waist height.
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/hiro/examples/table-at-waist.json"
+    );
+    let (code, out) = run(&["check", "--joints", "home", "--scene", scene]);
     assert_eq!(code, 0, "{out}");
     assert_eq!(out["valid"], false);
     let contacts = out["contacts"].as_array().expect("contacts");

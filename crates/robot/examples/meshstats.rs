@@ -99,16 +99,40 @@ fn main() {
         }
         if !contacts.is_empty() {
             prim_bad += 1;
+        } else {
+            // The primitives say free: the meshes must agree on every link pair the ACM does not
+            // allow (adjacent pairs are allowed).
+            for a in 0..names.len() {
+                for b in a + 1..names.len() {
+                    let (Some(ma), Some(mb)) = (&meshes[a], &meshes[b]) else {
+                        continue;
+                    };
+                    // Allowed pairs, and pairs that ride on one rigid frame (constant at the fixed
+                    // pose; the reference head mesh, for one, sits inside the chest mesh).
+                    let chain = robot.chain();
+                    if robot.acm().allows(names[a], names[b])
+                        || chain.link_frame(a) == chain.link_frame(b)
+                    {
+                        continue;
+                    }
+                    let (pa, pb) = (poses[a].cast(), poses[b].cast());
+                    if parry3d::query::intersection_test(&pa, ma, &pb, mb).unwrap_or(true) {
+                        fnn += 1;
+                        println!(
+                            "  meshes collide where the primitives do not: {} / {}",
+                            names[a], names[b]
+                        );
+                    }
+                }
+            }
         }
         if mesh_hit {
             mesh_bad += 1;
         }
-        if mesh_hit && contacts.is_empty() {
-            fnn += 1;
-        }
     }
     println!(
-        "primitives say invalid: {prim_bad}/{n}; meshes confirm a contact: {mesh_bad}/{n}; mesh-only: {fnn}"
+        "primitives say invalid: {prim_bad}/{n}; meshes confirm a contact in {mesh_bad} of those; \
+         mesh contacts in configurations the primitives call free: {fnn}"
     );
     let mut v: Vec<_> = fp.into_iter().collect();
     v.sort_by_key(|x| std::cmp::Reverse(x.1));

@@ -355,6 +355,9 @@ pub struct CollisionWorld {
     obstacles: Vec<PreparedObstacle>,
     /// Collisions between root-frame primitives and obstacles (constant for this world).
     static_contacts: Vec<Contact>,
+    /// (link bound, obstacle) pairs that can meet in some configuration: every moving link
+    /// against every obstacle, less the pairs ruled out once per world (see `env_pair_possible`).
+    env_pairs: Vec<[u32; 2]>,
 }
 
 enum Visit {
@@ -382,10 +385,19 @@ impl CollisionWorld {
         }
         static_contacts.sort();
         static_contacts.dedup();
+        let mut env_pairs = Vec::new();
+        for &b in &cm.moving_bounds {
+            for (oi, o) in obstacles.iter().enumerate() {
+                if env_pair_possible(robot.chain(), &cm.bounds[b as usize], o) {
+                    env_pairs.push([b, oi as u32]);
+                }
+            }
+        }
         Ok(CollisionWorld {
             robot,
             obstacles,
             static_contacts,
+            env_pairs,
         })
     }
 
@@ -487,28 +499,29 @@ impl CollisionWorld {
             }
         }
         // Environment first: it is the common cause of an invalid state while planning.
-        for &b in &cm.moving_bounds {
-            let lb = &cm.bounds[b as usize];
-            let lc = s.centres[b as usize].coords;
-            for (oi, o) in self.obstacles.iter().enumerate() {
-                if sphere_box_sq_distance(&lc, &o.aabb_min, &o.aabb_max) > lb.radius * lb.radius {
+        for &[b, oi] in &self.env_pairs {
+            let (b, oi) = (b as usize, oi as usize);
+            let lb = &cm.bounds[b];
+            let o = &self.obstacles[oi];
+            if sphere_box_sq_distance(&s.centres[b].coords, &o.aabb_min, &o.aabb_max)
+                > lb.radius * lb.radius
+            {
+                continue;
+            }
+            ensure(cm, s, b);
+            for c in lb.colliders.clone() {
+                let col = &cm.colliders[c];
+                let cc = s.collider_centres[c];
+                if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                    > col.radius * col.radius
+                    || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
+                {
                     continue;
                 }
-                ensure(cm, s, b as usize);
-                for c in lb.colliders.clone() {
-                    let col = &cm.colliders[c];
-                    let cc = s.collider_centres[c];
-                    if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
-                        > col.radius * col.radius
-                        || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
-                    {
-                        continue;
-                    }
-                    let pose = s.frames[col.frame] * col.offset;
-                    if intersects(&pose, &col.shape, &o.pose, &o.shape) {
-                        if let Visit::Stop = f(c, oi, true) {
-                            return;
-                        }
+                let pose = s.frames[col.frame] * col.offset;
+                if intersects(&pose, &col.shape, &o.pose, &o.shape) {
+                    if let Visit::Stop = f(c, oi, true) {
+                        return;
                     }
                 }
             }
@@ -724,6 +737,52 @@ impl CollisionWorld {
         result.valid = ok;
         result
     }
+}
+
+/// Whether link bound `lb` can meet obstacle `o` in any configuration. Exact pruning only for links
+/// on frame 1 when frame 1 hangs off the root through one revolute joint (HIRO's waist): such a
+/// link's sphere sweeps a ring about the joint axis, which cannot meet a box lying wholly outside
+/// the ring's height band or radius. Every other pair is kept.
+fn env_pair_possible(chain: &GroupChain, lb: &LinkBound, o: &PreparedObstacle) -> bool {
+    if lb.frame != 1 || chain.parent_of_frame(1) != 0 || chain.is_prismatic(0) {
+        return true;
+    }
+    let joint = chain.joint_offset(0);
+    let (origin, axis) = (
+        joint.translation.vector,
+        joint.rotation * chain.axis(0).into_inner(),
+    );
+    // Frame 1 at zero motion is the joint frame itself, so the link centre at q0 = 0 is:
+    let c = joint * lb.centre;
+    let rel = c.coords - origin;
+    let h = rel.dot(&axis);
+    let rho = (rel - axis * h).norm();
+    let (mut hmin, mut hmax, mut rmax) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for i in 0..8 {
+        let corner = Vector3::new(
+            if i & 1 == 0 {
+                o.aabb_min.x
+            } else {
+                o.aabb_max.x
+            },
+            if i & 2 == 0 {
+                o.aabb_min.y
+            } else {
+                o.aabb_max.y
+            },
+            if i & 4 == 0 {
+                o.aabb_min.z
+            } else {
+                o.aabb_max.z
+            },
+        ) - origin;
+        let hc = corner.dot(&axis);
+        hmin = hmin.min(hc);
+        hmax = hmax.max(hc);
+        rmax = rmax.max((corner - axis * hc).norm());
+    }
+    let r = lb.radius;
+    !(h + r < hmin || h - r > hmax || rho - r > rmax)
 }
 
 /// Whether a sphere (world centre, radius) certainly misses primitive `p` whose parry shape sits

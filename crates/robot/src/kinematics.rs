@@ -134,6 +134,11 @@ impl GroupChain {
         &self.offset[k]
     }
 
+    /// The unit axis of group joint `k`, in its joint frame.
+    pub fn axis(&self, k: usize) -> nalgebra::Unit<Vector3<f64>> {
+        self.axis[k]
+    }
+
     /// Whether group joint `k` is prismatic.
     pub fn is_prismatic(&self, k: usize) -> bool {
         self.prismatic[k]
