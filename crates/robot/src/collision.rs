@@ -826,3 +826,118 @@ fn sphere_box_sq_distance(c: &Vector3<f64>, min: &Vector3<f64>, max: &Vector3<f6
     }
     d
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn sphere_misses_never_rejects_a_touching_sphere() {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut rejected = 0;
+        for _ in 0..20_000 {
+            let prim = match rng.random_range(0..4) {
+                0 => Primitive::Box {
+                    size: [
+                        rng.random_range(0.01..0.2),
+                        rng.random_range(0.01..0.2),
+                        rng.random_range(0.01..0.2),
+                    ],
+                },
+                1 => Primitive::Sphere {
+                    radius: rng.random_range(0.01..0.1),
+                },
+                2 => Primitive::Cylinder {
+                    radius: rng.random_range(0.01..0.1),
+                    length: rng.random_range(0.01..0.2),
+                },
+                _ => Primitive::Capsule {
+                    radius: rng.random_range(0.01..0.1),
+                    length: rng.random_range(0.0..0.2),
+                },
+            };
+            let (shape, corr) = parry_shape(&prim);
+            let pose = crate::math::iso_from_xyz_rpy(
+                [
+                    rng.random_range(-0.1..0.1),
+                    rng.random_range(-0.1..0.1),
+                    rng.random_range(-0.1..0.1),
+                ],
+                [
+                    rng.random_range(-3.0..3.0),
+                    rng.random_range(-3.0..3.0),
+                    rng.random_range(-3.0..3.0),
+                ],
+            ) * corr;
+            let centre = Point3::new(
+                rng.random_range(-0.3..0.3),
+                rng.random_range(-0.3..0.3),
+                rng.random_range(-0.3..0.3),
+            );
+            let radius = rng.random_range(0.005..0.1);
+            if sphere_misses(&prim, &pose, &centre, radius) {
+                rejected += 1;
+                let ball = SharedShape::ball(radius as f32 * 0.999);
+                let at = Iso::translation(centre.x, centre.y, centre.z);
+                assert!(
+                    !intersects(&pose, &shape, &at, &ball),
+                    "{prim:?} rejected a touching sphere"
+                );
+            }
+        }
+        assert!(
+            rejected > 5_000,
+            "the test must exercise rejections ({rejected})"
+        );
+    }
+
+    #[test]
+    fn waist_ring_pruning_keeps_every_pair_that_can_touch() {
+        let robot = Arc::new(Robot::hiro().unwrap());
+        let cm = robot.collision_model();
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut pruned = 0;
+        for _ in 0..200 {
+            let o = crate::environment::Obstacle {
+                name: "o".into(),
+                shape: crate::environment::SolidPrimitive::cuboid(
+                    rng.random_range(0.02..0.6),
+                    rng.random_range(0.02..0.6),
+                    rng.random_range(0.02..0.6),
+                ),
+                pose: crate::math::Pose {
+                    position: [
+                        rng.random_range(-0.8..0.8),
+                        rng.random_range(-0.8..0.8),
+                        rng.random_range(-0.6..0.8),
+                    ],
+                    orientation: [0.0, 0.0, 0.0, 1.0],
+                },
+            };
+            let env = Environment { obstacles: vec![o] };
+            let prepared = env.prepare().unwrap();
+            let o = &prepared[0];
+            let limits = robot.group().limits[0];
+            for lb in cm.bounds.iter().filter(|b| b.frame == 1) {
+                if env_pair_possible(robot.chain(), lb, o) {
+                    continue;
+                }
+                // Pruned: the link's sphere must miss the obstacle's box at every waist angle.
+                pruned += 1;
+                for k in 0..=200 {
+                    let mut q = vec![0.0; robot.dof()];
+                    q[0] = limits.lower + (limits.upper - limits.lower) * k as f64 / 200.0;
+                    let mut frames = vec![Iso::identity(); robot.chain().frame_count()];
+                    robot.chain().frames_into(&q, &mut frames);
+                    let c = frames[1] * lb.centre;
+                    assert!(
+                        sphere_box_sq_distance(&c.coords, &o.aabb_min, &o.aabb_max)
+                            > lb.radius * lb.radius
+                    );
+                }
+            }
+        }
+    }
+}
