@@ -7,7 +7,8 @@
 //! checker. When a *named* primitive of one link is in collision with the other link in every
 //! sample (a motor housing seated in its socket), only that primitive is allowed against that link
 //! (or only that primitive pair, when both are named) and the rest of the two links is still
-//! tested. Samples draw every joint of the robot uniformly within its limits, so the matrix holds
+//! tested; likewise a pair of named primitives that never collided is allowed even where their
+//! links do collide through other primitives. Samples draw every joint of the robot uniformly within its limits, so the matrix holds
 //! for any fixed pose of the joints outside the planning group.
 //!
 //! The result is stored as TOML under `assets/hiro/` and regenerated with
@@ -90,6 +91,8 @@ pub struct AcmReport {
     pub always_parts: usize,
     /// Pairs allowed because they never collided.
     pub never: usize,
+    /// Named primitive pairs allowed because they never collided (their links are still checked).
+    pub never_parts: usize,
     /// Pairs left for the checker, with the fraction of samples in which the two links touched
     /// (counting primitive pairs that are allowed on their own).
     pub checked: Vec<(String, String, f64)>,
@@ -435,6 +438,15 @@ impl Acm {
             for p in parts {
                 report.always_parts += 1;
                 pairs.insert(p, Reason::Always);
+            }
+            // Named primitive pairs of two links that do collide, but never through these two.
+            for (ia, ca) in cols[a].iter().enumerate() {
+                for (ib, cb) in cols[b].iter().enumerate() {
+                    if let (Some(pa), Some(pb), 0) = (&ca.name, &cb.name, per_prim[ia * nb + ib]) {
+                        pairs.insert(key(an, Some(pa), bn, Some(pb)), Reason::Never);
+                        report.never_parts += 1;
+                    }
+                }
             }
             let (ka, kb) = if an <= bn {
                 (an.clone(), bn.clone())

@@ -60,6 +60,23 @@ struct LinkBound {
     colliders: std::ops::Range<usize>,
 }
 
+/// Links of one frame that hang off the frame's base link through the same child (the right arm,
+/// the head, one finger...), bounded by one sphere: the broad phase tests groups before links.
+#[derive(Clone, Debug)]
+struct LinkGroup {
+    frame: usize,
+    centre: Point3<f64>,
+    radius: f64,
+}
+
+/// A pair of groups and the range of `link_pairs` between their links.
+#[derive(Clone, Debug)]
+struct GroupPair {
+    a: u32,
+    b: u32,
+    link_pairs: std::ops::Range<usize>,
+}
+
 #[derive(Clone, Debug)]
 struct LinkPair {
     a: u32,
@@ -81,8 +98,12 @@ pub struct CollisionModel {
     /// Link pairs (indices into `bounds`) with at least one collider pair to test, and the range of
     /// `self_pairs` that belongs to each.
     link_pairs: Vec<LinkPair>,
-    /// Indices into `bounds` of the links that move with some group joint.
-    moving_bounds: Vec<u32>,
+    /// Groups of links (see [`LinkGroup`]) and the group pairs with link pairs to test;
+    /// `link_pairs` is sorted by group pair.
+    groups: Vec<LinkGroup>,
+    group_pairs: Vec<GroupPair>,
+    /// The link bounds (indices into `bounds`) of each group.
+    group_bounds: Vec<Vec<u32>>,
     /// Pairs on the same frame (constant relative pose): tested once at load.
     rigid_pairs: Vec<[u32; 2]>,
     /// Colliders on the root frame.
@@ -196,16 +217,95 @@ impl CollisionModel {
                 }
             }
         }
+        // Group the links of each frame by the child of the frame's base link they hang from.
+        let group_key = |l: usize| -> (usize, usize) {
+            let f = chain.link_frame(l);
+            let mut path = vec![l];
+            let mut cur = l;
+            while let Some(j) = model.links()[cur].parent_joint {
+                let parent = model.joints()[j].parent;
+                if chain.link_frame(parent) != f {
+                    break;
+                }
+                path.push(parent);
+                cur = parent;
+            }
+            // path ends at the base link; the group is the base's child on the path (or the base).
+            let key = if path.len() >= 2 {
+                path[path.len() - 2]
+            } else {
+                path[0]
+            };
+            (f, key)
+        };
+        let mut group_of_bound = Vec::with_capacity(bounds.len());
+        let mut keys: Vec<(usize, usize)> = Vec::new();
+        for b in &bounds {
+            let k = group_key(colliders[b.colliders.start].link);
+            let g = keys.iter().position(|x| *x == k).unwrap_or_else(|| {
+                keys.push(k);
+                keys.len() - 1
+            });
+            group_of_bound.push(g);
+        }
+        let mut groups: Vec<LinkGroup> = keys
+            .iter()
+            .enumerate()
+            .map(|(g, &(frame, _))| {
+                let members: Vec<&LinkBound> = bounds
+                    .iter()
+                    .zip(&group_of_bound)
+                    .filter(|(_, gg)| **gg == g)
+                    .map(|(b, _)| b)
+                    .collect();
+                let centre = members
+                    .iter()
+                    .map(|b| b.centre.coords)
+                    .sum::<Vector3<f64>>()
+                    / members.len() as f64;
+                let radius = members
+                    .iter()
+                    .map(|b| (b.centre.coords - centre).norm() + b.radius)
+                    .fold(0.0, f64::max);
+                LinkGroup {
+                    frame,
+                    centre: Point3::from(centre),
+                    radius,
+                }
+            })
+            .collect();
+        groups.shrink_to_fit();
+        let group_bounds: Vec<Vec<u32>> = (0..groups.len())
+            .map(|g| {
+                (0..bounds.len())
+                    .filter(|&b| group_of_bound[b] == g)
+                    .map(|b| b as u32)
+                    .collect()
+            })
+            .collect();
+        let gkey = |lp: &LinkPair| {
+            let (ga, gb) = (group_of_bound[lp.a as usize], group_of_bound[lp.b as usize]);
+            (ga.min(gb), ga.max(gb))
+        };
+        link_pairs.sort_by_key(|lp| gkey(lp));
+        let mut group_pairs: Vec<GroupPair> = Vec::new();
+        for (i, lp) in link_pairs.iter().enumerate() {
+            let (ga, gb) = gkey(lp);
+            match group_pairs.last_mut() {
+                Some(gp) if (gp.a as usize, gp.b as usize) == (ga, gb) => gp.link_pairs.end = i + 1,
+                _ => group_pairs.push(GroupPair {
+                    a: ga as u32,
+                    b: gb as u32,
+                    link_pairs: i..i + 1,
+                }),
+            }
+        }
         if let Some(b) = bounds.iter().find(|b| b.colliders.len() > 64) {
             return Err(RobotError::Model(format!(
                 "link `{}` has more than 64 collision primitives",
                 model.links()[colliders[b.colliders.start].link].name
             )));
         }
-        let moving_bounds = (0..bounds.len())
-            .filter(|&b| bounds[b].frame != 0)
-            .map(|b| b as u32)
-            .collect();
         let fixed = (0..colliders.len())
             .filter(|&c| colliders[c].frame == 0)
             .map(|c| c as u32)
@@ -240,7 +340,9 @@ impl CollisionModel {
             self_pairs,
             bounds,
             link_pairs,
-            moving_bounds,
+            groups,
+            group_pairs,
+            group_bounds,
             rigid_pairs,
             fixed,
             reach,
@@ -338,8 +440,12 @@ pub struct MotionCheck {
 #[derive(Clone, Debug)]
 pub struct Scratch {
     frames: Vec<Iso>,
+    /// The rotation of each frame as a matrix.
+    rot: Vec<nalgebra::Matrix3<f64>>,
     /// World centre of each link's bounding sphere.
     centres: Vec<Point3<f64>>,
+    /// World centre of each link group's bounding sphere.
+    group_centres: Vec<Point3<f64>>,
     /// World centre of each collider's bounding sphere, valid when its link's stamp is current.
     collider_centres: Vec<Point3<f64>>,
     link_stamp: Vec<u32>,
@@ -355,9 +461,10 @@ pub struct CollisionWorld {
     obstacles: Vec<PreparedObstacle>,
     /// Collisions between root-frame primitives and obstacles (constant for this world).
     static_contacts: Vec<Contact>,
-    /// (link bound, obstacle) pairs that can meet in some configuration: every moving link
-    /// against every obstacle, less the pairs ruled out once per world (see `env_pair_possible`).
-    env_pairs: Vec<[u32; 2]>,
+    /// (link group, obstacle, link bounds of the group) that can meet in some configuration:
+    /// every moving link against every obstacle, less the pairs ruled out once per world (see
+    /// `env_pair_possible`), grouped so that one sphere test can skip a whole group.
+    env_pairs: Vec<(u32, u32, Vec<u32>)>,
 }
 
 enum Visit {
@@ -386,10 +493,18 @@ impl CollisionWorld {
         static_contacts.sort();
         static_contacts.dedup();
         let mut env_pairs = Vec::new();
-        for &b in &cm.moving_bounds {
+        for (g, members) in cm.group_bounds.iter().enumerate() {
+            if cm.groups[g].frame == 0 {
+                continue;
+            }
             for (oi, o) in obstacles.iter().enumerate() {
-                if env_pair_possible(robot.chain(), &cm.bounds[b as usize], o) {
-                    env_pairs.push([b, oi as u32]);
+                let possible: Vec<u32> = members
+                    .iter()
+                    .copied()
+                    .filter(|&b| env_pair_possible(robot.chain(), &cm.bounds[b as usize], o))
+                    .collect();
+                if !possible.is_empty() {
+                    env_pairs.push((g as u32, oi as u32, possible));
                 }
             }
         }
@@ -416,7 +531,9 @@ impl CollisionWorld {
         let cm = self.robot.collision_model();
         Scratch {
             frames: vec![Iso::identity(); self.robot.chain().frame_count()],
+            rot: vec![nalgebra::Matrix3::identity(); self.robot.chain().frame_count()],
             centres: vec![Point3::origin(); cm.bounds.len()],
+            group_centres: vec![Point3::origin(); cm.groups.len()],
             collider_centres: vec![Point3::origin(); cm.colliders.len()],
             link_stamp: vec![0; cm.bounds.len()],
             stamp: 0,
@@ -478,8 +595,12 @@ impl CollisionWorld {
         let chain = self.robot.chain();
         let cm = self.robot.collision_model();
         chain.frames_into(q, &mut s.frames);
+        // Rotation matrices transform points in half the operations of quaternions.
+        for (r, f) in s.rot.iter_mut().zip(&s.frames) {
+            *r = f.rotation.to_rotation_matrix().into_inner();
+        }
         for (b, lb) in cm.bounds.iter().enumerate() {
-            s.centres[b] = s.frames[lb.frame] * lb.centre;
+            s.centres[b] = s.rot[lb.frame] * lb.centre + s.frames[lb.frame].translation.vector;
         }
         // Collider centres are computed per link, at most once per check.
         s.stamp = s.stamp.wrapping_add(1);
@@ -491,91 +612,113 @@ impl CollisionWorld {
             if s.link_stamp[b] != s.stamp {
                 s.link_stamp[b] = s.stamp;
                 let lb = &cm.bounds[b];
-                let frame = s.frames[lb.frame];
+                let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
                 for c in lb.colliders.clone() {
                     s.collider_centres[c] =
-                        frame * Point3::from(cm.colliders[c].offset.translation.vector);
+                        Point3::from(rot * cm.colliders[c].offset.translation.vector + t);
                 }
             }
         }
         // Environment first: it is the common cause of an invalid state while planning.
-        for &[b, oi] in &self.env_pairs {
-            let (b, oi) = (b as usize, oi as usize);
-            let lb = &cm.bounds[b];
+        for (g, lg) in cm.groups.iter().enumerate() {
+            s.group_centres[g] =
+                s.rot[lg.frame] * lg.centre + s.frames[lg.frame].translation.vector;
+        }
+        for (g, oi, members) in &self.env_pairs {
+            let (g, oi) = (*g as usize, *oi as usize);
             let o = &self.obstacles[oi];
-            if sphere_box_sq_distance(&s.centres[b].coords, &o.aabb_min, &o.aabb_max)
-                > lb.radius * lb.radius
+            let gr = cm.groups[g].radius;
+            if sphere_box_sq_distance(&s.group_centres[g].coords, &o.aabb_min, &o.aabb_max)
+                > gr * gr
             {
                 continue;
             }
-            ensure(cm, s, b);
-            for c in lb.colliders.clone() {
-                let col = &cm.colliders[c];
-                let cc = s.collider_centres[c];
-                if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
-                    > col.radius * col.radius
-                    || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
+            for &b in members {
+                let b = b as usize;
+                let lb = &cm.bounds[b];
+                if sphere_box_sq_distance(&s.centres[b].coords, &o.aabb_min, &o.aabb_max)
+                    > lb.radius * lb.radius
                 {
                     continue;
                 }
-                let pose = s.frames[col.frame] * col.offset;
-                if intersects(&pose, &col.shape, &o.pose, &o.shape) {
-                    if let Visit::Stop = f(c, oi, true) {
-                        return;
+                ensure(cm, s, b);
+                for c in lb.colliders.clone() {
+                    let col = &cm.colliders[c];
+                    let cc = s.collider_centres[c];
+                    if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                        > col.radius * col.radius
+                        || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
+                    {
+                        continue;
+                    }
+                    let pose = s.frames[col.frame] * col.offset;
+                    if intersects(&pose, &col.shape, &o.pose, &o.shape) {
+                        if let Visit::Stop = f(c, oi, true) {
+                            return;
+                        }
                     }
                 }
             }
         }
-        for lp in &cm.link_pairs {
-            let (ia, ib) = (lp.a as usize, lp.b as usize);
-            let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
-            let r = ba.radius + bb.radius;
-            if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
+        for gp in &cm.group_pairs {
+            let (ga, gb) = (&cm.groups[gp.a as usize], &cm.groups[gp.b as usize]);
+            let r = ga.radius + gb.radius;
+            if (s.group_centres[gp.a as usize] - s.group_centres[gp.b as usize]).norm_squared()
+                > r * r
+            {
                 continue;
             }
-            ensure(cm, s, ia);
-            ensure(cm, s, ib);
-            // Colliders of each link that reach the other link's sphere (links have at most 64).
-            let near = |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> u64 {
-                let mut mask = 0u64;
-                for (k, c) in own.colliders.clone().enumerate() {
-                    let r = cm.colliders[c].radius + other_r;
-                    if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
-                        mask |= 1 << k;
-                    }
+            for lp in &cm.link_pairs[gp.link_pairs.clone()] {
+                let (ia, ib) = (lp.a as usize, lp.b as usize);
+                let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
+                let r = ba.radius + bb.radius;
+                if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
+                    continue;
                 }
-                mask
-            };
-            let (ma, mb) = (near(s, ba, ib, bb.radius), near(s, bb, ia, ba.radius));
-            if ma == 0 || mb == 0 {
-                continue;
-            }
-            let mut rows = ma;
-            while rows != 0 {
-                let ka = rows.trailing_zeros() as usize;
-                rows &= rows - 1;
-                let mut cols = lp.enabled[ka] & mb;
-                while cols != 0 {
-                    let kb = cols.trailing_zeros() as usize;
-                    cols &= cols - 1;
-                    let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
-                    let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                    let r = a.radius + b.radius;
-                    if (s.collider_centres[i] - s.collider_centres[j]).norm_squared() > r * r {
-                        continue;
+                ensure(cm, s, ia);
+                ensure(cm, s, ib);
+                // Colliders of each link that reach the other link's sphere (links have at most 64).
+                let near = |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> u64 {
+                    let mut mask = 0u64;
+                    for (k, c) in own.colliders.clone().enumerate() {
+                        let r = cm.colliders[c].radius + other_r;
+                        if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
+                            mask |= 1 << k;
+                        }
                     }
-                    let pa = s.frames[a.frame] * a.offset;
-                    let pb = s.frames[b.frame] * b.offset;
-                    // Cheap exact rejections before parry: one primitive misses the other's bounding
-                    // sphere.
-                    if sphere_misses(&a.primitive, &pa, &s.collider_centres[j], b.radius)
-                        || sphere_misses(&b.primitive, &pb, &s.collider_centres[i], a.radius)
-                    {
-                        continue;
-                    }
-                    if intersects(&pa, &a.shape, &pb, &b.shape) {
-                        if let Visit::Stop = f(i, j, false) {
-                            return;
+                    mask
+                };
+                let (ma, mb) = (near(s, ba, ib, bb.radius), near(s, bb, ia, ba.radius));
+                if ma == 0 || mb == 0 {
+                    continue;
+                }
+                let mut rows = ma;
+                while rows != 0 {
+                    let ka = rows.trailing_zeros() as usize;
+                    rows &= rows - 1;
+                    let mut cols = lp.enabled[ka] & mb;
+                    while cols != 0 {
+                        let kb = cols.trailing_zeros() as usize;
+                        cols &= cols - 1;
+                        let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
+                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+                        let r = a.radius + b.radius;
+                        if (s.collider_centres[i] - s.collider_centres[j]).norm_squared() > r * r {
+                            continue;
+                        }
+                        let pa = s.frames[a.frame] * a.offset;
+                        let pb = s.frames[b.frame] * b.offset;
+                        // Cheap exact rejections before parry: one primitive misses the other's bounding
+                        // sphere.
+                        if sphere_misses(&a.primitive, &pa, &s.collider_centres[j], b.radius)
+                            || sphere_misses(&b.primitive, &pb, &s.collider_centres[i], a.radius)
+                        {
+                            continue;
+                        }
+                        if intersects(&pa, &a.shape, &pb, &b.shape) {
+                            if let Visit::Stop = f(i, j, false) {
+                                return;
+                            }
                         }
                     }
                 }
@@ -939,5 +1082,6 @@ mod tests {
                 }
             }
         }
+        assert!(pruned > 50, "the test must exercise pruning ({pruned})");
     }
 }
