@@ -90,6 +90,9 @@ struct LinkPair {
 #[derive(Clone)]
 pub struct CollisionModel {
     colliders: Vec<RobotCollider>,
+    /// Hot copies of `colliders[c].offset.translation` and `colliders[c].radius`, contiguous.
+    col_t: Vec<Vector3<f64>>,
+    col_r: Vec<f64>,
     /// Pairs of colliders on different frames whose links are not allowed to collide, grouped by
     /// link pair (see `link_pairs`).
     self_pairs: Vec<[u32; 2]>,
@@ -336,6 +339,11 @@ impl CollisionModel {
             }
         }
         Ok(CollisionModel {
+            col_t: colliders
+                .iter()
+                .map(|c| c.offset.translation.vector)
+                .collect(),
+            col_r: colliders.iter().map(|c| c.radius).collect(),
             colliders,
             self_pairs,
             bounds,
@@ -614,8 +622,7 @@ impl CollisionWorld {
                 let lb = &cm.bounds[b];
                 let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
                 for c in lb.colliders.clone() {
-                    s.collider_centres[c] =
-                        Point3::from(rot * cm.colliders[c].offset.translation.vector + t);
+                    s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
                 }
             }
         }
@@ -681,7 +688,7 @@ impl CollisionWorld {
                 let near = |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> u64 {
                     let mut mask = 0u64;
                     for (k, c) in own.colliders.clone().enumerate() {
-                        let r = cm.colliders[c].radius + other_r;
+                        let r = cm.col_r[c] + other_r;
                         if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
                             mask |= 1 << k;
                         }
@@ -701,20 +708,33 @@ impl CollisionWorld {
                         let kb = cols.trailing_zeros() as usize;
                         cols &= cols - 1;
                         let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
-                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                        let r = a.radius + b.radius;
+                        let r = cm.col_r[i] + cm.col_r[j];
                         if (s.collider_centres[i] - s.collider_centres[j]).norm_squared() > r * r {
+                            continue;
+                        }
+                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+                        // Cheap exact rejections before parry: one primitive misses the other's
+                        // bounding sphere.
+                        let local = |s: &Scratch, c: &RobotCollider, p: &Point3<f64>| {
+                            let in_frame = s.rot[c.frame]
+                                .tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
+                            c.offset
+                                .inverse_transform_point(&Point3::from(in_frame))
+                                .coords
+                        };
+                        if sphere_misses_local(
+                            &a.primitive,
+                            &local(s, a, &s.collider_centres[j]),
+                            b.radius,
+                        ) || sphere_misses_local(
+                            &b.primitive,
+                            &local(s, b, &s.collider_centres[i]),
+                            a.radius,
+                        ) {
                             continue;
                         }
                         let pa = s.frames[a.frame] * a.offset;
                         let pb = s.frames[b.frame] * b.offset;
-                        // Cheap exact rejections before parry: one primitive misses the other's bounding
-                        // sphere.
-                        if sphere_misses(&a.primitive, &pa, &s.collider_centres[j], b.radius)
-                            || sphere_misses(&b.primitive, &pb, &s.collider_centres[i], a.radius)
-                        {
-                            continue;
-                        }
                         if intersects(&pa, &a.shape, &pb, &b.shape) {
                             if let Visit::Stop = f(i, j, false) {
                                 return;
@@ -932,7 +952,12 @@ fn env_pair_possible(chain: &GroupChain, lb: &LinkBound, o: &PreparedObstacle) -
 /// at `pose` (parry's frame: a cylinder runs along +y there). Exact for every primitive kind.
 #[inline]
 fn sphere_misses(p: &Primitive, pose: &Iso, centre: &Point3<f64>, radius: f64) -> bool {
-    let l = pose.inverse_transform_point(centre).coords;
+    sphere_misses_local(p, &pose.inverse_transform_point(centre).coords, radius)
+}
+
+/// [`sphere_misses`] with the sphere's centre already in the primitive's (parry) frame.
+#[inline]
+fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     let d2 = match *p {
         Primitive::Box { size } => {
             let half = Vector3::new(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
