@@ -303,6 +303,12 @@ impl CollisionModel {
                 }),
             }
         }
+        if groups.len() > 64 {
+            return Err(RobotError::Model(format!(
+                "{} link groups; at most 64 are supported",
+                groups.len()
+            )));
+        }
         if let Some(b) = bounds.iter().find(|b| b.colliders.len() > 64) {
             return Err(RobotError::Model(format!(
                 "link `{}` has more than 64 collision primitives",
@@ -473,6 +479,9 @@ pub struct CollisionWorld {
     /// every moving link against every obstacle, less the pairs ruled out once per world (see
     /// `env_pair_possible`), grouped so that one sphere test can skip a whole group.
     env_pairs: Vec<(u32, u32, Vec<u32>)>,
+    /// The bounding box of all obstacles: a group that misses it misses every obstacle.
+    scene_min: Vector3<f64>,
+    scene_max: Vector3<f64>,
 }
 
 enum Visit {
@@ -516,11 +525,21 @@ impl CollisionWorld {
                 }
             }
         }
+        let scene_min = obstacles
+            .iter()
+            .fold(Vector3::repeat(f64::INFINITY), |m, o| m.inf(&o.aabb_min));
+        let scene_max = obstacles
+            .iter()
+            .fold(Vector3::repeat(f64::NEG_INFINITY), |m, o| {
+                m.sup(&o.aabb_max)
+            });
         Ok(CollisionWorld {
             robot,
             obstacles,
             static_contacts,
             env_pairs,
+            scene_min,
+            scene_max,
         })
     }
 
@@ -631,8 +650,20 @@ impl CollisionWorld {
             s.group_centres[g] =
                 s.rot[lg.frame] * lg.centre + s.frames[lg.frame].translation.vector;
         }
+        // Bit g set: group g reaches the bounding box of the whole scene.
+        let mut near_scene = 0u64;
+        for (g, lg) in cm.groups.iter().enumerate() {
+            if sphere_box_sq_distance(&s.group_centres[g].coords, &self.scene_min, &self.scene_max)
+                <= lg.radius * lg.radius
+            {
+                near_scene |= 1 << g;
+            }
+        }
         for (g, oi, members) in &self.env_pairs {
             let (g, oi) = (*g as usize, *oi as usize);
+            if near_scene & (1 << g) == 0 {
+                continue;
+            }
             let o = &self.obstacles[oi];
             let gr = cm.groups[g].radius;
             if sphere_box_sq_distance(&s.group_centres[g].coords, &o.aabb_min, &o.aabb_max)
@@ -961,7 +992,7 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     let d2 = match *p {
         Primitive::Box { size } => {
             let half = Vector3::new(0.5 * size[0], 0.5 * size[1], 0.5 * size[2]);
-            sphere_box_sq_distance(&l, &-half, &half)
+            sphere_box_sq_distance(l, &-half, &half)
         }
         Primitive::Sphere { radius: r } => (l.norm() - r).max(0.0).powi(2),
         Primitive::Cylinder { radius: r, length } => {

@@ -159,19 +159,19 @@ impl GroupChain {
     pub fn frames_into(&self, q: &[f64], out: &mut [Iso]) {
         out[0] = Iso::identity();
         for k in 0..self.parent_frame.len() {
-            let motion = if self.prismatic[k] {
-                Iso::translation(
-                    self.axis[k].x * q[k],
-                    self.axis[k].y * q[k],
-                    self.axis[k].z * q[k],
-                )
+            let o = &self.offset[k];
+            // offset ∘ motion, composed by hand: a rotation only turns the offset's rotation; a
+            // translation moves along the rotated axis.
+            let local = if self.prismatic[k] {
+                let shift = o.rotation * (self.axis[k].into_inner() * q[k]);
+                Iso::from_parts((o.translation.vector + shift).into(), o.rotation)
             } else {
                 Iso::from_parts(
-                    Default::default(),
-                    UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
+                    o.translation,
+                    o.rotation * UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
                 )
             };
-            out[k + 1] = out[self.parent_frame[k]] * self.offset[k] * motion;
+            out[k + 1] = out[self.parent_frame[k]] * local;
         }
     }
 
