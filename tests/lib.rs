@@ -57,12 +57,7 @@ pub fn dae_vertices(path: &std::path::Path) -> Vec<[f64; 3]> {
 
 /// A random group configuration within the limits.
 pub fn random_q(robot: &Robot, rng: &mut impl Rng) -> Vec<f64> {
-    robot
-        .group()
-        .limits
-        .iter()
-        .map(|l| rng.random_range(l.lower..=l.upper))
-        .collect()
+    robot.random_configuration(rng)
 }
 
 /// A box obstacle.

@@ -173,3 +173,32 @@ fn ik_out_of_reach_finds_nothing() {
     .unwrap();
     assert!(sols.is_empty());
 }
+
+#[test]
+fn the_model_and_worlds_are_shareable_between_threads() {
+    fn shareable<T: Send + Sync>() {}
+    shareable::<Robot>();
+    shareable::<CollisionWorld>();
+    shareable::<robot::RobotModel>();
+    // And used concurrently: four threads check the same configurations against one world.
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let world = Arc::new(
+        CollisionWorld::new(robot.clone(), &aad_tests::env(vec![aad_tests::table(-0.1)])).unwrap(),
+    );
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let qs: Arc<Vec<Vec<f64>>> = Arc::new((0..500).map(|_| random_q(&robot, &mut rng)).collect());
+    let expected: Vec<bool> = qs.iter().map(|q| world.is_valid(q).unwrap()).collect();
+    let handles: Vec<_> = (0..4)
+        .map(|_| {
+            let (world, qs) = (world.clone(), qs.clone());
+            std::thread::spawn(move || {
+                qs.iter()
+                    .map(|q| world.is_valid(q).unwrap())
+                    .collect::<Vec<bool>>()
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), expected);
+    }
+}

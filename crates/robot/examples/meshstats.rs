@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use parry3d::math::Point;
 use parry3d::shape::TriMesh;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use robot::model::{Geometry, RobotModel};
 
 fn dae_vertices(path: &std::path::Path) -> Vec<[f64; 3]> {
@@ -70,12 +70,7 @@ fn main() {
     let mut fp: BTreeMap<(String, String), usize> = BTreeMap::new();
     let mut fnn = 0;
     for _ in 0..n {
-        let q: Vec<f64> = robot
-            .group()
-            .limits
-            .iter()
-            .map(|l| rng.random_range(l.lower..=l.upper))
-            .collect();
+        let q = robot.random_configuration(&mut rng);
         let contacts = world.contacts(&q).unwrap();
         let poses = robot.fk(&q).unwrap();
         let mut mesh_hit = false;

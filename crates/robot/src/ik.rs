@@ -12,7 +12,7 @@
 //! restart typically converges in 10–30 iterations. See `docs/PERFORMANCE.md`.
 
 use nalgebra::{DVector, Matrix6, Matrix6xX, Vector6};
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
@@ -84,7 +84,6 @@ pub fn solve(
         robot.validate("initial", init)?;
     }
     let n = robot.dof();
-    let limits = &robot.group().limits;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut solutions: Vec<IkSolution> = Vec::new();
     let mut scratch = world.map(CollisionWorld::scratch);
@@ -95,10 +94,7 @@ pub fn solve(
         }
         let start: Vec<f64> = match (&opts.initial, attempt) {
             (Some(init), 0) => init.clone(),
-            _ => limits
-                .iter()
-                .map(|l| rng.random_range(l.lower..=l.upper))
-                .collect(),
+            _ => robot.random_configuration(&mut rng),
         };
         let Some(sol) = ws.descend(robot, target, start, opts) else {
             continue;

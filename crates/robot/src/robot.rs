@@ -187,6 +187,15 @@ impl Robot {
         check_group_values(&self.group, field, q)
     }
 
+    /// A configuration drawn uniformly within the group's joint limits.
+    pub fn random_configuration(&self, rng: &mut impl rand::Rng) -> Vec<f64> {
+        self.group
+            .limits
+            .iter()
+            .map(|l| rng.random_range(l.lower..=l.upper))
+            .collect()
+    }
+
     /// Expands group values into a full variable vector (the rest at the fixed pose).
     pub fn full_configuration(&self, q: &[f64]) -> Vec<f64> {
         let mut full = self.fixed.clone();
