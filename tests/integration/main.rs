@@ -7,3 +7,4 @@ mod bad_input;
 mod collision;
 mod kinematics;
 mod reference;
+mod voxel;
