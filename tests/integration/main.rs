@@ -7,4 +7,5 @@ mod bad_input;
 mod collision;
 mod kinematics;
 mod reference;
+mod scenes;
 mod voxel;

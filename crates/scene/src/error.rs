@@ -30,6 +30,12 @@ pub enum SceneError {
     /// Two maps or a map and a kernel do not share a grid.
     #[error("grid mismatch: {0}")]
     GridMismatch(String),
+    /// The scenario file is unusable.
+    #[error("invalid scenario: {0}")]
+    Scenario(String),
+    /// A scene does not fit the scenario (unknown object, off the table, overlapping...).
+    #[error("invalid scene: {0}")]
+    Scene(String),
     /// An error from the robot model (shapes, poses).
     #[error(transparent)]
     Robot(#[from] robot::RobotError),

@@ -4,17 +4,27 @@
 //! smoothing of Eq. 1 and the similarity of Eq. 5 ([`smooth`]), compact versioned storage
 //! ([`codec`]) and the tiles that define classes ([`tiles`]).
 //!
-//! **Architecture Invariant:** synchronous and free of I/O; maps never depend on the robot's pose.
+//! The experiment's numbers come from one scenario file ([`scenario`]); [`scene`] holds a table
+//! scene (the goal mug and the obstacles on the table top), seeded random scenes for the paper's
+//! two conditions, and the conversions to solids, voxel maps, the robot's collision environment and
+//! grasp poses.
+//!
+//! **Architecture Invariant:** synchronous; the only I/O is reading the scenario file. Maps never
+//! depend on the robot's pose.
 
 pub mod codec;
 pub mod error;
 pub mod grid;
 pub mod rasterize;
+pub mod scenario;
+pub mod scene;
 pub mod smooth;
 pub mod tiles;
 
 pub use error::{Result, SceneError};
 pub use grid::{GridSpec, VoxelMap};
 pub use rasterize::{Solid, rasterize};
+pub use scenario::Scenario;
+pub use scene::{GraspCandidate, Placed, Scene, random_scene};
 pub use smooth::{Kernel, MapArena, SmoothedMap, SparseMap, similarity, smooth};
 pub use tiles::{TileId, Tiling};
