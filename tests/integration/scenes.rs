@@ -159,3 +159,45 @@ fn bad_scenes_are_rejected_by_name() {
         .to_string();
     assert!(err.contains("y") || err.contains("missing"), "{err}");
 }
+
+#[test]
+fn a_scenario_with_bad_sizes_or_names_is_rejected() {
+    let text = std::fs::read_to_string(Scenario::default_path()).unwrap();
+    let bad = text.replace(
+        "dimensions = [0.065, 0.075]",
+        "dimensions = [0.065, -0.075]",
+    );
+    let err = Scenario::from_toml_str(&bad).unwrap_err().to_string();
+    assert!(
+        err.contains("objects.bowl.parts[0].dimensions[1]") && err.contains("radius"),
+        "{err}"
+    );
+    let bad = text.replace("dimensions = [0.065, 0.075]", "dimensions = [0.065, nan]");
+    assert!(
+        Scenario::from_toml_str(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("objects.bowl")
+    );
+    let bad = text.replace("obstacles = [\"pet_bottle\"", "obstacles = [\"teapot\"");
+    assert!(
+        Scenario::from_toml_str(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("teapot")
+    );
+    let bad = text.replace("voxel = 0.03", "voxel = 0.0");
+    assert!(
+        Scenario::from_toml_str(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("voxel size")
+    );
+    let bad = text.replace("goal_x = [-0.15, 0.05]", "goal_x = [0.05, -0.15]");
+    assert!(
+        Scenario::from_toml_str(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("conditions.2.goal_x")
+    );
+}

@@ -142,8 +142,15 @@ impl Scenario {
     pub fn from_file(path: &Path) -> Result<Self> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| SceneError::Scenario(format!("cannot read {}: {e}", path.display())))?;
-        let s: Scenario = toml::from_str(&text)
-            .map_err(|e| SceneError::Scenario(format!("{}: {e}", path.display())))?;
+        Self::from_toml_str(&text).map_err(|e| match e {
+            SceneError::Scenario(m) => SceneError::Scenario(format!("{}: {m}", path.display())),
+            other => other,
+        })
+    }
+
+    /// Parses and validates scenario text.
+    pub fn from_toml_str(text: &str) -> Result<Self> {
+        let s: Scenario = toml::from_str(text).map_err(|e| SceneError::Scenario(e.to_string()))?;
         s.validate()?;
         Ok(s)
     }
