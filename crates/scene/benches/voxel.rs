@@ -1,71 +1,31 @@
-//! Criterion benchmarks of the voxel vocabulary: voxelize a 5-object scene, smooth a 19×36×8 map,
-//! and score one smoothed map against 100,000 stored maps (Eq. 5). Results: `docs/PERFORMANCE.md`.
+//! Criterion benchmarks of the voxel vocabulary on the scenario's condition-2 scenes: voxelize a
+//! 5-object scene, smooth a 19×36×8 map, and score one smoothed map against 100,000 stored maps
+//! (Eq. 5). Results: `docs/PERFORMANCE.md`.
 
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use nalgebra::{Translation3, UnitQuaternion};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use robot::Iso;
-use robot::model::Primitive;
-use scene::{GridSpec, Kernel, MapArena, Solid, SparseMap, VoxelMap, rasterize, smooth};
+use std::sync::Arc;
 
-/// Five tabletop objects of real-world size at random upright poses (seeded), in the table frame
-/// with the voxel space's corner at the origin: bottle, bowl, beaker, dish, mug body.
-pub fn random_objects(rng: &mut impl Rng) -> Vec<Solid> {
-    let shapes = [
-        Primitive::Cylinder {
-            radius: 0.035,
-            length: 0.22,
-        },
-        Primitive::Cylinder {
-            radius: 0.075,
-            length: 0.07,
-        },
-        Primitive::Cylinder {
-            radius: 0.04,
-            length: 0.12,
-        },
-        Primitive::Cylinder {
-            radius: 0.10,
-            length: 0.025,
-        },
-        Primitive::Box {
-            size: [0.08, 0.06, 0.09],
-        },
-    ];
-    shapes
-        .iter()
-        .map(|&primitive| {
-            let h = match primitive {
-                Primitive::Cylinder { length, .. } => length,
-                Primitive::Box { size } => size[2],
-                _ => 0.0,
-            };
-            let p = [
-                rng.random_range(0.05..0.52),
-                rng.random_range(0.05..1.03),
-                h / 2.0,
-            ];
-            let yaw = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-            Solid {
-                primitive,
-                pose: Iso::from_parts(
-                    Translation3::new(p[0], p[1], p[2]),
-                    UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
-                ),
-            }
-        })
-        .collect()
-}
+use robot::Robot;
+use scene::{
+    MapArena, Scenario, Scene, Solid, SparseMap, VoxelMap, random_scene, rasterize, smooth,
+};
 
 fn bench(c: &mut Criterion) {
-    let spec = GridSpec::new([19, 36, 8], 0.03, [0.0; 3]).expect("grid");
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let scenes: Vec<Vec<Solid>> = (0..256).map(|_| random_objects(&mut rng)).collect();
+    // 64 seeded condition-2 scenes of the scenario: the mug (body + handle) and 4 obstacles.
+    let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
+    let spec = sc.grid().expect("grid");
+    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let tables: Vec<Scene> = (0..64)
+        .map(|s| random_scene(&sc, &robot, "2", s).expect("scene"))
+        .collect();
+    let scenes: Vec<Vec<Solid>> = tables
+        .iter()
+        .map(|t| t.solids(&sc, true).expect("solids"))
+        .collect();
     let mut i = 0;
     c.bench_function("voxelize/5_objects", |b| {
         b.iter(|| {
@@ -73,8 +33,12 @@ fn bench(c: &mut Criterion) {
             black_box(rasterize(spec, black_box(&scenes[i])))
         })
     });
-    let maps: Vec<VoxelMap> = scenes.iter().map(|s| rasterize(spec, s)).collect();
-    let kernel = Kernel::new(1.0).expect("kernel");
+    // Stored maps leave the goal out, as the Action Data does.
+    let maps: Vec<VoxelMap> = tables
+        .iter()
+        .map(|t| t.map(&sc, false).expect("map"))
+        .collect();
+    let kernel = sc.kernel().expect("kernel");
     c.bench_function("smooth/19x36x8", |b| {
         b.iter(|| {
             i = (i + 1) % maps.len();
