@@ -91,6 +91,19 @@ fn compress(bytes: &[u8]) -> Vec<u8> {
     run().unwrap_or_else(|e| panic!("zstd compression of an in-memory buffer failed: {e}"))
 }
 
+fn check_magic_and_version(blob: &[u8]) -> Result<()> {
+    if &blob[0..4] != MAGIC {
+        return Err(SceneError::Codec("wrong magic (not a voxel map)".into()));
+    }
+    if blob[4] != VERSION {
+        return Err(SceneError::Codec(format!(
+            "unsupported version {} (this build reads {VERSION})",
+            blob[4]
+        )));
+    }
+    Ok(())
+}
+
 /// Decodes a map, validating everything (see the module docs).
 pub fn decode(blob: &[u8]) -> Result<VoxelMap> {
     let bad = |m: String| SceneError::Codec(m);
@@ -104,29 +117,13 @@ pub fn decode(blob: &[u8]) -> Result<VoxelMap> {
     let (body, tail) = blob.split_at(blob.len() - 4);
     if crc32(body).to_le_bytes() != tail {
         // Say what looks wrong when we can, the checksum otherwise.
-        if &blob[0..4] != MAGIC {
-            return Err(bad("wrong magic (not a voxel map)".into()));
-        }
-        if blob[4] != VERSION {
-            return Err(bad(format!(
-                "unsupported version {} (this build reads {VERSION})",
-                blob[4]
-            )));
-        }
+        check_magic_and_version(blob)?;
         return Err(bad(
             "checksum mismatch (corrupt or truncated payload)".into()
         ));
     }
     let blob = body;
-    if &blob[0..4] != MAGIC {
-        return Err(bad("wrong magic (not a voxel map)".into()));
-    }
-    if blob[4] != VERSION {
-        return Err(bad(format!(
-            "unsupported version {} (this build reads {VERSION})",
-            blob[4]
-        )));
-    }
+    check_magic_and_version(blob)?;
     if blob[5] != 0 {
         return Err(bad(format!("unknown flags {:#04x}", blob[5])));
     }
