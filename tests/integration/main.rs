@@ -6,6 +6,7 @@
 mod bad_input;
 mod collision;
 mod kinematics;
+mod planning;
 mod reference;
 mod scenes;
 mod voxel;

@@ -492,13 +492,29 @@ enum Visit {
 impl CollisionWorld {
     /// Validates `env` and builds the world.
     pub fn new(robot: Arc<Robot>, env: &Environment) -> Result<Self> {
-        let obstacles = env.prepare()?;
+        Self::with_margin(robot, env, 0.0, |_| false)
+    }
+
+    /// Like [`CollisionWorld::new`], with the obstacles for which `grow(name)` holds grown by
+    /// `margin` metres for the validity checks (`distance` measures to the exact shapes). Leave the
+    /// object to be grasped exact: a grasp needs the fingers closer to it than any margin.
+    ///
+    /// A planner that checks motions at Cartesian resolution `r` against obstacles grown by `r / 2`
+    /// gets motions that are free of the exact obstacles at *every* intermediate state: any point
+    /// between two checked states is within `r / 2` of where it was at one of them.
+    pub fn with_margin(
+        robot: Arc<Robot>,
+        env: &Environment,
+        margin: f64,
+        grow: impl Fn(&str) -> bool,
+    ) -> Result<Self> {
+        let obstacles = env.prepare_with_margin(margin, &grow)?;
         let cm = robot.collision_model();
         let mut static_contacts = Vec::new();
         for &c in &cm.fixed {
             let col = &cm.colliders[c as usize];
             for o in &obstacles {
-                if intersects(&col.offset, &col.shape, &o.pose, &o.shape) {
+                if intersects(&col.offset, &col.shape, &o.pose, &o.check_shape) {
                     static_contacts.push(Contact {
                         a: robot.model().links()[col.link].name.clone(),
                         b: o.name.clone(),
@@ -685,12 +701,12 @@ impl CollisionWorld {
                     let cc = s.collider_centres[c];
                     if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
                         > col.radius * col.radius
-                        || sphere_misses(&o.primitive, &o.pose, &cc, col.radius)
+                        || sphere_misses(&o.primitive, &o.pose, &cc, col.radius + o.margin)
                     {
                         continue;
                     }
                     let pose = s.frames[col.frame] * col.offset;
-                    if intersects(&pose, &col.shape, &o.pose, &o.shape) {
+                    if intersects(&pose, &col.shape, &o.pose, &o.check_shape) {
                         if let Visit::Stop = f(c, oi, true) {
                             return;
                         }

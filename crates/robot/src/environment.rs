@@ -127,11 +127,15 @@ pub struct PreparedObstacle {
     pub primitive: Primitive,
     /// The parry shape.
     pub shape: parry3d::shape::SharedShape,
+    /// The shape collision checks use: `shape` grown by `margin` in every direction.
+    pub check_shape: parry3d::shape::SharedShape,
+    /// How much `check_shape` is grown (metres).
+    pub margin: f64,
     /// Pose of the parry shape in the root frame.
     pub pose: Iso,
-    /// World bounding box, minimum corner.
+    /// World bounding box of `check_shape`, minimum corner.
     pub aabb_min: nalgebra::Vector3<f64>,
-    /// World bounding box, maximum corner.
+    /// World bounding box of `check_shape`, maximum corner.
     pub aabb_max: nalgebra::Vector3<f64>,
 }
 
@@ -147,6 +151,23 @@ impl std::fmt::Debug for PreparedObstacle {
 impl Environment {
     /// Validates every obstacle (finite pose, unit quaternion, positive dimensions) and prepares it.
     pub fn prepare(&self) -> Result<Vec<PreparedObstacle>> {
+        self.prepare_with_margin(0.0, &|_| false)
+    }
+
+    /// Like [`Environment::prepare`], with the obstacles for which `grow(name)` holds grown by
+    /// `margin` metres for collision checks (a box gets rounded edges, a cylinder a rounded rim, a
+    /// sphere a larger radius).
+    pub fn prepare_with_margin(
+        &self,
+        margin: f64,
+        grow: &dyn Fn(&str) -> bool,
+    ) -> Result<Vec<PreparedObstacle>> {
+        if !(margin.is_finite() && margin >= 0.0) {
+            return Err(RobotError::NonFinite {
+                field: "margin".into(),
+                value: margin,
+            });
+        }
         self.obstacles
             .iter()
             .enumerate()
@@ -155,12 +176,17 @@ impl Environment {
                 let primitive = o.shape.to_primitive(&format!("{field}.shape"))?;
                 let pose = o.pose.to_iso(&format!("{field}.pose"))?;
                 let (shape, correction) = parry_shape(&primitive);
+                let margin = if grow(&o.name) { margin } else { 0.0 };
+                let check_shape =
+                    crate::math::grown_shape(&primitive, margin).unwrap_or_else(|| shape.clone());
                 let pose = pose * correction;
-                let (aabb_min, aabb_max) = parry_aabb(&shape, &pose);
+                let (aabb_min, aabb_max) = parry_aabb(&check_shape, &pose);
                 Ok(PreparedObstacle {
                     name: o.name.clone(),
                     primitive,
                     shape,
+                    check_shape,
+                    margin,
                     pose,
                     aabb_min,
                     aabb_max,

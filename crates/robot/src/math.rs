@@ -135,6 +135,35 @@ pub fn parry_shape(p: &crate::model::Primitive) -> (parry3d::shape::SharedShape,
     }
 }
 
+/// The parry shape of a primitive grown by `margin` in every direction (same frame convention as
+/// [`parry_shape`]), or `None` when `margin` is 0.
+pub fn grown_shape(
+    p: &crate::model::Primitive,
+    margin: f64,
+) -> Option<parry3d::shape::SharedShape> {
+    use crate::model::Primitive;
+    use parry3d::shape::SharedShape;
+    if margin <= 0.0 {
+        return None;
+    }
+    let m = margin as f32;
+    Some(match *p {
+        Primitive::Box { size } => SharedShape::round_cuboid(
+            0.5 * size[0] as f32,
+            0.5 * size[1] as f32,
+            0.5 * size[2] as f32,
+            m,
+        ),
+        Primitive::Sphere { radius } => SharedShape::ball(radius as f32 + m),
+        Primitive::Capsule { radius, length } => {
+            SharedShape::capsule_z(0.5 * length as f32, radius as f32 + m)
+        }
+        Primitive::Cylinder { radius, length } => {
+            SharedShape::round_cylinder(0.5 * length as f32, radius as f32, m)
+        }
+    })
+}
+
 /// The world-space axis-aligned box of a parry shape at `pose`, in `f64`.
 pub fn parry_aabb(shape: &parry3d::shape::SharedShape, pose: &Iso) -> (Vector3<f64>, Vector3<f64>) {
     let aabb = shape.compute_aabb(&to_parry(pose));

@@ -1,0 +1,237 @@
+//! RRT-Connect: two trees, one from the start and one from the goal, grown towards random samples
+//! and towards each other with the *connect* heuristic (extend repeatedly until blocked).
+//!
+//! # Performance
+//! Nearest neighbours are found by a linear scan of the tree, which is cheap for the trees of a
+//! few hundred nodes that tabletop problems grow; every edge costs one `check_motion`.
+
+use std::time::{Duration, Instant};
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use robot::{CollisionWorld, RobotError};
+
+/// Why planning failed.
+#[derive(Debug, thiserror::Error)]
+pub enum PlanError {
+    /// The start configuration is invalid (in collision).
+    #[error("the start configuration is in collision")]
+    StartInCollision,
+    /// The goal configuration is invalid (in collision).
+    #[error("the goal configuration is in collision")]
+    GoalInCollision,
+    /// No path within the iteration bound or the deadline.
+    #[error("no path found within {iterations} iterations and {elapsed:?}")]
+    NoPath {
+        /// Iterations used.
+        iterations: usize,
+        /// Time used.
+        elapsed: Duration,
+    },
+    /// Bad input (wrong joint count, non-finite or out-of-limit values).
+    #[error(transparent)]
+    Input(#[from] RobotError),
+}
+
+/// Options of one planning call.
+#[derive(Clone, Debug)]
+pub struct PlanOptions {
+    /// Seed of the sampler.
+    pub seed: u64,
+    /// Largest joint-space step of one extension (radians, max norm).
+    pub step: f64,
+    /// Iteration bound (samples drawn).
+    pub max_iterations: usize,
+    /// Wall-clock deadline from the start of the call.
+    pub timeout: Duration,
+    /// Cartesian resolution of every edge check (metres).
+    pub resolution: f64,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            seed: 0,
+            step: 0.3,
+            max_iterations: 20_000,
+            timeout: Duration::from_secs(1),
+            resolution: robot::collision::DEFAULT_MOTION_RESOLUTION,
+        }
+    }
+}
+
+/// What a planning call did.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanStats {
+    /// Samples drawn.
+    pub iterations: usize,
+    /// Nodes in both trees.
+    pub nodes: usize,
+    /// Collision checks of single configurations (each `check_motion` counts its states).
+    pub collision_checks: usize,
+    /// Time spent.
+    pub elapsed: Duration,
+}
+
+/// A path and how it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Planned {
+    /// Waypoints from start to goal (both included).
+    pub path: Vec<Vec<f64>>,
+    /// Statistics.
+    pub stats: PlanStats,
+}
+
+struct Tree {
+    nodes: Vec<Vec<f64>>,
+    parent: Vec<usize>,
+}
+
+impl Tree {
+    fn new(root: Vec<f64>) -> Self {
+        Tree {
+            nodes: vec![root],
+            parent: vec![usize::MAX],
+        }
+    }
+
+    fn nearest(&self, q: &[f64]) -> usize {
+        let mut best = (f64::INFINITY, 0);
+        for (i, n) in self.nodes.iter().enumerate() {
+            let d: f64 = n.iter().zip(q).map(|(a, b)| (a - b) * (a - b)).sum();
+            if d < best.0 {
+                best = (d, i);
+            }
+        }
+        best.1
+    }
+
+    fn path_to_root(&self, mut i: usize) -> Vec<Vec<f64>> {
+        let mut out = Vec::new();
+        while i != usize::MAX {
+            out.push(self.nodes[i].clone());
+            i = self.parent[i];
+        }
+        out
+    }
+}
+
+enum Extend {
+    Reached(usize),
+    Advanced(usize),
+    Trapped,
+}
+
+/// Plans a collision-free joint-space path from `start` to `goal` in `world`.
+pub fn rrt_connect(
+    world: &CollisionWorld,
+    start: &[f64],
+    goal: &[f64],
+    opts: &PlanOptions,
+) -> Result<Planned, PlanError> {
+    let robot = world.robot();
+    robot.validate("start", start)?;
+    robot.validate("goal", goal)?;
+    let t0 = Instant::now();
+    let mut scratch = world.scratch();
+    let mut stats = PlanStats::default();
+    if !world.is_valid_unchecked(start, &mut scratch) {
+        return Err(PlanError::StartInCollision);
+    }
+    if !world.is_valid_unchecked(goal, &mut scratch) {
+        return Err(PlanError::GoalInCollision);
+    }
+    stats.collision_checks += 2;
+    // Straight line first: tabletop problems are often that easy.
+    let direct = world.check_motion_unchecked(start, goal, opts.resolution, &mut scratch);
+    stats.collision_checks += direct.states_checked;
+    if direct.valid {
+        stats.elapsed = t0.elapsed();
+        return Ok(Planned {
+            path: vec![start.to_vec(), goal.to_vec()],
+            stats,
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let mut a = Tree::new(start.to_vec());
+    let mut b = Tree::new(goal.to_vec());
+    let mut a_is_start = true;
+    let limits = &robot.group().limits;
+    let extend = |tree: &mut Tree,
+                  target: &[f64],
+                  stats: &mut PlanStats,
+                  scratch: &mut robot::Scratch|
+     -> Extend {
+        let near = tree.nearest(target);
+        let from = tree.nodes[near].clone();
+        let dist = from
+            .iter()
+            .zip(target)
+            .map(|(x, y)| (y - x).abs())
+            .fold(0.0, f64::max);
+        let (to, reached) = if dist <= opts.step {
+            (target.to_vec(), true)
+        } else {
+            let s = opts.step / dist;
+            (
+                from.iter()
+                    .zip(target)
+                    .map(|(x, y)| x + s * (y - x))
+                    .collect(),
+                false,
+            )
+        };
+        let m = world.check_motion_unchecked(&from, &to, opts.resolution, scratch);
+        stats.collision_checks += m.states_checked;
+        if !m.valid {
+            return Extend::Trapped;
+        }
+        tree.nodes.push(to);
+        tree.parent.push(near);
+        let id = tree.nodes.len() - 1;
+        if reached {
+            Extend::Reached(id)
+        } else {
+            Extend::Advanced(id)
+        }
+    };
+    while stats.iterations < opts.max_iterations && t0.elapsed() < opts.timeout {
+        stats.iterations += 1;
+        let sample: Vec<f64> = limits
+            .iter()
+            .map(|l| rng.random_range(l.lower..=l.upper))
+            .collect();
+        if let Extend::Advanced(new) | Extend::Reached(new) =
+            extend(&mut a, &sample, &mut stats, &mut scratch)
+        {
+            let target = a.nodes[new].clone();
+            // Connect: extend the other tree towards the new node until blocked or reached.
+            loop {
+                match extend(&mut b, &target, &mut stats, &mut scratch) {
+                    Extend::Advanced(_) => continue,
+                    Extend::Trapped => break,
+                    Extend::Reached(met) => {
+                        let mut from_a = a.path_to_root(new);
+                        from_a.reverse();
+                        let from_b = b.path_to_root(met);
+                        // `from_b` starts at the meeting node, which equals `target`: skip it.
+                        let mut path = from_a;
+                        path.extend(from_b.into_iter().skip(1));
+                        if !a_is_start {
+                            path.reverse();
+                        }
+                        stats.nodes = a.nodes.len() + b.nodes.len();
+                        stats.elapsed = t0.elapsed();
+                        return Ok(Planned { path, stats });
+                    }
+                }
+            }
+        }
+        std::mem::swap(&mut a, &mut b);
+        a_is_start = !a_is_start;
+    }
+    Err(PlanError::NoPath {
+        iterations: stats.iterations,
+        elapsed: t0.elapsed(),
+    })
+}
