@@ -7,7 +7,7 @@
 
 use std::time::{Duration, Instant};
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use robot::{CollisionWorld, RobotError};
 
@@ -156,7 +156,6 @@ pub fn rrt_connect(
     let mut a = Tree::new(start.to_vec());
     let mut b = Tree::new(goal.to_vec());
     let mut a_is_start = true;
-    let limits = &robot.group().limits;
     let extend = |tree: &mut Tree,
                   target: &[f64],
                   stats: &mut PlanStats,
@@ -197,10 +196,7 @@ pub fn rrt_connect(
     };
     while stats.iterations < opts.max_iterations && t0.elapsed() < opts.timeout {
         stats.iterations += 1;
-        let sample: Vec<f64> = limits
-            .iter()
-            .map(|l| rng.random_range(l.lower..=l.upper))
-            .collect();
+        let sample = robot.random_configuration(&mut rng);
         if let Extend::Advanced(new) | Extend::Reached(new) =
             extend(&mut a, &sample, &mut stats, &mut scratch)
         {

@@ -58,6 +58,17 @@ impl SolidPrimitive {
         }
     }
 
+    /// The solid primitive of a box, sphere or cylinder [`Primitive`] (`None` for a capsule, which
+    /// MoveIt's `SolidPrimitive` set has no room for here).
+    pub fn from_primitive(p: &Primitive) -> Option<Self> {
+        match *p {
+            Primitive::Box { size } => Some(Self::cuboid(size[0], size[1], size[2])),
+            Primitive::Sphere { radius } => Some(Self::sphere(radius)),
+            Primitive::Cylinder { radius, length } => Some(Self::cylinder(length, radius)),
+            Primitive::Capsule { .. } => None,
+        }
+    }
+
     /// Validates the dimensions and converts to a [`Primitive`]. `field` names the shape in errors.
     pub fn to_primitive(&self, field: &str) -> Result<Primitive> {
         let names: &[&str] = match self.kind {

@@ -218,8 +218,7 @@ impl Workspace {
             if !improved {
                 break;
             }
-            // Leave `frames` at the accepted q for the next Jacobian.
-            e = self.error(robot, target, &q);
+            // `frames` already hold the accepted q: the last `error` call evaluated it.
         }
         let pe = e.fixed_rows::<3>(0).norm();
         let oe = e.fixed_rows::<3>(3).norm();

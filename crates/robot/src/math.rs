@@ -97,17 +97,6 @@ pub fn to_parry(iso: &Iso) -> Iso32 {
     iso.cast::<f32>()
 }
 
-/// Converts a kinematics vector to parry's precision.
-#[inline]
-pub fn vec_to_parry(v: &Vector3<f64>) -> parry3d::math::Vector<f32> {
-    v.cast::<f32>()
-}
-
-/// The rotation angle (radians, in `[0, pi]`) between two orientations.
-pub fn angle_between(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
-    a.angle_to(b)
-}
-
 /// Builds the parry shape of a primitive and the correction from the primitive's frame to the
 /// parry shape's frame. parry's cylinder runs along +y; URDF and MoveIt cylinders run along +z,
 /// so a cylinder gets a +90° rotation about x. Every other shape needs none.

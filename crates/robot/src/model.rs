@@ -385,19 +385,6 @@ impl RobotModel {
             .unwrap_or(0)
     }
 
-    /// Whether link `ancestor` lies on the path from the root to link `link` (a link is its own ancestor).
-    pub fn is_ancestor(&self, ancestor: usize, mut link: usize) -> bool {
-        loop {
-            if link == ancestor {
-                return true;
-            }
-            match self.links[link].parent_joint {
-                Some(j) => link = self.joints[j].parent,
-                None => return false,
-            }
-        }
-    }
-
     /// Poses of all links in the root frame for a full configuration (one value per variable).
     ///
     /// `out` must have one slot per link. Panics if the slices have the wrong length; public callers

@@ -143,20 +143,9 @@ impl Scene {
             let pose = object_pose(p);
             for (k, (primitive, at)) in sc.parts(&p.object)?.into_iter().enumerate() {
                 let world = table * pose * Iso::translation(at[0], at[1], at[2]);
-                let shape = match primitive {
-                    robot::model::Primitive::Box { size } => {
-                        SolidPrimitive::cuboid(size[0], size[1], size[2])
-                    }
-                    robot::model::Primitive::Cylinder { radius, length } => {
-                        SolidPrimitive::cylinder(length, radius)
-                    }
-                    robot::model::Primitive::Sphere { radius } => SolidPrimitive::sphere(radius),
-                    robot::model::Primitive::Capsule { .. } => {
-                        return Err(SceneError::Scenario(
-                            "capsules are not scene primitives".into(),
-                        ));
-                    }
-                };
+                let shape = SolidPrimitive::from_primitive(&primitive).ok_or_else(|| {
+                    SceneError::Scenario("capsules are not scene primitives".into())
+                })?;
                 let name = if n == 0 {
                     format!("goal/{}/{k}", p.object)
                 } else {
