@@ -13,13 +13,13 @@ fn hiro() -> Arc<Robot> {
 }
 
 #[test]
-fn home_pose_fingers_hit_a_table_at_waist_height_but_not_a_lower_one() {
+fn init_pose_fingers_hit_a_table_at_waist_height_but_not_a_lower_one() {
     let robot = hiro();
-    let home = robot.named_pose("home").unwrap().to_vec();
+    let init = robot.named_pose("init").unwrap().to_vec();
     // HIRO's initial pose puts the hand just above a tabletop ~0.1 m below the waist; at waist
     // height (OpenRAVE's scene) the fingers go through it.
     let high = CollisionWorld::new(robot.clone(), &env(vec![table(0.0)])).unwrap();
-    let contacts = high.contacts(&home).unwrap();
+    let contacts = high.contacts(&init).unwrap();
     assert!(!contacts.is_empty());
     assert!(
         contacts.iter().all(|c| c.environment && c.b == "table"),
@@ -29,21 +29,21 @@ fn home_pose_fingers_hit_a_table_at_waist_height_but_not_a_lower_one() {
         contacts.iter().any(|c| c.a.starts_with("LHAND_JOINT")),
         "{contacts:?}"
     );
-    assert!(!high.is_valid(&home).unwrap());
-    assert_eq!(high.distance(&home).unwrap().distance, 0.0);
+    assert!(!high.is_valid(&init).unwrap());
+    assert_eq!(high.distance(&init).unwrap().distance, 0.0);
 
     let low = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1)])).unwrap();
-    assert!(low.is_valid(&home).unwrap());
-    assert!(low.contacts(&home).unwrap().is_empty());
-    let d = low.distance(&home).unwrap();
+    assert!(low.is_valid(&init).unwrap());
+    assert!(low.contacts(&init).unwrap().is_empty());
+    let d = low.distance(&init).unwrap();
     assert!(d.distance > 0.0 && d.distance < 0.2, "{d:?}");
 }
 
 #[test]
 fn the_open_hand_straddles_a_mug_sized_cylinder_but_hits_a_wider_one() {
     let robot = hiro();
-    let home = robot.named_pose("home").unwrap().to_vec();
-    let grasp = robot.grasp_pose(&home).unwrap();
+    let init = robot.named_pose("init").unwrap().to_vec();
+    let grasp = robot.grasp_pose(&init).unwrap();
     // A cylinder centred on the grasp frame, its axis along the grasp frame's x: the fingers
     // close along y, the hand approaches along z.
     let along_x = nalgebra::UnitQuaternion::from_axis_angle(
@@ -60,7 +60,7 @@ fn the_open_hand_straddles_a_mug_sized_cylinder_but_hits_a_wider_one() {
     };
     for (d, free) in [(0.060, true), (0.066, true), (0.072, false)] {
         let w = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), mug(d)])).unwrap();
-        let contacts = w.contacts(&home).unwrap();
+        let contacts = w.contacts(&init).unwrap();
         assert_eq!(contacts.is_empty(), free, "diameter {d}: {contacts:?}");
         if !free {
             assert!(contacts.iter().all(|c| c.b == "mug"), "{contacts:?}");
@@ -75,8 +75,8 @@ fn the_open_hand_straddles_a_mug_sized_cylinder_but_hits_a_wider_one() {
 #[test]
 fn objects_on_the_table_are_hit_and_missed_as_expected() {
     let robot = hiro();
-    let home = robot.named_pose("home").unwrap().to_vec();
-    let hand = robot.grasp_pose(&home).unwrap().translation.vector;
+    let init = robot.named_pose("init").unwrap().to_vec();
+    let hand = robot.grasp_pose(&init).unwrap().translation.vector;
     let scene = |x: f64, y: f64| {
         let mut obs = vec![table(-0.1)];
         for (i, (dx, dy)) in [
@@ -99,19 +99,19 @@ fn objects_on_the_table_are_hit_and_missed_as_expected() {
     };
     // A box wider than the open hand right under it: the fingers touch its top.
     let w = CollisionWorld::new(robot.clone(), &scene(hand.x, hand.y)).unwrap();
-    let c = w.contacts(&home).unwrap();
+    let c = w.contacts(&init).unwrap();
     assert!(
         c.iter()
             .any(|c| c.b == "box0" && c.a.starts_with("LHAND_JOINT")),
         "{c:?}"
     );
-    assert!(!w.is_valid(&home).unwrap());
+    assert!(!w.is_valid(&init).unwrap());
     // Shift everything 0.25 m away from the hand: free.
     let w = CollisionWorld::new(robot.clone(), &scene(hand.x + 0.25, hand.y - 0.45)).unwrap();
     assert!(
-        w.is_valid(&home).unwrap(),
+        w.is_valid(&init).unwrap(),
         "{:?}",
-        w.contacts(&home).unwrap()
+        w.contacts(&init).unwrap()
     );
 }
 
@@ -133,7 +133,7 @@ fn self_collision_is_detected_and_named() {
     }
     assert!(!world.is_valid(&q).unwrap());
     // The named poses are free.
-    for name in ["home", "zero"] {
+    for name in ["home", "init", "zero"] {
         let q = robot.named_pose(name).unwrap();
         assert!(
             world.is_valid(q).unwrap(),
@@ -146,17 +146,17 @@ fn self_collision_is_detected_and_named() {
 #[test]
 fn check_motion_rejects_a_segment_through_an_obstacle_with_free_ends() {
     let robot = hiro();
-    let home = robot.named_pose("home").unwrap().to_vec();
-    let hand = robot.grasp_pose(&home).unwrap().translation.vector;
-    // A thin post where the hand is at home; the waist swings the hand through it.
+    let init = robot.named_pose("init").unwrap().to_vec();
+    let hand = robot.grasp_pose(&init).unwrap().translation.vector;
+    // A thin post where the hand is at init; the waist swings the hand through it.
     let post = cuboid("post", [0.02, 0.02, 0.3], [hand.x, hand.y, hand.z]);
     let world = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), post])).unwrap();
-    let mut a = home.clone();
-    let mut b = home.clone();
+    let mut a = init.clone();
+    let mut b = init.clone();
     a[0] = 0.5;
     b[0] = -0.5;
     assert!(world.is_valid(&a).unwrap() && world.is_valid(&b).unwrap());
-    assert!(!world.is_valid(&home).unwrap());
+    assert!(!world.is_valid(&init).unwrap());
     let m = world.check_motion(&a, &b).unwrap();
     assert!(!m.valid, "{m:?}");
     assert!(m.invalid_at.is_some());

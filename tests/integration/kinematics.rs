@@ -30,7 +30,7 @@ fn group_fk_equals_full_model_fk() {
 #[test]
 fn grasp_frame_sits_between_the_fingers_and_approaches_along_minus_x_of_j5() {
     let robot = Robot::hiro().unwrap();
-    let q = robot.named_pose("home").unwrap();
+    let q = robot.named_pose("init").unwrap();
     let poses = robot.fk(q).unwrap();
     let m = robot.model();
     let j5 = poses[m.link_id("LARM_JOINT5_Link").unwrap()];
@@ -125,7 +125,7 @@ fn ik_returns_distinct_collision_free_solutions_and_is_reproducible() {
     let robot = Arc::new(Robot::hiro().unwrap());
     let world =
         CollisionWorld::new(robot.clone(), &aad_tests::env(vec![aad_tests::table(-0.1)])).unwrap();
-    let target = robot.grasp_pose(robot.named_pose("home").unwrap()).unwrap();
+    let target = robot.grasp_pose(robot.named_pose("init").unwrap()).unwrap();
     let opts = IkOptions {
         max_solutions: 4,
         seed: 9,

@@ -96,7 +96,7 @@ fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
 #[test]
 fn impossible_goals_fail_clearly_and_within_the_deadline() {
     let robot = Arc::new(Robot::hiro().unwrap());
-    let home = robot.named_pose("home").unwrap().to_vec();
+    let home = robot.named_pose("init").unwrap().to_vec();
     let hand = robot.grasp_pose(&home).unwrap().translation.vector;
     // A goal inside an obstacle.
     let world = CollisionWorld::new(
@@ -148,7 +148,7 @@ fn impossible_goals_fail_clearly_and_within_the_deadline() {
 #[test]
 fn a_margin_grows_the_obstacles_for_checks_only() {
     let robot = Arc::new(Robot::hiro().unwrap());
-    let home = robot.named_pose("home").unwrap().to_vec();
+    let home = robot.named_pose("init").unwrap().to_vec();
     let free_at = |top: f64| {
         CollisionWorld::new(robot.clone(), &aad_tests::env(vec![aad_tests::table(top)]))
             .unwrap()

@@ -22,7 +22,7 @@ fn scene_file(name: &str, json: &str) -> std::path::PathBuf {
 
 #[test]
 fn fk_then_ik_round_trips_through_json() {
-    let (code, fk) = run(&["fk", "--joints", "home", "--all-links"]);
+    let (code, fk) = run(&["fk", "--joints", "init", "--all-links"]);
     assert_eq!(code, 0, "{fk}");
     assert_eq!(fk["grasp_link"], "LARM_GRASP_Link");
     assert!(fk["links"]["LARM_JOINT5_Link"]["position"].is_array());
@@ -52,7 +52,7 @@ fn check_names_the_colliding_pairs() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../assets/hiro/examples/table-at-waist.json"
     );
-    let (code, out) = run(&["check", "--joints", "home", "--scene", scene]);
+    let (code, out) = run(&["check", "--joints", "init", "--scene", scene]);
     assert_eq!(code, 0, "{out}");
     assert_eq!(out["valid"], false);
     let contacts = out["contacts"].as_array().expect("contacts");
@@ -115,7 +115,7 @@ fn bad_input_is_a_json_error_naming_the_field() {
     let (code, out) = run(&[
         "check",
         "--joints",
-        "home",
+        "init",
         "--scene",
         bad.to_str().expect("path"),
     ]);

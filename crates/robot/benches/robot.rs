@@ -44,11 +44,11 @@ fn bench(c: &mut Criterion) {
             black_box(world.is_valid_unchecked(black_box(&all[i]), &mut scratch))
         })
     });
-    let home = robot.named_pose("home").expect("home").to_vec();
-    c.bench_function("check_motion/home_to_free_10mm", |b| {
+    let init = robot.named_pose("init").expect("init").to_vec();
+    c.bench_function("check_motion/init_to_free_10mm", |b| {
         b.iter(|| {
             i = (i + 1) % free.len();
-            black_box(world.check_motion_unchecked(&home, black_box(&free[i]), 0.01, &mut scratch))
+            black_box(world.check_motion_unchecked(&init, black_box(&free[i]), 0.01, &mut scratch))
         })
     });
     let targets: Vec<Iso> = free.iter().map(|q| robot.grasp_pose_unchecked(q)).collect();
