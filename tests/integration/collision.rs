@@ -206,19 +206,31 @@ fn check_motion_steps_bound_the_cartesian_displacement() {
             }
             pts
         };
-        for i in 0..n.min(20) {
-            let p0 = points(&at(i as f64 / n as f64));
-            let p1 = points(&at((i + 1) as f64 / n as f64));
-            let worst = p0
-                .iter()
-                .zip(&p1)
-                .map(|(a, b)| (a - b).norm())
-                .fold(0.0, f64::max);
+        // Path length of every point within each step, from 4 sub-steps (a lower bound of the
+        // true path length, which the step bound must exceed).
+        let sub = 4;
+        let mut worst_step = 0.0f64;
+        for i in 0..n {
+            let mut travel: Vec<f64> = Vec::new();
+            let mut prev = points(&at(i as f64 / n as f64));
+            for k in 1..=sub {
+                let next = points(&at((i as f64 + k as f64 / sub as f64) / n as f64));
+                travel.resize(next.len(), 0.0);
+                for (t, (a, b)) in travel.iter_mut().zip(prev.iter().zip(&next)) {
+                    *t += (a - b).norm();
+                }
+                prev = next;
+            }
+            let worst = travel.iter().cloned().fold(0.0, f64::max);
+            worst_step = worst_step.max(worst);
             assert!(
                 worst <= res + 1e-12,
-                "step {i}/{n}: a point moved {worst} m"
+                "step {i}/{n}: a point travelled {worst} m"
             );
         }
+        // Nor absurdly loose: on these long random segments the worst point travels 0.14 of the
+        // resolution in its worst step (measured when the bound was introduced).
+        assert!(worst_step > 0.1 * res, "{worst_step}");
         assert!(cm.reach().iter().all(|r| *r > 0.0));
     }
 }

@@ -77,7 +77,9 @@ fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
                 .path,
             p.path
         );
-        let short = shortcut(&world, &p.path, 100, opts.resolution, seed).unwrap();
+        let short = shortcut(&world, &p.path, 100, opts.resolution, seed)
+            .unwrap()
+            .path;
         assert!(length(&short) <= length(&p.path) + 1e-12);
         assert_eq!(short.first(), p.path.first());
         assert_eq!(short.last(), p.path.last());

@@ -38,6 +38,20 @@ fn bench(c: &mut Criterion) {
             black_box(world.is_valid_unchecked(black_box(&free[i]), &mut scratch))
         })
     });
+    let grown =
+        robot::CollisionWorld::with_margin(robot.clone(), &common::scene(), 0.005, |_| true)
+            .expect("world");
+    let free_grown: Vec<Vec<f64>> = free
+        .iter()
+        .filter(|q| grown.is_valid(q).expect("valid"))
+        .cloned()
+        .collect();
+    c.bench_function("check/free_configuration_5mm_margin", |b| {
+        b.iter(|| {
+            i = (i + 1) % free_grown.len();
+            black_box(grown.is_valid_unchecked(black_box(&free_grown[i]), &mut scratch))
+        })
+    });
     c.bench_function("check/random_configuration", |b| {
         b.iter(|| {
             i = (i + 1) % all.len();

@@ -97,6 +97,14 @@ pub enum RobotError {
         "link `{0}` has mesh collision geometry; only box, sphere, cylinder and capsule are supported"
     )]
     MeshCollision(String),
+    /// A trajectory breaks a rule of [`crate::trajectory`] (order, timing, limits).
+    #[error("{field}: {message}")]
+    InvalidTrajectory {
+        /// The field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The fixed pose puts two links in collision that can never move apart.
     #[error(
         "the fixed pose is in self-collision between `{0}` and `{1}`, and no group joint can separate them"

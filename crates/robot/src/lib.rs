@@ -8,7 +8,8 @@
 //! - [`Robot::fk`], [`Robot::grasp_pose`], [`Robot::jacobian`]: kinematics;
 //! - [`ik::solve`]: inverse kinematics of the grasp frame;
 //! - [`CollisionWorld`]: the robot in an [`Environment`]: validity, contacts, distance,
-//!   `check_motion`.
+//!   `check_motion`;
+//! - [`Trajectory`], [`Robot::validate_trajectory`]: timed joint trajectories and their limits.
 //!
 //! **Architecture Invariant:** every type here is immutable after construction and `Send + Sync`,
 //! so planner threads share one `Arc<Robot>` and one `CollisionWorld` per scene.
@@ -22,6 +23,7 @@ pub mod kinematics;
 pub mod math;
 pub mod model;
 pub mod robot;
+pub mod trajectory;
 
 pub use acm::Acm;
 pub use collision::{CollisionWorld, Contact, DistanceReport, MotionCheck, Scratch};
@@ -30,3 +32,4 @@ pub use error::{Result, RobotError};
 pub use math::{Iso, Pose};
 pub use model::RobotModel;
 pub use robot::{PlanningGroup, Robot, RobotConfig, assets_dir};
+pub use trajectory::{Trajectory, TrajectoryPoint};

@@ -1,0 +1,12 @@
+//! The ingest side of the planning server (paper Section IV-B): for a table scene, the goal hand
+//! poses that grasp the mug and a collision-free trajectory to each reachable one — the entries of
+//! the Accumulated Action Data.
+//!
+//! [`plan_scene`] glues the scene crate (objects, grasp candidates, the robot's environment) to
+//! the planner crate (IK, pre-grasp approach, RRT-Connect, shortcutting, timing). The binary
+//! `aad-ingest` plans single scenes and reports planning statistics over many.
+
+pub mod plan;
+pub mod stats;
+
+pub use plan::{GraspResult, IngestError, ScenePlan, plan_scene, target_seed};

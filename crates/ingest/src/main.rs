@@ -1,0 +1,325 @@
+//! `aad-ingest`: plans the grasp trajectories of table scenes (the Action Data), JSON out.
+//!
+//! ```text
+//! aad-ingest plan --condition 2 --seed 5          # a seeded random scene: every grasp, timed
+//! aad-ingest plan --scene scene.json              # a scene file (as `aad-scene random` writes)
+//! aad-ingest report --condition 2 --scenes 300    # planning statistics over seeded scenes
+//! ```
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use ingest::stats::Summary;
+use ingest::{GraspResult, plan_scene};
+use planner::{GraspFailure, GraspOptions};
+use robot::{Pose, Robot};
+use scene::{Scenario, Scene, random_scene};
+use serde_json::{Value, json};
+
+#[derive(Parser)]
+#[command(
+    name = "aad-ingest",
+    version,
+    about = "Plans grasp trajectories for table scenes (JSON out)"
+)]
+struct Cli {
+    /// The scenario file; defaults to assets/scenario.toml of this source tree.
+    #[arg(long, env = "AAD_SCENARIO", global = true)]
+    scenario: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args, Clone)]
+struct PlanArgs {
+    /// Start configuration: a named pose or a JSON array of the group's joint values.
+    #[arg(long, default_value = "home")]
+    start: String,
+    /// Deadline per grasp target (IK, approach and transit), milliseconds.
+    #[arg(long, default_value_t = 1000)]
+    timeout_ms: u64,
+    /// Distinct IK solutions tried per grasp target.
+    #[arg(long, default_value_t = 4)]
+    ik_solutions: usize,
+    /// Largest joint-space step of one RRT extension (radians).
+    #[arg(long, default_value_t = planner::PlanOptions::default().step)]
+    rrt_step: f64,
+    /// Random shortcuts of each transit path.
+    #[arg(long, default_value_t = GraspOptions::default().shortcut_iterations)]
+    shortcut_iterations: usize,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan every grasp candidate of one scene and print the trajectories.
+    Plan {
+        /// A scene file (JSON). Without it, a random scene of `--condition` and `--seed`.
+        #[arg(long, conflicts_with = "condition")]
+        scene: Option<PathBuf>,
+        /// The paper's condition of the random scene: 1 or 2.
+        #[arg(long, required_unless_present = "scene")]
+        condition: Option<String>,
+        /// Seed of the random scene and of the planning.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        #[command(flatten)]
+        plan: PlanArgs,
+    },
+    /// Plan `--scenes` seeded random scenes one after the other (one thread) and report per-grasp
+    /// planning times, outcomes, collision checks and path lengths.
+    Report {
+        /// The condition.
+        #[arg(long, default_value = "2")]
+        condition: String,
+        /// How many scenes.
+        #[arg(long, default_value_t = 300)]
+        scenes: u64,
+        /// Seed of the first scene (the others follow).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        plan: PlanArgs,
+    },
+}
+
+fn main() {
+    if let Err(e) = run() {
+        println!("{}", json!({ "error": format!("{e:#}") }));
+        std::process::exit(2);
+    }
+}
+
+fn options(args: &PlanArgs) -> GraspOptions {
+    let mut o = GraspOptions::default();
+    o.plan.timeout = Duration::from_millis(args.timeout_ms);
+    o.ik.max_solutions = args.ik_solutions;
+    o.shortcut_iterations = args.shortcut_iterations;
+    o.plan.step = args.rrt_step;
+    o
+}
+
+fn start_configuration(robot: &Robot, spec: &str) -> Result<Vec<f64>> {
+    let q = match robot.named_pose(spec) {
+        Some(q) => q.to_vec(),
+        None => serde_json::from_str::<Vec<f64>>(spec).with_context(|| {
+            format!("--start: `{spec}` is neither a named pose nor a JSON array of joint values")
+        })?,
+    };
+    robot.validate("start", &q)?;
+    Ok(q)
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+fn outcome_name(r: &Result<planner::GraspPlan, GraspFailure>) -> &'static str {
+    match r {
+        Ok(_) => "planned",
+        Err(GraspFailure::NoIk) => "no_ik",
+        Err(GraspFailure::Approach(_)) => "approach_blocked",
+        Err(GraspFailure::NoPath(_)) => "no_path",
+        Err(GraspFailure::Deadline(_)) => "deadline",
+        Err(GraspFailure::Internal(_)) => "internal_error",
+    }
+}
+
+fn grasp_json(g: &GraspResult) -> Value {
+    let s = &g.attempt.stats;
+    let mut v = json!({
+        "candidate": g.index,
+        "approach_angle": g.candidate.angle,
+        "goal_pose": Pose::from_iso(&g.candidate.pose),
+        "seed": g.seed,
+        "outcome": outcome_name(&g.attempt.result),
+        "stats": {
+            "ik_ms": ms(s.ik_time),
+            "approach_ms": ms(s.approach_time),
+            "rrt_ms": ms(s.rrt_time),
+            "shortcut_ms": ms(s.shortcut_time),
+            "timing_ms": ms(s.timing_time),
+            "total_ms": ms(s.total_time),
+            "ik_solutions": s.ik_solutions,
+            "solutions_tried": s.solutions_tried,
+            "collision_checks": s.collision_checks,
+            "approach_checks": s.approach_checks,
+            "rrt_checks": s.rrt_checks,
+            "shortcut_checks": s.shortcut_checks,
+            "rrt_iterations": s.rrt_iterations,
+            "path_length_before_shortcut": s.length_before,
+            "path_length_after_shortcut": s.length_after,
+        },
+    });
+    match &g.attempt.result {
+        Ok(p) => {
+            v["pregrasp"] = json!(p.pregrasp);
+            v["path"] = json!(p.path);
+            v["duration_s"] = json!(p.trajectory.duration());
+            v["trajectory"] = json!(p.trajectory);
+        }
+        Err(e) => v["message"] = json!(e.to_string()),
+    }
+    v
+}
+
+fn run() -> Result<()> {
+    let cli = Cli::parse();
+    let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
+    let robot = Arc::new(Robot::hiro()?);
+    let out = match cli.command {
+        Command::Plan {
+            scene,
+            condition,
+            seed,
+            plan,
+        } => {
+            let s: Scene = match (&scene, &condition) {
+                (Some(path), _) => {
+                    let text = std::fs::read_to_string(path)
+                        .with_context(|| format!("cannot read {}", path.display()))?;
+                    serde_json::from_str(&text)
+                        .with_context(|| format!("invalid scene {}", path.display()))?
+                }
+                (None, Some(c)) => random_scene(&sc, &robot, c, seed)?,
+                (None, None) => bail!("give --scene or --condition"),
+            };
+            let start = start_configuration(&robot, &plan.start)?;
+            let p = plan_scene(&sc, &robot, &s, &start, &options(&plan), seed)?;
+            json!({
+                "scene": s,
+                "start": p.start,
+                "joint_names": robot.group().joint_names,
+                "grasps": p.grasps.iter().map(grasp_json).collect::<Vec<_>>(),
+                "planned": p.grasps.iter().filter(|g| g.attempt.result.is_ok()).count(),
+                "collision_checks": p.grasps.iter().map(|g| g.attempt.stats.collision_checks).sum::<usize>(),
+                "prepare_ms": ms(p.prepare_time),
+                "total_ms": ms(p.total_time),
+            })
+        }
+        Command::Report {
+            condition,
+            scenes,
+            seed,
+            json,
+            plan,
+        } => {
+            let start = start_configuration(&robot, &plan.start)?;
+            let opts = options(&plan);
+            let mut all = Vec::new();
+            for s in seed..seed + scenes {
+                let scene = random_scene(&sc, &robot, &condition, s)?;
+                all.extend(plan_scene(&sc, &robot, &scene, &start, &opts, s)?.grasps);
+            }
+            let report = report(&all, &condition, scenes, seed, &plan);
+            if !json {
+                print_table(&report);
+                return Ok(());
+            }
+            report
+        }
+    };
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+fn report(all: &[GraspResult], condition: &str, scenes: u64, seed: u64, plan: &PlanArgs) -> Value {
+    let mut counts = std::collections::BTreeMap::<&str, usize>::new();
+    for g in all {
+        *counts.entry(outcome_name(&g.attempt.result)).or_default() += 1;
+    }
+    let planned: Vec<&GraspResult> = all.iter().filter(|g| g.attempt.result.is_ok()).collect();
+    let reachable = all
+        .iter()
+        .filter(|g| !matches!(g.attempt.result, Err(GraspFailure::NoIk)))
+        .count();
+    let failed = all
+        .iter()
+        .filter(|g| {
+            matches!(
+                g.attempt.result,
+                Err(GraspFailure::NoPath(_)
+                    | GraspFailure::Deadline(_)
+                    | GraspFailure::Internal(_))
+            )
+        })
+        .count();
+    let of = |f: &dyn Fn(&GraspResult) -> f64| -> Summary {
+        Summary::of(&planned.iter().map(|g| f(g)).collect::<Vec<_>>())
+    };
+    let st = |g: &GraspResult| g.attempt.stats.clone();
+    json!({
+        "condition": condition,
+        "scenes": scenes,
+        "first_seed": seed,
+        "start": plan.start,
+        "timeout_ms": plan.timeout_ms,
+        "ik_solutions": plan.ik_solutions,
+        "targets": all.len(),
+        "outcomes": counts,
+        "reachable_targets": reachable,
+        "failures": failed,
+        "failure_rate": if reachable == 0 { 0.0 } else { failed as f64 / reachable as f64 },
+        "per_planned_target": {
+            "total_ms": of(&|g| ms(st(g).total_time)),
+            "planning_ms_without_ik": of(&|g| { let s = st(g); ms(s.total_time - s.ik_time) }),
+            "ik_ms": of(&|g| ms(st(g).ik_time)),
+            "approach_ms": of(&|g| ms(st(g).approach_time)),
+            "rrt_ms": of(&|g| ms(st(g).rrt_time)),
+            "shortcut_ms": of(&|g| ms(st(g).shortcut_time)),
+            "timing_ms": of(&|g| ms(st(g).timing_time)),
+            "collision_checks": of(&|g| st(g).collision_checks as f64),
+            "approach_checks": of(&|g| st(g).approach_checks as f64),
+            "rrt_checks": of(&|g| st(g).rrt_checks as f64),
+            "shortcut_checks": of(&|g| st(g).shortcut_checks as f64),
+            "rrt_iterations": of(&|g| st(g).rrt_iterations as f64),
+            "path_length_before_shortcut": of(&|g| st(g).length_before),
+            "path_length_after_shortcut": of(&|g| st(g).length_after),
+            "trajectory_duration_s": of(&|g| g.attempt.result.as_ref().map_or(0.0, |p| p.trajectory.duration())),
+            "waypoints": of(&|g| g.attempt.result.as_ref().map_or(0.0, |p| p.path.len() as f64)),
+        },
+    })
+}
+
+fn print_table(r: &Value) {
+    println!(
+        "condition {} · {} scenes from seed {} · start `{}` · deadline {} ms · {} IK solutions per target",
+        r["condition"].as_str().unwrap_or(""),
+        r["scenes"],
+        r["first_seed"],
+        r["start"].as_str().unwrap_or(""),
+        r["timeout_ms"],
+        r["ik_solutions"]
+    );
+    println!("targets {} · outcomes {}", r["targets"], r["outcomes"]);
+    println!(
+        "failures (reachable target, no path) {} of {} reachable = {:.2} %",
+        r["failures"],
+        r["reachable_targets"],
+        100.0 * r["failure_rate"].as_f64().unwrap_or(0.0)
+    );
+    println!(
+        "{:<30} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10}",
+        "per planned target", "n", "min", "median", "p90", "p99", "max"
+    );
+    if let Some(m) = r["per_planned_target"].as_object() {
+        for (k, s) in m {
+            let f = |n: &str| s[n].as_f64().unwrap_or(f64::NAN);
+            println!(
+                "{:<30} {:>6} {:>10.3} {:>10.3} {:>10.3} {:>10.3} {:>10.3}",
+                k,
+                s["n"],
+                f("min"),
+                f("median"),
+                f("p90"),
+                f("p99"),
+                f("max")
+            );
+        }
+    }
+}

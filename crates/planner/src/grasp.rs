@@ -1,0 +1,530 @@
+//! Grasp planning: from the robot's start configuration to a grasp hand pose, through a pre-grasp
+//! pose from which the hand moves the last centimetres straight along its approach axis.
+//!
+//! For one grasp target (the grasp frame's pose; +z is the approach direction):
+//! 1. IK: up to [`GraspOptions::ik`]`.max_solutions` distinct collision-free solutions, nearest to
+//!    the start first.
+//! 2. Approach: walking back from the grasp solution along −z by
+//!    [`GraspOptions::pregrasp_distance`] in small Cartesian steps (IK seeded with the previous
+//!    step, so the arm stays on one branch), then keeping as few of those configurations as
+//!    possible such that joint-space interpolation between them keeps the hand within
+//!    [`GraspOptions::approach_tolerance`] of the straight line (and the grasp orientation within
+//!    [`GraspOptions::approach_angle_tolerance`]). Each approach segment is checked at
+//!    [`GraspOptions::approach_resolution`].
+//! 3. Transit: RRT-Connect from the start to the pre-grasp configuration, then shortcutting.
+//! 4. Timing of the whole path (it stops at the pre-grasp configuration).
+//!
+//! **Every state of a returned trajectory is free of the exact obstacles**: motions checked at
+//! Cartesian resolution `r` are checked against obstacles grown by `r / 2` (see
+//! [`CollisionWorld::with_margin`]): the transit against obstacles grown by half the transit
+//! resolution (5 mm by default), the approach — which ends with the fingers around the goal — by
+//! half the approach resolution (1 mm; the open fingers clear the mug by 4 mm). Self-collision between two moving links is checked at
+//! the checked states only.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use nalgebra::{Translation3, Vector3};
+use robot::ik::{IkOptions, solve};
+use robot::{CollisionWorld, Environment, Iso, Robot, RobotError, Trajectory};
+
+use crate::rrt::{PlanError, PlanOptions, rrt_connect};
+use crate::shortcut::{length, shortcut};
+use crate::timing::{TimingOptions, time_parameterize};
+
+/// Options of grasp planning.
+#[derive(Clone, Debug)]
+pub struct GraspOptions {
+    /// IK of the grasp pose: `max_solutions` is how many distinct solutions are tried per target.
+    pub ik: IkOptions,
+    /// Length of the straight final approach (metres).
+    pub pregrasp_distance: f64,
+    /// Cartesian step of the IK walk along the approach (metres).
+    pub approach_step: f64,
+    /// Largest distance of the hand from the straight approach line (metres).
+    pub approach_tolerance: f64,
+    /// Largest deviation of the hand's orientation from the grasp orientation during the approach
+    /// (radians).
+    pub approach_angle_tolerance: f64,
+    /// Cartesian resolution of the approach checks (metres); obstacles are grown by half of it.
+    pub approach_resolution: f64,
+    /// The transit RRT (its `resolution` also sets the transit margin; `timeout` bounds the whole
+    /// target, IK included).
+    pub plan: PlanOptions,
+    /// Random shortcuts of the transit path.
+    pub shortcut_iterations: usize,
+    /// Time parameterization.
+    pub timing: TimingOptions,
+}
+
+impl Default for GraspOptions {
+    fn default() -> Self {
+        GraspOptions {
+            ik: IkOptions {
+                max_solutions: 4,
+                position_tolerance: 1e-5,
+                orientation_tolerance: 0.01f64.to_radians(),
+                ..IkOptions::default()
+            },
+            pregrasp_distance: 0.05,
+            approach_step: 0.005,
+            approach_tolerance: 0.001,
+            approach_angle_tolerance: 1f64.to_radians(),
+            approach_resolution: 0.002,
+            plan: PlanOptions::default(),
+            shortcut_iterations: 100,
+            timing: TimingOptions::default(),
+        }
+    }
+}
+
+/// Why a grasp target got no trajectory.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GraspFailure {
+    /// No collision-free IK solution of the grasp pose.
+    #[error("no collision-free ik solution for the grasp pose")]
+    NoIk,
+    /// Every IK solution's straight approach is blocked or leaves the tolerance.
+    #[error("no ik solution has a free straight approach ({0})")]
+    Approach(String),
+    /// The transit planner found no path to any pre-grasp configuration.
+    #[error("no path to a pre-grasp configuration: {0}")]
+    NoPath(String),
+    /// The deadline passed.
+    #[error("deadline of {0:?} passed")]
+    Deadline(Duration),
+    /// The planner's own output failed its check (a bug); nothing was returned.
+    #[error("{0}")]
+    Internal(String),
+}
+
+/// Time and work spent on one target.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GraspStats {
+    /// IK of the grasp pose.
+    pub ik_time: Duration,
+    /// IK walk, simplification and checks of the approach.
+    pub approach_time: Duration,
+    /// RRT-Connect.
+    pub rrt_time: Duration,
+    /// Shortcutting.
+    pub shortcut_time: Duration,
+    /// Time parameterization.
+    pub timing_time: Duration,
+    /// Everything.
+    pub total_time: Duration,
+    /// Collision-free IK solutions of the grasp pose found.
+    pub ik_solutions: usize,
+    /// IK solutions tried (approach and transit) until one succeeded.
+    pub solutions_tried: usize,
+    /// States collision-checked by the approach, RRT and shortcut (IK's own checks excluded).
+    pub collision_checks: usize,
+    /// Of which by the approach (all IK solutions tried).
+    pub approach_checks: usize,
+    /// Of which by RRT-Connect.
+    pub rrt_checks: usize,
+    /// Of which by shortcutting and the final re-validation of the transit.
+    pub shortcut_checks: usize,
+    /// RRT samples drawn.
+    pub rrt_iterations: usize,
+    /// Joint-space length of the path before shortcutting (radians).
+    pub length_before: f64,
+    /// Joint-space length after shortcutting.
+    pub length_after: f64,
+}
+
+/// A planned grasp.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GraspPlan {
+    /// The grasp pose aimed at (root frame).
+    pub target: Iso,
+    /// The pre-grasp configuration (where the trajectory stops before the approach).
+    pub pregrasp: Vec<f64>,
+    /// Waypoints: start, transit, pre-grasp, approach, grasp.
+    pub path: Vec<Vec<f64>>,
+    /// Index in `path` of the pre-grasp configuration.
+    pub pregrasp_index: usize,
+    /// The timed trajectory along `path`.
+    pub trajectory: Trajectory,
+}
+
+/// What happened for one target.
+#[derive(Clone, Debug)]
+pub struct GraspAttempt {
+    /// The plan, or why there is none.
+    pub result: Result<GraspPlan, GraspFailure>,
+    /// Work and time.
+    pub stats: GraspStats,
+}
+
+/// Errors that stop grasp planning before any target is tried.
+#[derive(Debug, thiserror::Error)]
+pub enum GraspPlannerError {
+    /// Bad input: the start configuration, the environment or an option.
+    #[error(transparent)]
+    Input(#[from] RobotError),
+    /// An option is out of range.
+    #[error("{field}: {message}")]
+    Options {
+        /// The field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The start configuration collides (with the transit margin).
+    #[error("the start configuration is in collision (or within {margin} m of an obstacle)")]
+    StartInCollision {
+        /// The transit margin.
+        margin: f64,
+    },
+}
+
+/// Plans grasps in one scene from one start configuration. Build once per scene, then call
+/// [`GraspPlanner::plan`] per target; it is `Sync`, so targets can be planned in parallel.
+pub struct GraspPlanner {
+    robot: Arc<Robot>,
+    transit: CollisionWorld,
+    approach: CollisionWorld,
+    start: Vec<f64>,
+    opts: GraspOptions,
+}
+
+impl GraspPlanner {
+    /// Prepares the two collision worlds of `env` and checks the start configuration.
+    pub fn new(
+        robot: Arc<Robot>,
+        env: &Environment,
+        start: &[f64],
+        opts: GraspOptions,
+    ) -> Result<Self, GraspPlannerError> {
+        robot.validate("start", start)?;
+        for (field, v) in [
+            ("pregrasp_distance", opts.pregrasp_distance),
+            ("approach_step", opts.approach_step),
+            ("approach_tolerance", opts.approach_tolerance),
+            ("approach_angle_tolerance", opts.approach_angle_tolerance),
+            ("approach_resolution", opts.approach_resolution),
+            ("plan.resolution", opts.plan.resolution),
+            ("plan.step", opts.plan.step),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(GraspPlannerError::Options {
+                    field: field.into(),
+                    message: format!("must be positive and finite, got {v}"),
+                });
+            }
+        }
+        let all = |_: &str| true;
+        let transit =
+            CollisionWorld::with_margin(robot.clone(), env, opts.plan.resolution / 2.0, all)?;
+        let approach =
+            CollisionWorld::with_margin(robot.clone(), env, opts.approach_resolution / 2.0, all)?;
+        if !transit.is_valid(start)? {
+            return Err(GraspPlannerError::StartInCollision {
+                margin: opts.plan.resolution / 2.0,
+            });
+        }
+        Ok(GraspPlanner {
+            robot,
+            transit,
+            approach,
+            start: start.to_vec(),
+            opts,
+        })
+    }
+
+    /// The world the transit is checked in (obstacles grown by half the transit resolution).
+    pub fn transit_world(&self) -> &CollisionWorld {
+        &self.transit
+    }
+
+    /// The world the approach and the grasp are checked in.
+    pub fn approach_world(&self) -> &CollisionWorld {
+        &self.approach
+    }
+
+    /// Plans a trajectory from the start to `target` (the grasp frame's pose, root frame). `seed`
+    /// drives IK restarts, RRT sampling and shortcutting; the same seed gives the same result.
+    pub fn plan(&self, target: &Iso, seed: u64) -> Result<GraspAttempt, GraspPlannerError> {
+        let p = target.translation.vector;
+        let r = target.rotation.coords;
+        for (i, v) in p.iter().enumerate() {
+            robot::math::check_finite(&format!("target.position[{i}]"), *v)?;
+        }
+        for (i, v) in r.iter().enumerate() {
+            robot::math::check_finite(&format!("target.orientation[{i}]"), *v)?;
+        }
+        let t0 = Instant::now();
+        let deadline = self.opts.plan.timeout;
+        let mut stats = GraspStats::default();
+        let result = self.plan_inner(target, seed, t0, &mut stats);
+        stats.total_time = t0.elapsed();
+        let result = match result {
+            Err(GraspFailure::Approach(_) | GraspFailure::NoPath(_))
+                if stats.total_time >= deadline =>
+            {
+                Err(GraspFailure::Deadline(deadline))
+            }
+            r => r,
+        };
+        Ok(GraspAttempt { result, stats })
+    }
+
+    fn plan_inner(
+        &self,
+        target: &Iso,
+        seed: u64,
+        t0: Instant,
+        stats: &mut GraspStats,
+    ) -> Result<GraspPlan, GraspFailure> {
+        let robot = &*self.robot;
+        let opts = &self.opts;
+        let ik = IkOptions {
+            seed,
+            ..opts.ik.clone()
+        };
+        let dist = |q: &[f64]| -> f64 {
+            q.iter()
+                .zip(&self.start)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum()
+        };
+        // Lazily: the first solution (IK started from the start configuration, so it tends to be
+        // near it) is usually enough; more are computed only when it fails.
+        let first = IkOptions {
+            max_solutions: 1,
+            initial: Some(self.start.clone()),
+            ..ik.clone()
+        };
+        let mut solutions = solve(robot, target, &first, Some(&self.approach))
+            .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+        stats.ik_time = t0.elapsed();
+        stats.ik_solutions = solutions.len();
+        if solutions.is_empty() {
+            return Err(GraspFailure::NoIk);
+        }
+        let mut last_failure = GraspFailure::NoIk;
+        let mut expanded = false;
+        let mut k = 0;
+        loop {
+            if k == solutions.len() {
+                if expanded || opts.ik.max_solutions <= 1 {
+                    break;
+                }
+                // The first solution failed: the other distinct ones, nearest to the start first.
+                expanded = true;
+                let ti = Instant::now();
+                let mut more = solve(robot, target, &ik, Some(&self.approach))
+                    .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+                more.retain(|m| {
+                    solutions.iter().all(|s| {
+                        m.joints
+                            .iter()
+                            .zip(&s.joints)
+                            .any(|(a, b)| (a - b).abs() > opts.ik.distinct_threshold)
+                    })
+                });
+                more.sort_by(|a, b| dist(&a.joints).total_cmp(&dist(&b.joints)));
+                more.truncate(opts.ik.max_solutions - solutions.len());
+                stats.ik_time += ti.elapsed();
+                stats.ik_solutions += more.len();
+                if more.is_empty() {
+                    break;
+                }
+                solutions.extend(more);
+            }
+            let sol = solutions[k].clone();
+            k += 1;
+            if t0.elapsed() >= opts.plan.timeout {
+                return Err(GraspFailure::Deadline(opts.plan.timeout));
+            }
+            stats.solutions_tried = k;
+            let ta = Instant::now();
+            let approach = self.approach_path(target, &sol.joints, stats);
+            stats.approach_time += ta.elapsed();
+            let approach = match approach {
+                Ok(a) => a,
+                Err(reason) => {
+                    last_failure = GraspFailure::Approach(reason);
+                    continue;
+                }
+            };
+            let pregrasp = approach[0].clone();
+            let tr = Instant::now();
+            let plan_opts = PlanOptions {
+                seed: seed.wrapping_add(k as u64 - 1),
+                timeout: opts.plan.timeout.saturating_sub(t0.elapsed()),
+                ..opts.plan.clone()
+            };
+            let planned = rrt_connect(&self.transit, &self.start, &pregrasp, &plan_opts);
+            stats.rrt_time += tr.elapsed();
+            let planned = match planned {
+                Ok(p) => p,
+                Err(e) => {
+                    if let PlanError::NoPath { iterations, .. } = &e {
+                        stats.rrt_iterations += iterations;
+                    }
+                    last_failure = GraspFailure::NoPath(e.to_string());
+                    continue;
+                }
+            };
+            stats.rrt_iterations += planned.stats.iterations;
+            stats.collision_checks += planned.stats.collision_checks;
+            stats.rrt_checks += planned.stats.collision_checks;
+            let ts = Instant::now();
+            let short = shortcut(
+                &self.transit,
+                &planned.path,
+                opts.shortcut_iterations,
+                opts.plan.resolution,
+                seed.wrapping_add(k as u64 - 1),
+            );
+            stats.shortcut_time = ts.elapsed();
+            let Some(short) = short else {
+                // Cannot happen for a valid input path; never return an unchecked path.
+                last_failure = GraspFailure::NoPath("shortcut re-validation failed".into());
+                continue;
+            };
+            stats.collision_checks += short.collision_checks;
+            stats.shortcut_checks += short.collision_checks;
+            let approach_len = length(&approach);
+            stats.length_before = length(&planned.path) + approach_len;
+            stats.length_after = length(&short.path) + approach_len;
+            let pregrasp_index = short.path.len() - 1;
+            let mut path = short.path;
+            path.extend(approach.into_iter().skip(1));
+            let tt = Instant::now();
+            let trajectory = time_parameterize(robot, &path, &opts.timing)
+                .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+            stats.timing_time = tt.elapsed();
+            return Ok(GraspPlan {
+                target: *target,
+                pregrasp,
+                path,
+                pregrasp_index,
+                trajectory,
+            });
+        }
+        Err(last_failure)
+    }
+
+    /// The approach from the pre-grasp configuration to `grasp` (both included), checked.
+    fn approach_path(
+        &self,
+        target: &Iso,
+        grasp: &[f64],
+        stats: &mut GraspStats,
+    ) -> Result<Vec<Vec<f64>>, String> {
+        let robot = &*self.robot;
+        let opts = &self.opts;
+        let d = opts.pregrasp_distance;
+        let steps = (d / opts.approach_step).ceil().max(1.0) as usize;
+        let along = |k: usize| -> Iso {
+            target * Translation3::new(0.0, 0.0, -d * k as f64 / steps as f64)
+        };
+        // Walk back from the grasp, each IK seeded with the previous configuration.
+        let mut chain = vec![grasp.to_vec()];
+        for k in 1..=steps {
+            let prev = chain[k - 1].clone();
+            let ik = IkOptions {
+                max_solutions: 1,
+                attempts: 1,
+                initial: Some(prev.clone()),
+                ..opts.ik.clone()
+            };
+            let Some(sol) = solve(robot, &along(k), &ik, None)
+                .map_err(|e| e.to_string())?
+                .into_iter()
+                .next()
+            else {
+                return Err(format!(
+                    "ik lost the approach line {:.3} m back",
+                    d * k as f64 / steps as f64
+                ));
+            };
+            // One branch: a small Cartesian step is a small joint step.
+            let jump = sol
+                .joints
+                .iter()
+                .zip(&prev)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            if jump > 0.2 {
+                return Err(format!("ik jumps {jump:.3} rad along the approach"));
+            }
+            chain.push(sol.joints);
+        }
+        chain.reverse(); // pre-grasp first
+        // Keep as few configurations as the line tolerance allows.
+        let start_p = along(steps).translation.vector;
+        let end_p = target.translation.vector;
+        let mut kept = vec![0usize];
+        let mut i = 0;
+        while i < steps {
+            let mut j = steps;
+            while j > i + 1 && !self.follows_line(&chain[i], &chain[j], &start_p, &end_p, target) {
+                j -= 1;
+            }
+            if j == i + 1 && !self.follows_line(&chain[i], &chain[j], &start_p, &end_p, target) {
+                return Err("joint interpolation leaves the approach line".into());
+            }
+            kept.push(j);
+            i = j;
+        }
+        let path: Vec<Vec<f64>> = kept.into_iter().map(|k| chain[k].clone()).collect();
+        let mut s = self.approach.scratch();
+        for w in path.windows(2) {
+            let m = self.approach.check_motion_unchecked(
+                &w[0],
+                &w[1],
+                opts.approach_resolution,
+                &mut s,
+            );
+            stats.collision_checks += m.states_checked;
+            stats.approach_checks += m.states_checked;
+            if !m.valid {
+                return Err("the approach collides".into());
+            }
+        }
+        // The pre-grasp configuration also starts the transit, checked with the larger margin.
+        stats.collision_checks += 1;
+        if !self.transit.is_valid_unchecked(&path[0], &mut s) {
+            return Err(format!(
+                "the pre-grasp configuration is within {} m of an obstacle",
+                opts.plan.resolution / 2.0
+            ));
+        }
+        Ok(path)
+    }
+
+    /// Whether joint interpolation from `a` to `b` keeps the hand on the line `p0`–`p1` (within
+    /// the tolerance) with the target's orientation.
+    fn follows_line(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        p0: &Vector3<f64>,
+        p1: &Vector3<f64>,
+        target: &Iso,
+    ) -> bool {
+        let robot = &*self.robot;
+        let axis = (p1 - p0).normalize();
+        // Sample at a fifth of the approach step: the deviation is smooth in the interpolation.
+        let moved = (robot.grasp_pose_unchecked(b).translation.vector
+            - robot.grasp_pose_unchecked(a).translation.vector)
+            .norm();
+        let samples = ((moved / (self.opts.approach_step / 5.0)).ceil() as usize).max(4);
+        let mut q = vec![0.0; a.len()];
+        (1..samples).all(|k| {
+            let t = k as f64 / samples as f64;
+            for (i, v) in q.iter_mut().enumerate() {
+                *v = a[i] + t * (b[i] - a[i]);
+            }
+            let pose = robot.grasp_pose_unchecked(&q);
+            let r = pose.translation.vector - p0;
+            let off = (r - axis * r.dot(&axis)).norm();
+            off <= self.opts.approach_tolerance
+                && pose.rotation.angle_to(&target.rotation) <= self.opts.approach_angle_tolerance
+        })
+    }
+}
