@@ -136,3 +136,55 @@ fn urdf_collision_geometry_with_bad_sizes_or_meshes_is_rejected() {
     let m = RobotModel::from_urdf_str(&urdf(r#"<mesh filename="a.dae"/>"#)).unwrap();
     assert_eq!(m.links().len(), 1);
 }
+
+#[test]
+fn a_trajectory_that_breaks_a_rule_is_rejected_naming_the_field() {
+    use planner::{TimingOptions, time_parameterize};
+    let robot = Robot::hiro().unwrap();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let mut b = home.clone();
+    b[0] += 0.5;
+    b[2] -= 0.3;
+    let good = time_parameterize(&robot, &[home, b], &TimingOptions::default()).unwrap();
+    robot.validate_trajectory("t", &good).unwrap();
+    let n = good.points.len();
+    assert!(n >= 4);
+    let mut cases: Vec<(robot::Trajectory, &str)> = Vec::new();
+    let mut t = good.clone();
+    t.joint_names.swap(0, 1);
+    cases.push((t, "t.joint_names"));
+    let mut t = good.clone();
+    t.points.clear();
+    cases.push((t, "t.points"));
+    let mut t = good.clone();
+    t.points[2].positions.pop();
+    cases.push((t, "t.points[2].positions"));
+    let mut t = good.clone();
+    t.points[1].velocities[3] = f64::NAN;
+    cases.push((t, "t.points[1].velocities[3]"));
+    let mut t = good.clone();
+    t.points[1].accelerations[0] = 5.0;
+    cases.push((t, "t.points[1].accelerations[0]"));
+    let mut t = good.clone();
+    t.points[1].velocities[0] = 100.0;
+    cases.push((t, "t.points[1].velocities[0]"));
+    let mut t = good.clone();
+    t.points[2].time_from_start = t.points[1].time_from_start;
+    cases.push((t, "t.points[2].time_from_start"));
+    let mut t = good.clone();
+    t.points[0].time_from_start = -1.0;
+    cases.push((t, "t.points[0].time_from_start"));
+    let mut t = good.clone();
+    t.points[3].positions[1] = 9.0;
+    cases.push((t, "t.points[3].positions[1]"));
+    // Moving faster than the velocity limit between two points, with in-limit point velocities.
+    let mut t = good.clone();
+    let last = t.points.len() - 1;
+    t.points[last].time_from_start = t.points[last - 1].time_from_start + 1e-6;
+    let field = format!("t.points[{last}].positions");
+    cases.push((t, &field));
+    for (t, field) in cases {
+        let err = robot.validate_trajectory("t", &t).unwrap_err().to_string();
+        assert!(err.starts_with(field), "expected {field}: {err}");
+    }
+}

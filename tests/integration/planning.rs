@@ -22,9 +22,8 @@ fn assert_dense_free(world: &CollisionWorld, path: &[Vec<f64>]) {
 fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
-    // Start with the arm hanging at the side (`zero`), clear of the table. (HIRO's initial pose
-    // `home` holds the hand right above the condition-2 mug region and often touches the mug.)
-    let home = robot.named_pose("zero").unwrap().to_vec();
+    // `home` is clear of every object a scene can hold (the folded arm above the table).
+    let home = robot.named_pose("home").unwrap().to_vec();
     let (mut planned, mut failed, mut attempted) = (0, 0, 0);
     for seed in 0..12 {
         let s = random_scene(&sc, &robot, "2", seed).unwrap();

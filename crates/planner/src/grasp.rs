@@ -181,6 +181,7 @@ pub enum GraspPlannerError {
 
 /// Plans grasps in one scene from one start configuration. Build once per scene, then call
 /// [`GraspPlanner::plan`] per target; it is `Sync`, so targets can be planned in parallel.
+#[derive(Debug)]
 pub struct GraspPlanner {
     robot: Arc<Robot>,
     transit: CollisionWorld,
@@ -259,8 +260,9 @@ impl GraspPlanner {
         let mut stats = GraspStats::default();
         let result = self.plan_inner(target, seed, t0, &mut stats);
         stats.total_time = t0.elapsed();
+        // A search cut short by the deadline says so, whichever stage it was in.
         let result = match result {
-            Err(GraspFailure::Approach(_) | GraspFailure::NoPath(_))
+            Err(GraspFailure::NoIk | GraspFailure::Approach(_) | GraspFailure::NoPath(_))
                 if stats.total_time >= deadline =>
             {
                 Err(GraspFailure::Deadline(deadline))
@@ -281,6 +283,7 @@ impl GraspPlanner {
         let opts = &self.opts;
         let ik = IkOptions {
             seed,
+            deadline: Some(t0 + opts.plan.timeout),
             ..opts.ik.clone()
         };
         let dist = |q: &[f64]| -> f64 {

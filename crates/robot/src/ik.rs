@@ -40,6 +40,9 @@ pub struct IkOptions {
     pub seed: u64,
     /// Optional first start (group values).
     pub initial: Option<Vec<f64>>,
+    /// Optional deadline: no new start begins after it (a start in progress finishes, which takes
+    /// at most `iterations` steps).
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl Default for IkOptions {
@@ -53,6 +56,7 @@ impl Default for IkOptions {
             distinct_threshold: 0.1,
             seed: 0,
             initial: None,
+            deadline: None,
         }
     }
 }
@@ -89,7 +93,11 @@ pub fn solve(
     let mut scratch = world.map(CollisionWorld::scratch);
     let mut ws = Workspace::new(robot);
     for attempt in 0..opts.attempts {
-        if solutions.len() >= opts.max_solutions {
+        if solutions.len() >= opts.max_solutions
+            || opts
+                .deadline
+                .is_some_and(|d| std::time::Instant::now() >= d)
+        {
             break;
         }
         let start: Vec<f64> = match (&opts.initial, attempt) {

@@ -1,0 +1,113 @@
+//! End-to-end tests of the `aad-ingest` binary: plan a random scene and a scene file, report over
+//! a few scenes, clear errors.
+
+#![allow(clippy::unwrap_used)]
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_aad-ingest"))
+        .args(args)
+        .output()
+        .expect("run aad-ingest");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).expect("utf-8"),
+    )
+}
+
+fn json(s: &str) -> serde_json::Value {
+    serde_json::from_str(s).unwrap_or_else(|e| panic!("not json ({e}): {s}"))
+}
+
+#[test]
+fn plan_prints_timed_trajectories_with_their_statistics() {
+    let (code, out) = run(&["plan", "--condition", "2", "--seed", "4"]);
+    assert_eq!(code, 0, "{out}");
+    let v = json(&out);
+    let grasps = v["grasps"].as_array().unwrap();
+    assert!(!grasps.is_empty());
+    assert!(v["planned"].as_u64().unwrap() >= 1, "{out}");
+    assert!(v["collision_checks"].as_u64().unwrap() > 0);
+    assert!(v["total_ms"].as_f64().unwrap() > 0.0);
+    let planned = grasps.iter().find(|g| g["outcome"] == "planned").unwrap();
+    let t = &planned["trajectory"];
+    assert_eq!(t["joint_names"][0], "CHEST_JOINT0");
+    let points = t["points"].as_array().unwrap();
+    assert!(points.len() >= 3);
+    assert_eq!(points[0]["time_from_start"], 0.0);
+    assert_eq!(points[0]["positions"], v["start"]);
+    for key in ["rrt_ms", "collision_checks", "path_length_before_shortcut"] {
+        assert!(planned["stats"][key].is_number(), "{key}");
+    }
+    assert!(
+        planned["goal_pose"]["orientation"]
+            .as_array()
+            .unwrap()
+            .len()
+            == 4
+    );
+    // Failed candidates say why.
+    for g in grasps.iter().filter(|g| g["outcome"] != "planned") {
+        assert!(g["message"].is_string(), "{g}");
+    }
+    // The same scene from a file gives the same trajectories.
+    let path = std::env::temp_dir().join(format!("aad-ingest-{}.json", std::process::id()));
+    std::fs::write(&path, v["scene"].to_string()).unwrap();
+    let (code, again) = run(&["plan", "--scene", path.to_str().unwrap(), "--seed", "4"]);
+    assert_eq!(code, 0, "{again}");
+    assert_eq!(
+        json(&again)["grasps"][0]["trajectory"],
+        v["grasps"][0]["trajectory"]
+    );
+}
+
+#[test]
+fn report_counts_every_target_once() {
+    let (code, out) = run(&["report", "--scenes", "3", "--seed", "10", "--json"]);
+    assert_eq!(code, 0, "{out}");
+    let v = json(&out);
+    let total: u64 = v["outcomes"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|c| c.as_u64().unwrap())
+        .sum();
+    assert_eq!(total, v["targets"].as_u64().unwrap());
+    let planned = v["outcomes"]["planned"].as_u64().unwrap_or(0);
+    assert_eq!(
+        v["per_planned_target"]["total_ms"]["n"].as_u64().unwrap(),
+        planned
+    );
+    // The table form prints the same figures.
+    let (code, table) = run(&["report", "--scenes", "3", "--seed", "10"]);
+    assert_eq!(code, 0);
+    assert!(
+        table.contains("rrt_ms") && table.contains("failures"),
+        "{table}"
+    );
+}
+
+#[test]
+fn bad_input_is_a_json_error_naming_the_field() {
+    for (args, needle) in [
+        (
+            vec!["plan", "--condition", "2", "--start", "[0, 1]"],
+            "start: expected 7",
+        ),
+        (
+            vec!["plan", "--condition", "2", "--start", "sideways"],
+            "--start",
+        ),
+        (vec!["plan", "--condition", "9"], "condition"),
+        (
+            vec!["plan", "--scene", "/nonexistent/scene.json"],
+            "cannot read",
+        ),
+    ] {
+        let (code, out) = run(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        let err = json(&out)["error"].as_str().unwrap().to_string();
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

@@ -1,0 +1,344 @@
+//! Grasp planning end to end (issue 4): 200 seeded condition-2 scenes through `ingest::plan_scene`
+//! (the path the ingest service takes), every returned trajectory checked independently; time
+//! parameterization against analytic profiles; impossible goals.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use ingest::plan_scene;
+use nalgebra::{Translation3, UnitQuaternion, Vector3};
+use planner::{GraspFailure, GraspOptions, GraspPlanner, TimingOptions, time_parameterize};
+use robot::{CollisionWorld, Iso, Robot, Trajectory};
+use scene::{Scenario, random_scene};
+
+fn setup() -> (Scenario, Arc<Robot>) {
+    (
+        Scenario::from_file(&Scenario::default_path()).unwrap(),
+        Arc::new(Robot::hiro().unwrap()),
+    )
+}
+
+/// Checks a trajectory without the planner's own validation code: limits by hand, motion between
+/// consecutive points re-checked at 1 mm against the exact scene.
+fn assert_trajectory_ok(robot: &Robot, exact: &CollisionWorld, t: &Trajectory, what: &str) {
+    let g = robot.group();
+    assert_eq!(t.joint_names, g.joint_names, "{what}");
+    assert_eq!(t.points[0].time_from_start, 0.0, "{what}");
+    for (i, p) in t.points.iter().enumerate() {
+        for (k, l) in g.limits.iter().enumerate() {
+            let (q, v, a) = (p.positions[k], p.velocities[k], p.accelerations[k]);
+            assert!(
+                q >= l.lower && q <= l.upper,
+                "{what}: point {i} joint {k} at {q}"
+            );
+            assert!(
+                v.abs() <= l.velocity * (1.0 + 1e-9),
+                "{what}: point {i} v{k} = {v}"
+            );
+            let amax = l.acceleration.unwrap();
+            assert!(
+                a.abs() <= amax * (1.0 + 1e-9),
+                "{what}: point {i} a{k} = {a}"
+            );
+        }
+        if i > 0 {
+            let prev = &t.points[i - 1];
+            let dt = p.time_from_start - prev.time_from_start;
+            assert!(dt > 0.0, "{what}: time not increasing at point {i}");
+            for (k, l) in g.limits.iter().enumerate() {
+                let speed = (p.positions[k] - prev.positions[k]).abs() / dt;
+                assert!(
+                    speed <= l.velocity * (1.0 + 1e-9),
+                    "{what}: mean speed {speed}"
+                );
+                let acc = (p.velocities[k] - prev.velocities[k]).abs() / dt;
+                let amax = l.acceleration.unwrap();
+                assert!(
+                    acc <= amax * (1.0 + 1e-9),
+                    "{what}: mean acceleration {acc}"
+                );
+            }
+            let m = exact
+                .check_motion_with(&prev.positions, &p.positions, 0.001)
+                .unwrap();
+            assert!(
+                m.valid,
+                "{what}: collision between points {} and {i} at t = {:?}: {:?}",
+                i - 1,
+                m.invalid_at,
+                exact.contacts(&p.positions).unwrap()
+            );
+        }
+    }
+    // The planner's own validation agrees.
+    robot.validate_trajectory("trajectory", t).unwrap();
+}
+
+#[test]
+fn two_hundred_condition_2_scenes_give_checked_trajectories_from_home_to_the_grasp() {
+    let (sc, robot) = setup();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let opts = GraspOptions::default();
+    let scenes: Vec<u64> = (0..200).collect();
+    // Two threads (the CI machine has two cores); each scene is independent and seeded.
+    let results: Vec<(u64, usize, usize, usize)> = std::thread::scope(|s| {
+        let chunks: Vec<_> = scenes
+            .chunks(100)
+            .map(|chunk| {
+                let (sc, robot, home, opts) = (&sc, &robot, &home, &opts);
+                s.spawn(move || {
+                    let mut out = Vec::new();
+                    for &seed in chunk {
+                        let scene = random_scene(sc, robot, "2", seed).unwrap();
+                        let env = scene.environment(sc).unwrap();
+                        let exact = CollisionWorld::new(robot.clone(), &env).unwrap();
+                        let plan = plan_scene(sc, robot, &scene, home, opts, seed).unwrap();
+                        let (mut planned, mut reachable) = (0, 0);
+                        for g in &plan.grasps {
+                            if !matches!(g.attempt.result, Err(GraspFailure::NoIk)) {
+                                reachable += 1;
+                            }
+                            let Ok(p) = &g.attempt.result else { continue };
+                            planned += 1;
+                            let what = format!("scene {seed} candidate {}", g.index);
+                            let t = &p.trajectory;
+                            assert_eq!(t.start().unwrap(), home.as_slice(), "{what}");
+                            let end = robot.grasp_pose(t.end().unwrap()).unwrap();
+                            let dp = (end.translation.vector - g.candidate.pose.translation.vector)
+                                .norm();
+                            let da = end.rotation.angle_to(&g.candidate.pose.rotation);
+                            assert!(dp <= 1e-4, "{what}: ends {dp} m from the grasp");
+                            assert!(da <= 0.1f64.to_radians(), "{what}: ends {da} rad off");
+                            assert_trajectory_ok(robot, &exact, t, &what);
+                            // The pre-grasp approach: the hand ends its last segment moving along
+                            // the grasp frame's +z, from `pregrasp_distance` back.
+                            let pre = robot.grasp_pose(&p.pregrasp).unwrap();
+                            let back = g.candidate.pose.inverse() * pre;
+                            let off = back.translation.vector;
+                            assert!(
+                                (off - Vector3::new(0.0, 0.0, -sc.grasp.pregrasp_distance)).norm()
+                                    <= 1e-4,
+                                "{what}: pre-grasp at {off:?} in the grasp frame"
+                            );
+                        }
+                        let failed = plan
+                            .grasps
+                            .iter()
+                            .filter(|g| {
+                                matches!(
+                                    g.attempt.result,
+                                    Err(GraspFailure::NoPath(_)
+                                        | GraspFailure::Deadline(_)
+                                        | GraspFailure::Internal(_))
+                                )
+                            })
+                            .count();
+                        assert!(
+                            plan.grasps.iter().all(|g| !matches!(
+                                g.attempt.result,
+                                Err(GraspFailure::Internal(_))
+                            )),
+                            "scene {seed}: internal error"
+                        );
+                        // Reproducible: the same seed plans the same trajectories.
+                        if seed % 25 == 0 {
+                            let again = plan_scene(sc, robot, &scene, home, opts, seed).unwrap();
+                            for (a, b) in plan.grasps.iter().zip(&again.grasps) {
+                                assert_eq!(
+                                    a.attempt.result.as_ref().ok().map(|p| &p.trajectory),
+                                    b.attempt.result.as_ref().ok().map(|p| &p.trajectory),
+                                    "scene {seed}"
+                                );
+                            }
+                        }
+                        out.push((seed, planned, reachable, failed));
+                    }
+                    out
+                })
+            })
+            .collect();
+        chunks.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    let planned: usize = results.iter().map(|r| r.1).sum();
+    let reachable: usize = results.iter().map(|r| r.2).sum();
+    let failed: usize = results.iter().map(|r| r.3).sum();
+    let scenes_with_one = results.iter().filter(|r| r.1 > 0).count();
+    println!(
+        "200 scenes: {planned} trajectories checked, {reachable} reachable targets, \
+         {failed} without a path, {scenes_with_one} scenes with at least one trajectory"
+    );
+    // Most scenes yield a trajectory (every scene has a reachable candidate by construction, but
+    // its approach or pre-grasp may be blocked by an obstacle).
+    assert!(
+        scenes_with_one >= 140,
+        "{scenes_with_one} of 200 scenes planned"
+    );
+    assert!(
+        failed * 50 <= reachable,
+        "{failed} of {reachable} reachable targets failed"
+    );
+}
+
+#[test]
+fn impossible_goals_fail_clearly_within_the_deadline() {
+    let (sc, robot) = setup();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let scene = random_scene(&sc, &robot, "2", 3).unwrap();
+    let env = scene.environment(&sc).unwrap();
+    let timeout = Duration::from_millis(300);
+    let mut opts = GraspOptions::default();
+    opts.plan.timeout = timeout;
+    let planner = GraspPlanner::new(robot.clone(), &env, &home, opts).unwrap();
+    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    // Out of reach: two metres in front of the robot.
+    let far = Iso::from_parts(Translation3::new(2.0, 0.0, 0.0), down);
+    // Inside an obstacle: the grasp frame in the middle of the table top slab.
+    let inside = Iso::from_parts(Translation3::new(0.4, 0.0, -0.115), down);
+    for (what, target) in [("out of reach", far), ("inside the table", inside)] {
+        let t0 = Instant::now();
+        let a = planner.plan(&target, 1).unwrap();
+        let took = t0.elapsed();
+        assert!(
+            matches!(
+                a.result,
+                Err(GraspFailure::NoIk | GraspFailure::Deadline(_))
+            ),
+            "{what}: {:?}",
+            a.result.as_ref().map(|p| p.path.len())
+        );
+        let msg = a.result.unwrap_err().to_string();
+        assert!(
+            msg.contains("ik") || msg.contains("deadline"),
+            "{what}: {msg}"
+        );
+        // Never a hang: at most the deadline plus one IK start.
+        assert!(
+            took < timeout + Duration::from_millis(200),
+            "{what}: {took:?}"
+        );
+    }
+    // A reachable target with a deadline too short for any search: a `Deadline` failure.
+    let mut opts = GraspOptions::default();
+    opts.plan.timeout = Duration::from_micros(1);
+    let hurried = GraspPlanner::new(robot.clone(), &env, &home, opts).unwrap();
+    let target = scene.grasp_candidates(&sc).last().unwrap().pose;
+    let a = hurried.plan(&target, 1).unwrap();
+    assert!(
+        matches!(a.result, Err(GraspFailure::Deadline(_))),
+        "{:?}",
+        a.result.map(|p| p.path.len())
+    );
+    // Bad input is an error naming the field, not a failure outcome.
+    let mut nan = target;
+    nan.translation.vector.x = f64::NAN;
+    let err = planner.plan(&nan, 1).unwrap_err().to_string();
+    assert!(err.contains("target.position[0]"), "{err}");
+    // A start in collision is refused up front.
+    let mut blocked = env.clone();
+    blocked.obstacles.push(aad_tests::cuboid(
+        "block at home",
+        [0.3, 0.3, 0.3],
+        robot.grasp_pose(&home).unwrap().translation.vector.into(),
+    ));
+    assert!(
+        GraspPlanner::new(robot.clone(), &blocked, &home, GraspOptions::default())
+            .unwrap_err()
+            .to_string()
+            .contains("start configuration is in collision")
+    );
+}
+
+#[test]
+fn time_parameterization_matches_the_analytic_profiles_and_checks_its_input() {
+    let (_, robot) = setup();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let limits = &robot.group().limits;
+    // The waist alone by 1 rad: v = 2.268 rad/s, a = 1 rad/s² → triangular (v²/a > 1), 2 s.
+    let mut b = home.clone();
+    b[0] += 1.0;
+    let t = time_parameterize(
+        &robot,
+        &[home.clone(), b.clone()],
+        &TimingOptions::default(),
+    )
+    .unwrap();
+    assert!((t.duration() - 2.0).abs() < 1e-9, "{}", t.duration());
+    let peak = t
+        .points
+        .iter()
+        .map(|p| p.velocities[0].abs())
+        .fold(0.0, f64::max);
+    assert!((peak - 1.0).abs() < 1e-9, "{peak}");
+    // A quarter of the acceleration limit: still triangular, T = 2 / √0.25 = 4 s.
+    let slow = TimingOptions {
+        acceleration_scale: 0.25,
+        ..TimingOptions::default()
+    };
+    let t = time_parameterize(&robot, &[home.clone(), b.clone()], &slow).unwrap();
+    assert!((t.duration() - 4.0).abs() < 1e-9, "{}", t.duration());
+    // Trapezoid: a velocity scale of 0.2 caps the waist at 0.4536 rad/s; with a = 1:
+    // accelerate 0.4536 s over 0.1029 rad, cruise (1 − 0.2057) / 0.4536 s, decelerate 0.4536 s.
+    let capped = TimingOptions {
+        velocity_scale: 0.2,
+        ..TimingOptions::default()
+    };
+    let t = time_parameterize(&robot, &[home.clone(), b.clone()], &capped).unwrap();
+    let v = 0.2 * limits[0].velocity;
+    let expected = 2.0 * v + (1.0 - v * v) / v;
+    assert!(
+        (t.duration() - expected).abs() < 1e-9,
+        "{} {expected}",
+        t.duration()
+    );
+    let peak = t
+        .points
+        .iter()
+        .map(|p| p.velocities[0].abs())
+        .fold(0.0, f64::max);
+    assert!((peak - v).abs() < 1e-12);
+    // Points at most `sample_period` apart, the path's corners hit exactly and at rest.
+    let mut c = b.clone();
+    c[4] -= 0.5;
+    let t = time_parameterize(
+        &robot,
+        &[home.clone(), b.clone(), c.clone()],
+        &TimingOptions::default(),
+    )
+    .unwrap();
+    assert!(
+        t.points
+            .windows(2)
+            .all(|w| w[1].time_from_start - w[0].time_from_start <= 0.1 + 1e-12)
+    );
+    let corner = t.points.iter().find(|p| p.positions == b).unwrap();
+    assert!(corner.velocities.iter().all(|v| *v == 0.0));
+    assert_eq!(t.end().unwrap(), c.as_slice());
+    // A single waypoint is a trajectory of one point; a repeated waypoint adds nothing.
+    let one = time_parameterize(&robot, &[home.clone()], &TimingOptions::default()).unwrap();
+    assert_eq!(one.points.len(), 1);
+    let rep = time_parameterize(
+        &robot,
+        &[home.clone(), home.clone(), b.clone()],
+        &TimingOptions::default(),
+    )
+    .unwrap();
+    assert!((rep.duration() - 2.0).abs() < 1e-9);
+    // Bad input names the field.
+    let err = |path: &[Vec<f64>], o: &TimingOptions| {
+        time_parameterize(&robot, path, o).unwrap_err().to_string()
+    };
+    let mut out = home.clone();
+    out[1] = 10.0;
+    assert!(err(&[home.clone(), out], &TimingOptions::default()).contains("path[1][1]"));
+    assert!(err(&[], &TimingOptions::default()).contains("path"));
+    let bad = TimingOptions {
+        velocity_scale: 0.0,
+        ..TimingOptions::default()
+    };
+    assert!(err(&[home.clone()], &bad).contains("velocity_scale"));
+    let bad = TimingOptions {
+        sample_period: f64::NAN,
+        ..TimingOptions::default()
+    };
+    assert!(err(&[home], &bad).contains("sample_period"));
+}
