@@ -314,7 +314,12 @@ fn time_parameterization_matches_the_analytic_profiles_and_checks_its_input() {
     assert!(corner.velocities.iter().all(|v| *v == 0.0));
     assert_eq!(t.end().unwrap(), c.as_slice());
     // A single waypoint is a trajectory of one point; a repeated waypoint adds nothing.
-    let one = time_parameterize(&robot, &[home.clone()], &TimingOptions::default()).unwrap();
+    let one = time_parameterize(
+        &robot,
+        std::slice::from_ref(&home),
+        &TimingOptions::default(),
+    )
+    .unwrap();
     assert_eq!(one.points.len(), 1);
     let rep = time_parameterize(
         &robot,
@@ -335,7 +340,7 @@ fn time_parameterization_matches_the_analytic_profiles_and_checks_its_input() {
         velocity_scale: 0.0,
         ..TimingOptions::default()
     };
-    assert!(err(&[home.clone()], &bad).contains("velocity_scale"));
+    assert!(err(std::slice::from_ref(&home), &bad).contains("velocity_scale"));
     let bad = TimingOptions {
         sample_period: f64::NAN,
         ..TimingOptions::default()
