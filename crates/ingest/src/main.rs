@@ -47,6 +47,9 @@ struct PlanArgs {
     /// Largest joint-space step of one RRT extension (radians).
     #[arg(long, default_value_t = planner::PlanOptions::default().step)]
     rrt_step: f64,
+    /// Cartesian resolution of the transit checks, millimetres (obstacles grow by half of it).
+    #[arg(long, default_value_t = 1e3 * planner::PlanOptions::default().resolution)]
+    resolution_mm: f64,
     /// Random shortcuts of each transit path.
     #[arg(long, default_value_t = GraspOptions::default().shortcut_iterations)]
     shortcut_iterations: usize,
@@ -101,6 +104,7 @@ fn options(args: &PlanArgs) -> GraspOptions {
     o.ik.max_solutions = args.ik_solutions;
     o.shortcut_iterations = args.shortcut_iterations;
     o.plan.step = args.rrt_step;
+    o.plan.resolution = args.resolution_mm / 1e3;
     o
 }
 
@@ -253,6 +257,14 @@ fn report(all: &[GraspResult], condition: &str, scenes: u64, seed: u64, plan: &P
         Summary::of(&planned.iter().map(|g| f(g)).collect::<Vec<_>>())
     };
     let st = |g: &GraspResult| g.attempt.stats.clone();
+    let unplanned_ms = |f: &dyn Fn(&GraspResult) -> bool| -> Summary {
+        Summary::of(
+            &all.iter()
+                .filter(|g| f(g))
+                .map(|g| ms(g.attempt.stats.total_time))
+                .collect::<Vec<_>>(),
+        )
+    };
     json!({
         "condition": condition,
         "scenes": scenes,
@@ -265,6 +277,8 @@ fn report(all: &[GraspResult], condition: &str, scenes: u64, seed: u64, plan: &P
         "reachable_targets": reachable,
         "failures": failed,
         "failure_rate": if reachable == 0 { 0.0 } else { failed as f64 / reachable as f64 },
+        "no_ik_target_ms": unplanned_ms(&|g| matches!(g.attempt.result, Err(GraspFailure::NoIk))),
+        "approach_blocked_target_ms": unplanned_ms(&|g| matches!(g.attempt.result, Err(GraspFailure::Approach(_)))),
         "per_planned_target": {
             "total_ms": of(&|g| ms(st(g).total_time)),
             "planning_ms_without_ik": of(&|g| { let s = st(g); ms(s.total_time - s.ik_time) }),
@@ -307,7 +321,22 @@ fn print_table(r: &Value) {
         "{:<30} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10}",
         "per planned target", "n", "min", "median", "p90", "p99", "max"
     );
-    if let Some(m) = r["per_planned_target"].as_object() {
+    let rows = r["per_planned_target"].as_object().map(|m| {
+        m.iter()
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .chain([
+                (
+                    "(no_ik target) total_ms".to_string(),
+                    r["no_ik_target_ms"].clone(),
+                ),
+                (
+                    "(blocked target) total_ms".to_string(),
+                    r["approach_blocked_target_ms"].clone(),
+                ),
+            ])
+            .collect::<Vec<_>>()
+    });
+    if let Some(m) = rows {
         for (k, s) in m {
             let f = |n: &str| s[n].as_f64().unwrap_or(f64::NAN);
             println!(

@@ -71,6 +71,19 @@ impl Pose {
     }
 }
 
+/// Like [`check_finite`], building the field name only when the value is not finite (for hot
+/// loops).
+pub fn check_finite_lazy(field: impl FnOnce() -> String, value: f64) -> Result<()> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(RobotError::NonFinite {
+            field: field(),
+            value,
+        })
+    }
+}
+
 /// Fails with [`RobotError::NonFinite`] unless `value` is finite.
 pub fn check_finite(field: &str, value: f64) -> Result<()> {
     if value.is_finite() {

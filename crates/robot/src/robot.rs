@@ -12,7 +12,7 @@ use crate::acm::Acm;
 use crate::collision::CollisionModel;
 use crate::error::{Result, RobotError};
 use crate::kinematics::GroupChain;
-use crate::math::{Iso, check_finite};
+use crate::math::{Iso, check_finite, check_finite_lazy};
 use crate::model::{JointLimits, RobotModel};
 
 /// The contents of `robot.toml`.
@@ -338,12 +338,12 @@ fn check_group_values(group: &PlanningGroup, field: &str, q: &[f64]) -> Result<(
         });
     }
     for (k, &v) in q.iter().enumerate() {
-        let f = format!("{field}[{k}]");
-        check_finite(&f, v)?;
+        // Field names are formatted only on the error path: this runs for every state checked.
+        check_finite_lazy(|| format!("{field}[{k}]"), v)?;
         let l = &group.limits[k];
         if v < l.lower || v > l.upper {
             return Err(RobotError::OutOfLimits {
-                field: f,
+                field: format!("{field}[{k}]"),
                 joint: group.joint_names[k].clone(),
                 value: v,
                 lower: l.lower,

@@ -9,7 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, RobotError};
-use crate::math::check_finite;
+use crate::math::check_finite_lazy;
 use crate::robot::Robot;
 
 /// Relative slack of the limit checks (floating-point rounding of a limit-saturating trajectory).
@@ -92,12 +92,21 @@ impl Robot {
         let limits = &group.limits;
         let slack = 1.0 + LIMIT_TOLERANCE;
         for (i, p) in t.points.iter().enumerate() {
-            let pf = format!("{field}.points[{i}]");
-            self.validate(&format!("{pf}.positions"), &p.positions)?;
-            check_finite(&format!("{pf}.time_from_start"), p.time_from_start)?;
+            // Field names are formatted only on the error path.
+            let pf = || format!("{field}.points[{i}]");
+            // (NaN fails both comparisons.)
+            let in_limits = p.positions.len() == limits.len()
+                && p.positions
+                    .iter()
+                    .zip(limits)
+                    .all(|(v, l)| *v >= l.lower && *v <= l.upper);
+            if !in_limits {
+                self.validate(&format!("{}.positions", pf()), &p.positions)?;
+            }
+            check_finite_lazy(|| format!("{}.time_from_start", pf()), p.time_from_start)?;
             if p.time_from_start < 0.0 {
                 return Err(invalid(
-                    format!("{pf}.time_from_start"),
+                    format!("{}.time_from_start", pf()),
                     format!("must not be negative, got {}", p.time_from_start),
                 ));
             }
@@ -107,14 +116,14 @@ impl Robot {
             ] {
                 if values.len() != limits.len() {
                     return Err(RobotError::WrongJointCount {
-                        field: format!("{pf}.{name}"),
+                        field: format!("{}.{name}", pf()),
                         expected: limits.len(),
                         got: values.len(),
                     });
                 }
                 for (k, &v) in values.iter().enumerate() {
-                    let f = format!("{pf}.{name}[{k}]");
-                    check_finite(&f, v)?;
+                    let f = || format!("{}.{name}[{k}]", pf());
+                    check_finite_lazy(f, v)?;
                     let max = if name == "velocities" {
                         limits[k].velocity
                     } else {
@@ -122,7 +131,7 @@ impl Robot {
                     };
                     if v.abs() > max * slack {
                         return Err(invalid(
-                            f,
+                            f(),
                             format!(
                                 "{v} exceeds the limit {max} of joint `{}`",
                                 group.joint_names[k]
@@ -138,7 +147,7 @@ impl Robot {
             let dt = p.time_from_start - prev.time_from_start;
             if dt <= 0.0 {
                 return Err(invalid(
-                    format!("{pf}.time_from_start"),
+                    format!("{}.time_from_start", pf()),
                     format!(
                         "must be greater than the previous point's {}, got {}",
                         prev.time_from_start, p.time_from_start
@@ -150,7 +159,7 @@ impl Robot {
                 let dq = (p.positions[k] - prev.positions[k]).abs();
                 if dq > vmax * dt * slack + 1e-12 {
                     return Err(invalid(
-                        format!("{pf}.positions[{k}]"),
+                        format!("{}.positions[{k}]", pf()),
                         format!(
                             "joint `{}` moves {dq} rad in {dt} s, faster than its velocity limit {vmax}",
                             group.joint_names[k]
@@ -160,7 +169,7 @@ impl Robot {
                 let dv = (p.velocities[k] - prev.velocities[k]).abs();
                 if dv > amax * dt * slack + 1e-12 {
                     return Err(invalid(
-                        format!("{pf}.velocities[{k}]"),
+                        format!("{}.velocities[{k}]", pf()),
                         format!(
                             "joint `{}` changes velocity by {dv} rad/s in {dt} s, more than its acceleration limit {amax} allows",
                             group.joint_names[k]
