@@ -4,6 +4,13 @@
 //! aad-ingest plan --condition 2 --seed 5          # a seeded random scene: every grasp, timed
 //! aad-ingest plan --scene scene.json              # a scene file (as `aad-scene random` writes)
 //! aad-ingest report --condition 2 --scenes 300    # planning statistics over seeded scenes
+//! aad-ingest generate --condition 2 --count 1000 --seed 0 --db data/aad.sqlite   # fill a database
+//! aad-ingest submit --db data/aad.sqlite --scene scene.json   # queue a scene (as robots do)
+//! aad-ingest worker --db data/aad.sqlite                      # plan queued scenes
+//! aad-ingest stats --db data/aad.sqlite
+//! aad-ingest export --db data/aad.sqlite --out dataset.aad.zst
+//! aad-ingest import --db other.sqlite --file dataset.aad.zst
+//! aad-ingest backup --db data/aad.sqlite --out backup.sqlite
 //! ```
 
 use std::path::PathBuf;
@@ -44,6 +51,12 @@ struct PlanArgs {
     /// Distinct IK solutions tried per grasp target.
     #[arg(long, default_value_t = 4)]
     ik_solutions: usize,
+    /// IK restarts per grasp pose.
+    #[arg(long, default_value_t = GraspOptions::default().ik.attempts)]
+    ik_attempts: usize,
+    /// IK iterations per restart.
+    #[arg(long, default_value_t = GraspOptions::default().ik.iterations)]
+    ik_iterations: usize,
     /// Largest joint-space step of one RRT extension (radians).
     #[arg(long, default_value_t = planner::PlanOptions::default().step)]
     rrt_step: f64,
@@ -70,6 +83,101 @@ enum Command {
         seed: u64,
         #[command(flatten)]
         plan: PlanArgs,
+    },
+    /// Fill a database with the entries of seeded random scenes (all cores; resumable: rerun the
+    /// same command after an interruption and it continues; it ends with exactly `--count`
+    /// entries for this condition and first seed).
+    Generate {
+        /// The condition.
+        #[arg(long)]
+        condition: String,
+        /// Entries the run must end with.
+        #[arg(long)]
+        count: u64,
+        /// First seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The database file (created if missing).
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// Scenes planned between two commits.
+        #[arg(long, default_value_t = 64)]
+        batch: usize,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Queue a scene file for the worker (what a robot's upload does through the server).
+    Submit {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// The scene (JSON).
+        #[arg(long)]
+        scene: PathBuf,
+        /// Who submits it.
+        #[arg(long, default_value = "cli")]
+        by: String,
+        /// Idempotency key: the same key queues the scene once.
+        #[arg(long)]
+        key: Option<String>,
+    },
+    /// Plan queued scenes and store their entries.
+    Worker {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// This worker's name (its claimed jobs are requeued when it restarts).
+        #[arg(long, default_value = "worker")]
+        name: String,
+        /// Exit when the queue is empty instead of waiting for more.
+        #[arg(long)]
+        until_empty: bool,
+        /// Milliseconds between polls of an empty queue.
+        #[arg(long, default_value_t = 500)]
+        poll_ms: u64,
+    },
+    /// Print a job's state.
+    Job {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// Job id.
+        #[arg(long)]
+        id: i64,
+    },
+    /// Database statistics (entries per tile, jobs, feedback, size).
+    Stats {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+    },
+    /// Write every entry to a portable file (zstd JSON lines).
+    Export {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// The file to write (must not exist).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Read an exported file into a database (entries already present are skipped).
+    Import {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// The exported file.
+        #[arg(long)]
+        file: PathBuf,
+    },
+    /// A consistent copy of the database (`VACUUM INTO`), safe while it is in use.
+    Backup {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// The copy to write (must not exist).
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Plan `--scenes` seeded random scenes one after the other (one thread) and report per-grasp
     /// planning times, outcomes, collision checks and path lengths.
@@ -102,6 +210,8 @@ fn options(args: &PlanArgs) -> GraspOptions {
     let mut o = GraspOptions::default();
     o.plan.timeout = Duration::from_millis(args.timeout_ms);
     o.ik.max_solutions = args.ik_solutions;
+    o.ik.attempts = args.ik_attempts;
+    o.ik.iterations = args.ik_iterations;
     o.shortcut_iterations = args.shortcut_iterations;
     o.plan.step = args.rrt_step;
     o.plan.resolution = args.resolution_mm / 1e3;
@@ -117,6 +227,37 @@ fn start_configuration(robot: &Robot, spec: &str) -> Result<Vec<f64>> {
     };
     robot.validate("start", &q)?;
     Ok(q)
+}
+
+fn open(db: &std::path::Path) -> Result<store::Store> {
+    if let Some(dir) = db.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    store::Store::open(db).with_context(|| format!("cannot open database {}", db.display()))
+}
+
+/// One line on stderr, rewritten in place: entries, rate and ETA.
+fn print_progress(p: ingest::Progress) {
+    let secs = p.elapsed.as_secs_f64();
+    let rate = p.new_entries as f64 / secs.max(1e-9);
+    let left = p.count.saturating_sub(p.entries);
+    let eta = if p.new_entries > 0 {
+        format!("{:.0} s", left as f64 / rate)
+    } else {
+        "?".into()
+    };
+    let width = 30;
+    let filled = (width as u64 * p.entries / p.count.max(1)) as usize;
+    eprint!(
+        "\r[{}{}] {}/{} entries · {} scenes tried · {:.1} entries/s · ETA {}   ",
+        "#".repeat(filled.min(width)),
+        "-".repeat(width - filled.min(width)),
+        p.entries,
+        p.count,
+        p.scenes,
+        rate,
+        eta
+    );
 }
 
 fn ms(d: Duration) -> f64 {
@@ -177,6 +318,84 @@ fn run() -> Result<()> {
     let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
     let robot = Arc::new(Robot::hiro()?);
     let out = match cli.command {
+        Command::Generate {
+            condition,
+            count,
+            seed,
+            db,
+            batch,
+            threads,
+        } => {
+            if let Some(t) = threads {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build_global()
+                    .context("--threads")?;
+            }
+            let mut st = open(&db)?;
+            let spec = ingest::GenerateSpec {
+                condition,
+                count,
+                seed,
+                batch,
+            };
+            let opts = GraspOptions::default();
+            let done = ingest::generate(&mut st, &sc, &robot, &opts, &spec, print_progress)?;
+            eprintln!();
+            json!({
+                "run": ingest::generate::run_name(&spec),
+                "entries": done.entries,
+                "scenes_tried": done.scenes,
+                "new_entries": done.new_entries,
+                "seconds": done.elapsed.as_secs_f64(),
+                "entries_per_second": done.new_entries as f64 / done.elapsed.as_secs_f64().max(1e-9),
+                "database": db,
+            })
+        }
+        Command::Submit { db, scene, by, key } => {
+            let text = std::fs::read_to_string(&scene)
+                .with_context(|| format!("cannot read {}", scene.display()))?;
+            let _: Scene = serde_json::from_str(&text)
+                .with_context(|| format!("invalid scene {}", scene.display()))?;
+            let (job, existing) = open(&db)?.submit_job(&text, &by, key.as_deref())?;
+            json!({ "job": job, "existing": existing })
+        }
+        Command::Worker {
+            db,
+            name,
+            until_empty,
+            poll_ms,
+        } => {
+            let mut st = open(&db)?;
+            let stop = std::sync::atomic::AtomicBool::new(false);
+            let r = ingest::worker::work(
+                &mut st,
+                &sc,
+                &robot,
+                &GraspOptions::default(),
+                &ingest::worker::WorkerOptions {
+                    name,
+                    until_empty,
+                    poll: Duration::from_millis(poll_ms),
+                },
+                &stop,
+            )?;
+            json!({ "jobs": r.jobs, "stored": r.stored, "failed": r.failed })
+        }
+        Command::Job { db, id } => match open(&db)?.job(id)? {
+            Some(j) => json!(j),
+            None => bail!("id: no job {id}"),
+        },
+        Command::Stats { db } => json!(open(&db)?.stats()?),
+        Command::Export { db, out } => {
+            let n = store::export(&open(&db)?, &out)?;
+            json!({ "entries": n, "file": out })
+        }
+        Command::Import { db, file } => json!(store::import(&mut open(&db)?, &file)?),
+        Command::Backup { db, out } => {
+            open(&db)?.backup(&out)?;
+            json!({ "backup": out })
+        }
         Command::Plan {
             scene,
             condition,

@@ -62,6 +62,11 @@ impl Default for GraspOptions {
         GraspOptions {
             ik: IkOptions {
                 max_solutions: 4,
+                // 32 restarts of 50 iterations find 142 of the 144 trajectories that 64 restarts
+                // of 100 find on 100 condition-2 scenes, at a third of the cost of an unreachable
+                // target (docs/PERFORMANCE.md).
+                attempts: 32,
+                iterations: 50,
                 position_tolerance: 1e-5,
                 orientation_tolerance: 0.01f64.to_radians(),
                 ..IkOptions::default()

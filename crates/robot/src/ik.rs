@@ -11,7 +11,7 @@
 //! One iteration is a group forward kinematics, a 6 × 7 Jacobian and a 6 × 6 Cholesky solve; a
 //! restart typically converges in 10–30 iterations. See `docs/PERFORMANCE.md`.
 
-use nalgebra::{DVector, Matrix6, Matrix6xX, Vector6};
+use nalgebra::{Matrix6, Matrix6xX, Vector6};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -177,6 +177,8 @@ impl Workspace {
             ORIENTATION_WEIGHT,
         );
         let mut trial = vec![0.0; n];
+        let mut jw = vec![0.0; 6 * n];
+        let mut dq = vec![0.0; n];
         for _ in 0..opts.iterations {
             let pe = e.fixed_rows::<3>(0).norm();
             let oe = e.fixed_rows::<3>(3).norm();
@@ -191,13 +193,16 @@ impl Workspace {
             robot
                 .chain()
                 .jacobian_into(&self.frames, robot.group().tip_link, &mut self.jac);
-            let mut jw = self.jac.clone();
+            // Weighted Jacobian, row-major in `jw` (no allocation per iteration).
             for r in 0..6 {
-                jw.row_mut(r).scale_mut(w[r]);
+                for c in 0..n {
+                    jw[r * n + c] = w[r] * self.jac[(r, c)];
+                }
             }
             let ew = e.component_mul(&w);
             // dq = Jwᵀ (Jw Jwᵀ + λ I)⁻¹ ew
-            let jjt: Matrix6<f64> = &jw * jw.transpose();
+            let jjt =
+                Matrix6::from_fn(|r, c| (0..n).map(|k| jw[r * n + k] * jw[c * n + k]).sum::<f64>());
             let mut improved = false;
             for _ in 0..8 {
                 let a = jjt + Matrix6::identity() * lambda;
@@ -206,8 +211,10 @@ impl Workspace {
                     continue;
                 };
                 let y = chol.solve(&ew);
-                let dq: DVector<f64> = jw.transpose() * y;
-                let scale = (0.5 / dq.amax()).min(1.0);
+                for (k, d) in dq.iter_mut().enumerate() {
+                    *d = (0..6).map(|r| jw[r * n + k] * y[r]).sum();
+                }
+                let scale = (0.5 / dq.iter().fold(0.0f64, |m, d| m.max(d.abs()))).min(1.0);
                 for k in 0..n {
                     trial[k] = (q[k] + scale * dq[k]).clamp(limits[k].lower, limits[k].upper);
                 }

@@ -79,16 +79,36 @@ fn crc32(bytes: &[u8]) -> u32 {
     })
 }
 
+thread_local! {
+    // One compression and one decompression context per thread: creating a level-19 context
+    // allocates and clears megabytes, far more work than compressing a 684-byte map.
+    static COMPRESSOR: std::cell::RefCell<zstd::bulk::Compressor<'static>> =
+        std::cell::RefCell::new({
+            let mut c = zstd::bulk::Compressor::new(LEVEL)
+                .unwrap_or_else(|e| panic!("zstd level {LEVEL} context: {e}"));
+            c.include_checksum(true)
+                .unwrap_or_else(|e| panic!("zstd checksum flag: {e}"));
+            c
+        });
+    static DECOMPRESSOR: std::cell::RefCell<zstd::bulk::Decompressor<'static>> =
+        std::cell::RefCell::new(
+            zstd::bulk::Decompressor::new()
+                .unwrap_or_else(|e| panic!("zstd decompression context: {e}")),
+        );
+}
+
 fn compress(bytes: &[u8]) -> Vec<u8> {
-    use std::io::Write;
-    let run = || -> std::io::Result<Vec<u8>> {
-        let mut enc = zstd::stream::Encoder::new(Vec::new(), LEVEL)?;
-        enc.include_checksum(true)?;
-        enc.write_all(bytes)?;
-        enc.finish()
-    };
-    // Writing into a Vec cannot fail for I/O reasons; only a zstd internal error could.
-    run().unwrap_or_else(|e| panic!("zstd compression of an in-memory buffer failed: {e}"))
+    // Compressing into a Vec cannot fail for I/O reasons; only a zstd internal error could.
+    COMPRESSOR
+        .with(|c| c.borrow_mut().compress(bytes))
+        .unwrap_or_else(|e| panic!("zstd compression of an in-memory buffer failed: {e}"))
+}
+
+/// Decompresses a payload that must hold exactly `expected` bytes.
+fn decompress(payload: &[u8], expected: usize) -> std::io::Result<Vec<u8>> {
+    // One byte of slack: a payload that decompresses to more than `expected` is then reported
+    // with its size instead of as a generic overflow.
+    DECOMPRESSOR.with(|d| d.borrow_mut().decompress(payload, expected + 1))
 }
 
 fn check_magic_and_version(blob: &[u8]) -> Result<()> {
@@ -144,9 +164,9 @@ pub fn decode(blob: &[u8]) -> Result<VoxelMap> {
             blob.len() - HEADER
         )));
     }
-    let packed = zstd::stream::decode_all(&blob[HEADER..])
-        .map_err(|e| bad(format!("payload does not decompress: {e}")))?;
     let n = spec.len();
+    let packed = decompress(&blob[HEADER..], n.div_ceil(8))
+        .map_err(|e| bad(format!("payload does not decompress: {e}")))?;
     if packed.len() != n.div_ceil(8) {
         return Err(bad(format!(
             "payload holds {} bytes, {} voxels need {}",

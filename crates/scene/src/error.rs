@@ -36,6 +36,14 @@ pub enum SceneError {
     /// A scene does not fit the scenario (unknown object, off the table, overlapping...).
     #[error("invalid scene: {0}")]
     Scene(String),
+    /// An argument is out of range.
+    #[error("{field}: {message}")]
+    OutOfRange {
+        /// The argument.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// An error from the robot model (shapes, poses).
     #[error(transparent)]
     Robot(#[from] robot::RobotError),

@@ -9,8 +9,10 @@
 //! two conditions, and the conversions to solids, voxel maps, the robot's collision environment and
 //! grasp poses.
 //!
-//! **Architecture Invariant:** synchronous; the only I/O is reading the scenario file. Maps never
-//! depend on the robot's pose.
+//! [`swept`] computes the voxels a robot sweeps along a path (precomputed per stored trajectory).
+//!
+//! **Architecture Invariant:** synchronous; the only I/O is reading the scenario file. Arrangement
+//! maps never depend on the robot's pose.
 
 pub mod codec;
 pub mod error;
@@ -19,6 +21,7 @@ pub mod rasterize;
 pub mod scenario;
 pub mod scene;
 pub mod smooth;
+pub mod swept;
 pub mod tiles;
 
 pub use error::{Result, SceneError};
@@ -27,4 +30,5 @@ pub use rasterize::{Solid, rasterize};
 pub use scenario::Scenario;
 pub use scene::{GraspCandidate, Placed, Scene, random_scene};
 pub use smooth::{Kernel, MapArena, SmoothedMap, SparseMap, similarity, smooth};
+pub use swept::swept_map;
 pub use tiles::{TileId, Tiling};

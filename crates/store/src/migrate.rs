@@ -1,0 +1,57 @@
+//! Schema migrations: the numbered SQL files of the top-level `migrations/` directory, compiled
+//! in, applied in order, tracked with `PRAGMA user_version`.
+
+use rusqlite::Connection;
+
+use crate::error::{Result, StoreError};
+
+/// Every migration, in order: (number, file name, SQL). Never edit an entry; append.
+pub const MIGRATIONS: &[(u32, &str, &str)] = &[(
+    1,
+    "0001_initial.sql",
+    include_str!("../../../migrations/0001_initial.sql"),
+)];
+
+/// The schema version this build writes.
+pub fn latest() -> u32 {
+    MIGRATIONS.last().map_or(0, |m| m.0)
+}
+
+/// Applies every migration above the database's `user_version`, each in its own transaction.
+pub fn apply(conn: &mut Connection) -> Result<()> {
+    apply_up_to(conn, latest())
+}
+
+/// Applies migrations up to `target` (tests build databases of every earlier version with it).
+pub fn apply_up_to(conn: &mut Connection, target: u32) -> Result<()> {
+    let current: u32 = conn.query_row("PRAGMA user_version", [], |r| r.get(0))?;
+    if current > latest() {
+        return Err(StoreError::NewerSchema {
+            found: current,
+            known: latest(),
+        });
+    }
+    for (n, _name, sql) in MIGRATIONS {
+        if *n <= current || *n > target {
+            continue;
+        }
+        let tx = conn.transaction()?;
+        tx.execute_batch(sql)?;
+        tx.pragma_update(None, "user_version", n)?;
+        tx.commit()?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn migrations_are_numbered_consecutively_from_one() {
+        for (i, (n, name, _)) in MIGRATIONS.iter().enumerate() {
+            assert_eq!(*n as usize, i + 1);
+            assert!(name.starts_with(&format!("{n:04}_")), "{name}");
+        }
+    }
+}
