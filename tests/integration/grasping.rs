@@ -124,14 +124,7 @@ fn two_hundred_condition_2_scenes_give_checked_trajectories_from_home_to_the_gra
                         let failed = plan
                             .grasps
                             .iter()
-                            .filter(|g| {
-                                matches!(
-                                    g.attempt.result,
-                                    Err(GraspFailure::NoPath(_)
-                                        | GraspFailure::Deadline(_)
-                                        | GraspFailure::Internal(_))
-                                )
-                            })
+                            .filter(|g| g.is_planner_failure())
                             .count();
                         assert!(
                             plan.grasps.iter().all(|g| !matches!(

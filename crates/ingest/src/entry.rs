@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use robot::{Pose, Robot};
 use scene::{Scenario, Scene};
-use store::{GoalPose, NewEntry, NewTrajectory, Source};
+use store::{GoalPose, NewEntry, Source, TrajectoryRecord};
 
 use crate::plan::{IngestError, ScenePlan};
 
@@ -26,7 +26,7 @@ pub fn entry_from_plan(
         let Ok(p) = &g.attempt.result else { continue };
         let swept = scene::swept_map(sc, robot, &p.path, SWEPT_STEP)?;
         let pose = Pose::from_iso(&g.candidate.pose);
-        trajectories.push(NewTrajectory {
+        trajectories.push(TrajectoryRecord {
             goal: GoalPose {
                 position: pose.position,
                 orientation: pose.orientation,

@@ -21,7 +21,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use ingest::stats::Summary;
 use ingest::{GraspResult, plan_scene};
-use planner::{GraspFailure, GraspOptions};
+use planner::GraspOptions;
 use robot::{Pose, Robot};
 use scene::{Scenario, Scene, random_scene};
 use serde_json::{Value, json};
@@ -264,17 +264,6 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-fn outcome_name(r: &Result<planner::GraspPlan, GraspFailure>) -> &'static str {
-    match r {
-        Ok(_) => "planned",
-        Err(GraspFailure::NoIk) => "no_ik",
-        Err(GraspFailure::Approach(_)) => "approach_blocked",
-        Err(GraspFailure::NoPath(_)) => "no_path",
-        Err(GraspFailure::Deadline(_)) => "deadline",
-        Err(GraspFailure::Internal(_)) => "internal_error",
-    }
-}
-
 fn grasp_json(g: &GraspResult) -> Value {
     let s = &g.attempt.stats;
     let mut v = json!({
@@ -282,7 +271,7 @@ fn grasp_json(g: &GraspResult) -> Value {
         "approach_angle": g.candidate.angle,
         "goal_pose": Pose::from_iso(&g.candidate.pose),
         "seed": g.seed,
-        "outcome": outcome_name(&g.attempt.result),
+        "outcome": g.outcome(),
         "stats": {
             "ik_ms": ms(s.ik_time),
             "approach_ms": ms(s.approach_time),
@@ -454,24 +443,11 @@ fn run() -> Result<()> {
 fn report(all: &[GraspResult], condition: &str, scenes: u64, seed: u64, plan: &PlanArgs) -> Value {
     let mut counts = std::collections::BTreeMap::<&str, usize>::new();
     for g in all {
-        *counts.entry(outcome_name(&g.attempt.result)).or_default() += 1;
+        *counts.entry(g.outcome()).or_default() += 1;
     }
     let planned: Vec<&GraspResult> = all.iter().filter(|g| g.attempt.result.is_ok()).collect();
-    let reachable = all
-        .iter()
-        .filter(|g| !matches!(g.attempt.result, Err(GraspFailure::NoIk)))
-        .count();
-    let failed = all
-        .iter()
-        .filter(|g| {
-            matches!(
-                g.attempt.result,
-                Err(GraspFailure::NoPath(_)
-                    | GraspFailure::Deadline(_)
-                    | GraspFailure::Internal(_))
-            )
-        })
-        .count();
+    let reachable = all.iter().filter(|g| g.outcome() != "no_ik").count();
+    let failed = all.iter().filter(|g| g.is_planner_failure()).count();
     let of = |f: &dyn Fn(&GraspResult) -> f64| -> Summary {
         Summary::of(&planned.iter().map(|g| f(g)).collect::<Vec<_>>())
     };
@@ -496,8 +472,8 @@ fn report(all: &[GraspResult], condition: &str, scenes: u64, seed: u64, plan: &P
         "reachable_targets": reachable,
         "failures": failed,
         "failure_rate": if reachable == 0 { 0.0 } else { failed as f64 / reachable as f64 },
-        "no_ik_target_ms": unplanned_ms(&|g| matches!(g.attempt.result, Err(GraspFailure::NoIk))),
-        "approach_blocked_target_ms": unplanned_ms(&|g| matches!(g.attempt.result, Err(GraspFailure::Approach(_)))),
+        "no_ik_target_ms": unplanned_ms(&|g| g.outcome() == "no_ik"),
+        "approach_blocked_target_ms": unplanned_ms(&|g| g.outcome() == "approach_blocked"),
         "per_planned_target": {
             "total_ms": of(&|g| ms(st(g).total_time)),
             "planning_ms_without_ik": of(&|g| { let s = st(g); ms(s.total_time - s.ik_time) }),

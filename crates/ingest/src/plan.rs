@@ -35,6 +35,24 @@ pub struct GraspResult {
     pub attempt: GraspAttempt,
 }
 
+impl GraspResult {
+    /// `planned`, or the failure's code (`no_ik`, `approach_blocked`, ...).
+    pub fn outcome(&self) -> &'static str {
+        match &self.attempt.result {
+            Ok(_) => "planned",
+            Err(e) => e.code(),
+        }
+    }
+
+    /// Whether the planner failed on a reachable target (see `GraspFailure::is_planner_failure`).
+    pub fn is_planner_failure(&self) -> bool {
+        self.attempt
+            .result
+            .as_ref()
+            .is_err_and(|e| e.is_planner_failure())
+    }
+}
+
 /// Every candidate of one scene.
 #[derive(Clone, Debug)]
 pub struct ScenePlan {

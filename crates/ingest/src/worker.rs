@@ -9,7 +9,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
-use planner::{GraspFailure, GraspOptions};
+use planner::GraspOptions;
 use robot::Robot;
 use scene::{Scenario, Scene};
 use store::{Job, Source, SourceKind, Store};
@@ -52,15 +52,7 @@ fn plan_job(
     let Some(entry) = entry else {
         let mut why = std::collections::BTreeMap::<&str, usize>::new();
         for g in &plan.grasps {
-            let k = match &g.attempt.result {
-                Ok(_) => "planned",
-                Err(GraspFailure::NoIk) => "no_ik",
-                Err(GraspFailure::Approach(_)) => "approach_blocked",
-                Err(GraspFailure::NoPath(_)) => "no_path",
-                Err(GraspFailure::Deadline(_)) => "deadline",
-                Err(GraspFailure::Internal(_)) => "internal_error",
-            };
-            *why.entry(k).or_default() += 1;
+            *why.entry(g.outcome()).or_default() += 1;
         }
         return Err(format!(
             "no grasp could be planned ({} candidates: {why:?})",

@@ -103,6 +103,29 @@ pub enum GraspFailure {
     Internal(String),
 }
 
+impl GraspFailure {
+    /// A short machine-readable name: `no_ik`, `approach_blocked`, `no_path`, `deadline`,
+    /// `internal_error`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            GraspFailure::NoIk => "no_ik",
+            GraspFailure::Approach(_) => "approach_blocked",
+            GraspFailure::NoPath(_) => "no_path",
+            GraspFailure::Deadline(_) => "deadline",
+            GraspFailure::Internal(_) => "internal_error",
+        }
+    }
+
+    /// Whether the target was reachable (IK and approach found) but the planner found no path:
+    /// the failures the planner's failure rate counts.
+    pub fn is_planner_failure(&self) -> bool {
+        matches!(
+            self,
+            GraspFailure::NoPath(_) | GraspFailure::Deadline(_) | GraspFailure::Internal(_)
+        )
+    }
+}
+
 /// Time and work spent on one target.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct GraspStats {

@@ -53,8 +53,9 @@ pub fn encode(map: &VoxelMap) -> Vec<u8> {
     out
 }
 
-/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320).
-fn crc32(bytes: &[u8]) -> u32 {
+/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), as the map format uses it (also used by
+/// the store's waypoint format).
+pub fn crc32(bytes: &[u8]) -> u32 {
     const TABLE: [u32; 256] = {
         let mut t = [0u32; 256];
         let mut i = 0;

@@ -14,7 +14,7 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use rand::SeedableRng;
 use robot::Robot;
 use scene::{Scenario, random_scene};
-use store::{GoalPose, NewEntry, NewTrajectory, Source, SourceKind, Store};
+use store::{GoalPose, NewEntry, Source, SourceKind, Store, TrajectoryRecord};
 
 fn templates() -> Vec<NewEntry> {
     let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
@@ -31,7 +31,7 @@ fn templates() -> Vec<NewEntry> {
                         .chain((0..4).map(|_| robot.random_configuration(&mut rng)))
                         .collect();
                     let swept = scene::swept_map(&sc, &robot, &path[3..], 0.015).expect("swept");
-                    NewTrajectory {
+                    TrajectoryRecord {
                         goal: GoalPose {
                             position: [0.35, 0.15, -0.035],
                             orientation: [0.0, 0.0, 0.0, 1.0],

@@ -1,18 +1,22 @@
-//! The stored form of a path's waypoints: a small versioned binary format, zstd-compressed.
+//! The stored form of a path's waypoints: a small versioned binary format with a checksum.
 //!
-//! Layout before compression: magic `AADW`, format version (u8, = 1), joint count (u8), waypoint
-//! count (u32 LE), then every value as f64 LE, waypoint by waypoint. Compression uses zstd with its
-//! content checksum, so a damaged blob is detected when it is read.
+//! Layout: magic `AADW`, format version (u8, = 1), joint count (u8), waypoint count (u32 LE),
+//! every value as f64 LE (waypoint by waypoint), then a CRC-32 (IEEE, LE) of everything before it.
+//!
+//! Not compressed: measured on 1,687 paths from `aad-ingest generate`, zstd made the blob no
+//! smaller (304 bytes on average against about 301 raw: joint values in f64 do not compress) and
+//! cost a compression context per thread and time on every insert and load.
 
 use crate::error::{Result, invalid};
 
 const MAGIC: &[u8; 4] = b"AADW";
 const VERSION: u8 = 1;
+const HEADER: usize = 10;
 
 /// Encodes waypoints (each of `joints` values). Validate before calling: see
-/// [`crate::NewTrajectory::validate`].
+/// [`crate::TrajectoryRecord::validate`].
 pub fn encode_waypoints(waypoints: &[Vec<f64>], joints: usize) -> Vec<u8> {
-    let mut raw = Vec::with_capacity(10 + waypoints.len() * joints * 8);
+    let mut raw = Vec::with_capacity(HEADER + waypoints.len() * joints * 8 + 4);
     raw.extend_from_slice(MAGIC);
     raw.push(VERSION);
     raw.push(joints as u8);
@@ -22,44 +26,39 @@ pub fn encode_waypoints(waypoints: &[Vec<f64>], joints: usize) -> Vec<u8> {
             raw.extend_from_slice(&v.to_le_bytes());
         }
     }
-    COMPRESSOR
-        .with(|c| c.borrow_mut().compress(&raw))
-        .unwrap_or_else(|e| panic!("zstd compression of an in-memory buffer failed: {e}"))
-}
-
-thread_local! {
-    // One context per thread: creating one costs more than compressing a path.
-    static COMPRESSOR: std::cell::RefCell<zstd::bulk::Compressor<'static>> =
-        std::cell::RefCell::new({
-            let mut c = zstd::bulk::Compressor::new(3)
-                .unwrap_or_else(|e| panic!("zstd level 3 context: {e}"));
-            c.include_checksum(true)
-                .unwrap_or_else(|e| panic!("zstd checksum flag: {e}"));
-            c
-        });
+    let crc = scene::codec::crc32(&raw);
+    raw.extend_from_slice(&crc.to_le_bytes());
+    raw
 }
 
 /// Decodes what [`encode_waypoints`] wrote; `field` names the blob in errors.
 pub fn decode_waypoints(blob: &[u8], field: &str) -> Result<Vec<Vec<f64>>> {
-    let raw = zstd::stream::decode_all(blob)
-        .map_err(|e| invalid(field, format!("not a waypoint blob: {e}")))?;
-    if raw.len() < 10 || &raw[..4] != MAGIC {
-        return Err(invalid(field, "not a waypoint blob (bad magic)"));
-    }
-    if raw[4] != VERSION {
+    if blob.len() < HEADER + 4 || &blob[..4] != MAGIC {
         return Err(invalid(
             field,
-            format!("unknown waypoint format version {}", raw[4]),
+            "not a waypoint blob (bad magic or truncated)",
         ));
     }
-    let joints = raw[5] as usize;
-    let n = u32::from_le_bytes([raw[6], raw[7], raw[8], raw[9]]) as usize;
-    if raw.len() != 10 + n * joints * 8 {
+    let (body, tail) = blob.split_at(blob.len() - 4);
+    if scene::codec::crc32(body).to_le_bytes() != tail {
+        return Err(invalid(
+            field,
+            "waypoint blob checksum mismatch (corrupt or truncated)",
+        ));
+    }
+    if body[4] != VERSION {
+        return Err(invalid(
+            field,
+            format!("unknown waypoint format version {}", body[4]),
+        ));
+    }
+    let joints = body[5] as usize;
+    let n = u32::from_le_bytes([body[6], body[7], body[8], body[9]]) as usize;
+    if joints == 0 || body.len() != HEADER + n * joints * 8 {
         return Err(invalid(field, "waypoint blob has the wrong length"));
     }
-    Ok(raw[10..]
-        .chunks_exact(8 * joints.max(1))
-        .take(n)
+    Ok(body[HEADER..]
+        .chunks_exact(8 * joints)
         .map(|w| {
             w.chunks_exact(8)
                 .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
@@ -84,21 +83,20 @@ mod tests {
                 .collect::<Vec<_>>(),
             w.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>()
         );
-        // A flipped bit is either detected or harmless (zstd ignores its frame header's unused
-        // bit): it never yields different values.
+        // Every single flipped bit and every truncation is detected.
         for i in 0..blob.len() {
             for bit in 0..8 {
                 let mut bad = blob.clone();
                 bad[i] ^= 1 << bit;
-                if let Ok(v) = decode_waypoints(&bad, "w") {
-                    assert_eq!(
-                        v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>(),
-                        w.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>(),
-                        "flip of bit {bit} of byte {i} changed the values"
-                    );
-                }
+                assert!(
+                    decode_waypoints(&bad, "w").is_err(),
+                    "bit {bit} of byte {i}"
+                );
             }
+            assert!(
+                decode_waypoints(&blob[..i], "w").is_err(),
+                "truncated to {i}"
+            );
         }
-        assert!(decode_waypoints(&blob[..blob.len() - 1], "w").is_err());
     }
 }

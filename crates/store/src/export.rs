@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, StoreError};
 use crate::store::Store;
-use crate::types::{NewEntry, NewTrajectory, StoredEntry};
+use crate::types::{NewEntry, StoredEntry};
 
 const FORMAT: &str = "aad-action-data";
 const VERSION: u32 = 1;
@@ -50,17 +50,7 @@ pub fn to_new_entry(e: &StoredEntry) -> NewEntry {
         map: e.map.clone(),
         source: e.source.clone(),
         scene: e.scene.clone(),
-        trajectories: e
-            .trajectories
-            .iter()
-            .map(|t| NewTrajectory {
-                goal: t.goal,
-                joint_names: t.joint_names.clone(),
-                waypoints: t.waypoints.clone(),
-                swept: t.swept.clone(),
-                duration_s: t.duration_s,
-            })
-            .collect(),
+        trajectories: e.trajectories.clone(),
     }
 }
 
@@ -69,7 +59,7 @@ pub fn export(store: &Store, to: &Path) -> Result<u64> {
     if to.exists() {
         return Err(file_err(to, "already exists"));
     }
-    let entries = store.load_all()?;
+    let entries = store.load_all_with_scenes()?;
     let tmp = to.with_extension("partial");
     let file = std::fs::File::create(&tmp).map_err(|e| file_err(&tmp, e))?;
     let mut z = zstd::Encoder::new(file, 3).map_err(|e| file_err(&tmp, e))?;

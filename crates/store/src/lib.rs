@@ -19,6 +19,6 @@ pub use error::{Result, StoreError};
 pub use export::{ImportReport, export, import};
 pub use store::{Store, now_ms};
 pub use types::{
-    GoalPose, Inserted, Job, JobState, NewEntry, NewTrajectory, Outcome, Source, SourceKind, Stats,
-    StoredEntry, StoredTrajectory,
+    GoalPose, Inserted, Job, JobState, NewEntry, Outcome, Source, SourceKind, Stats, StoredEntry,
+    TrajectoryRecord,
 };

@@ -15,7 +15,7 @@ use crate::error::{Result, StoreError, invalid};
 use crate::migrate;
 use crate::types::{
     GoalPose, Inserted, Job, JobState, NewEntry, Outcome, Source, SourceKind, Stats, StoredEntry,
-    StoredTrajectory,
+    TrajectoryRecord,
 };
 
 /// How long a connection waits for another writer before giving up.
@@ -145,19 +145,38 @@ impl Store {
             as u64)
     }
 
-    /// Every entry, in sequence order (what the retrieval index loads at start-up).
+    /// Every entry, in sequence order, without the scene JSON (what the retrieval index loads at
+    /// start-up).
+    ///
+    /// # Performance
+    /// See `docs/PERFORMANCE.md` (`load_all/100k_entries`).
     pub fn load_all(&self) -> Result<Vec<StoredEntry>> {
-        self.load_since(0)
+        self.load(0, false)
     }
 
-    /// The entries with a sequence number above `sequence`, in order (what an index that has seen
-    /// everything up to `sequence` needs to catch up).
+    /// The entries with a sequence number above `sequence`, in order, without the scene JSON
+    /// (what an index that has seen everything up to `sequence` needs to catch up).
     pub fn load_since(&self, sequence: i64) -> Result<Vec<StoredEntry>> {
+        self.load(sequence, false)
+    }
+
+    /// Every entry with its scene JSON (for export).
+    pub fn load_all_with_scenes(&self) -> Result<Vec<StoredEntry>> {
+        self.load(0, true)
+    }
+
+    fn load(&self, sequence: i64, with_scene: bool) -> Result<Vec<StoredEntry>> {
+        // One read transaction: entries and trajectories from the same snapshot.
+        let tx = self.conn.unchecked_transaction()?;
         let mut entries: Vec<StoredEntry> = Vec::new();
-        let mut st = self.conn.prepare_cached(
+        let sql = if with_scene {
             "SELECT id, content_hash, tile_ix, tile_iy, map, source_kind, source_id, condition, \
-             seed, scene, created_at_ms FROM entries WHERE id > ?1 ORDER BY id",
-        )?;
+             seed, scene, created_at_ms FROM entries WHERE id > ?1 ORDER BY id"
+        } else {
+            "SELECT id, content_hash, tile_ix, tile_iy, map, source_kind, source_id, condition, \
+             seed, NULL, created_at_ms FROM entries WHERE id > ?1 ORDER BY id"
+        };
+        let mut st = tx.prepare_cached(sql)?;
         let mut rows = st.query([sequence])?;
         while let Some(r) = rows.next()? {
             let id: i64 = r.get(0)?;
@@ -188,7 +207,10 @@ impl Store {
             });
         }
         drop(rows);
-        let mut st = self.conn.prepare_cached(
+        drop(st);
+        // Every trajectory of a database usually has the same joint names: parse each text once.
+        let mut names_cache: Vec<(String, Vec<String>)> = Vec::new();
+        let mut st = tx.prepare_cached(
             "SELECT entry_id, ordinal, goal_x, goal_y, goal_z, goal_qx, goal_qy, goal_qz, goal_qw, \
              joint_names, waypoints, swept, duration_s FROM trajectories WHERE entry_id > ?1 \
              ORDER BY entry_id, ordinal",
@@ -201,34 +223,52 @@ impl Store {
                 k += 1;
             }
             if k == entries.len() || entries[k].id != entry {
-                // Written after the entries query ran: the next catch-up gets both.
+                // Cannot happen in one snapshot (an entry commits with its trajectories).
                 continue;
             }
-            let names: String = r.get(9)?;
-            let blob: Vec<u8> = r.get(10)?;
+            let names_text = r.get_ref(9)?.as_str().map_err(rusqlite::Error::from)?;
+            let joint_names = match names_cache.iter().find(|(t, _)| t == names_text) {
+                Some((_, n)) => n.clone(),
+                None => {
+                    let parsed: Vec<String> =
+                        serde_json::from_str(names_text).map_err(|e| StoreError::Unreadable {
+                            what: "joint names",
+                            entry,
+                            message: e.to_string(),
+                        })?;
+                    names_cache.push((names_text.to_string(), parsed.clone()));
+                    parsed
+                }
+            };
+            let blob = r.get_ref(10)?.as_blob().map_err(rusqlite::Error::from)?;
             let unreadable = |what, message: String| StoreError::Unreadable {
                 what,
                 entry,
                 message,
             };
-            entries[k].trajectories.push(StoredTrajectory {
-                ordinal: r.get(1)?,
+            let ordinal: usize = r.get(1)?;
+            if ordinal != entries[k].trajectories.len() {
+                return Err(unreadable(
+                    "trajectory ordinals",
+                    format!("{ordinal} out of sequence"),
+                ));
+            }
+            entries[k].trajectories.push(TrajectoryRecord {
                 goal: GoalPose {
                     position: [r.get(2)?, r.get(3)?, r.get(4)?],
                     orientation: [r.get(5)?, r.get(6)?, r.get(7)?, r.get(8)?],
                 },
-                joint_names: serde_json::from_str(&names)
-                    .map_err(|e| unreadable("joint names", e.to_string()))?,
-                waypoints: decode_waypoints(&blob, "waypoints")
+                joint_names,
+                waypoints: decode_waypoints(blob, "waypoints")
                     .map_err(|e| unreadable("waypoints", e.to_string()))?,
                 swept: r.get(11)?,
                 duration_s: r.get(12)?,
             });
         }
-        // An entry whose trajectories were not visible yet is left for the next catch-up.
-        if let Some(pos) = entries.iter().position(|e| e.trajectories.is_empty()) {
-            entries.truncate(pos);
-        }
+        drop(rows);
+        drop(st);
+        tx.finish()?;
+        // (An entry always commits with its trajectories, so in one snapshot none is empty.)
         Ok(entries)
     }
 

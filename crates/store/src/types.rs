@@ -53,9 +53,9 @@ pub struct GoalPose {
     pub orientation: [f64; 4],
 }
 
-/// One trajectory of an entry, ready to be stored.
+/// One trajectory of an entry, as it is stored and loaded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NewTrajectory {
+pub struct TrajectoryRecord {
     /// The goal hand pose the trajectory ends on.
     pub goal: GoalPose,
     /// Joint names, in the order of the waypoint values.
@@ -80,7 +80,7 @@ pub struct NewEntry {
     /// The scene (JSON), when known.
     pub scene: Option<String>,
     /// At least one trajectory.
-    pub trajectories: Vec<NewTrajectory>,
+    pub trajectories: Vec<TrajectoryRecord>,
 }
 
 fn finite(field: impl Fn() -> String, v: f64) -> Result<()> {
@@ -91,7 +91,7 @@ fn finite(field: impl Fn() -> String, v: f64) -> Result<()> {
     }
 }
 
-impl NewTrajectory {
+impl TrajectoryRecord {
     /// Checks the trajectory's own consistency: joint names present and distinct, every waypoint
     /// of that many finite values, at least two waypoints, a finite unit-quaternion goal, a
     /// decodable swept-voxel map and a finite non-negative duration. (Limits and joint names
@@ -222,23 +222,6 @@ impl NewEntry {
     }
 }
 
-/// A stored trajectory.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct StoredTrajectory {
-    /// Its position in the entry.
-    pub ordinal: u32,
-    /// The goal hand pose.
-    pub goal: GoalPose,
-    /// Joint names.
-    pub joint_names: Vec<String>,
-    /// The path.
-    pub waypoints: Vec<Vec<f64>>,
-    /// Swept voxels (voxel codec blob).
-    pub swept: Vec<u8>,
-    /// Duration at full speed, seconds.
-    pub duration_s: f64,
-}
-
 /// A stored entry, as the retrieval index loads it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StoredEntry {
@@ -256,8 +239,8 @@ pub struct StoredEntry {
     pub scene: Option<String>,
     /// Creation time, Unix milliseconds.
     pub created_at_ms: i64,
-    /// Trajectories in ordinal order.
-    pub trajectories: Vec<StoredTrajectory>,
+    /// Trajectories; a trajectory's index here is its ordinal (feedback refers to it).
+    pub trajectories: Vec<TrajectoryRecord>,
 }
 
 /// What an insert did with one entry.

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use scene::{GridSpec, VoxelMap};
 use store::{
-    GoalPose, JobState, NewEntry, NewTrajectory, Outcome, Source, SourceKind, Store, StoreError,
+    GoalPose, JobState, NewEntry, Outcome, Source, SourceKind, Store, StoreError, TrajectoryRecord,
 };
 
 /// A fresh directory for one test's files.
@@ -54,7 +54,7 @@ fn entry(seed: usize) -> NewEntry {
         },
         scene: Some(format!("{{\"seed\": {seed}}}")),
         trajectories: (0..2)
-            .map(|t| NewTrajectory {
+            .map(|t| TrajectoryRecord {
                 goal: GoalPose {
                     position: [0.3 + 0.001 * s, 0.15, -0.035],
                     orientation: [0.0, FRAC_1_SQRT_2, 0.0, FRAC_1_SQRT_2],
@@ -138,9 +138,17 @@ fn entries_round_trip_duplicates_are_stored_once_and_load_since_catches_up() {
     assert!(ins2[0].duplicate && !ins2[1].duplicate && ins2[2].duplicate);
     assert_eq!(ins2[1].id, ins2[2].id);
     assert_eq!(s.entry_count().unwrap(), 11);
-    // Everything comes back as it went in, bit for bit.
-    let all = s.load_all().unwrap();
+    // Everything comes back as it went in, bit for bit (the index view leaves the scene out).
+    let all = s.load_all_with_scenes().unwrap();
     assert_eq!(all.len(), 11);
+    let index = s.load_all().unwrap();
+    assert!(index.iter().all(|e| e.scene.is_none()));
+    for (a, b) in index.iter().zip(&all) {
+        assert_eq!(
+            (a.id, &a.map, &a.trajectories),
+            (b.id, &b.map, &b.trajectories)
+        );
+    }
     for (stored, new) in all.iter().zip(batch.iter().chain([&entry(10)])) {
         assert_eq!(&store::export::to_new_entry(stored), new);
         assert_eq!(stored.content_hash, new.content_hash());
