@@ -9,5 +9,6 @@ mod grasping;
 mod kinematics;
 mod planning;
 mod reference;
+mod retrieval;
 mod scenes;
 mod voxel;

@@ -10,6 +10,7 @@
 
 pub mod entry;
 pub mod generate;
+pub mod index;
 pub mod plan;
 pub mod stats;
 pub mod worker;

@@ -157,39 +157,26 @@ fn the_worker_plans_queued_scenes_and_fails_bad_ones_with_a_reason() {
     off["goal"]["x"] = serde_json::json!(5.0); // far off the table
     let bad = d.join("bad.json");
     std::fs::write(&bad, off.to_string()).unwrap();
-    let j1 = run(&[
-        "submit",
-        "--db",
-        db_s,
-        "--scene",
-        good.to_str().unwrap(),
-        "--by",
-        "robot-1",
-        "--key",
-        "k",
-    ]);
-    let j1b = run(&[
-        "submit",
-        "--db",
-        db_s,
-        "--scene",
-        good.to_str().unwrap(),
-        "--by",
-        "robot-1",
-        "--key",
-        "k",
-    ]);
+    let submit = |scene: &Path, by: &str, key: Option<&str>| {
+        let mut args = vec![
+            "submit",
+            "--db",
+            db_s,
+            "--scene",
+            scene.to_str().unwrap(),
+            "--by",
+            by,
+        ];
+        if let Some(k) = key {
+            args.extend(["--key", k]);
+        }
+        run(&args)
+    };
+    let j1 = submit(&good, "robot-1", Some("k"));
+    let j1b = submit(&good, "robot-1", Some("k"));
     assert_eq!(j1["job"]["id"], j1b["job"]["id"]);
     assert_eq!(j1b["existing"], true);
-    let j2 = run(&[
-        "submit",
-        "--db",
-        db_s,
-        "--scene",
-        bad.to_str().unwrap(),
-        "--by",
-        "robot-2",
-    ]);
+    let j2 = submit(&bad, "robot-2", None);
     let w = run(&["worker", "--db", db_s, "--until-empty"]);
     assert_eq!(
         (

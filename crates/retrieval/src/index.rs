@@ -1,0 +1,404 @@
+//! [`Index`]: the Action Data in memory, and the paper's query pipeline over it.
+//!
+//! Layout: entries are numbered densely as they are inserted; each keeps its arrangement map in
+//! one [`MapArena`] (runs of occupied voxels). Trajectories are grouped by the goal tile of their
+//! goal hand position (map frame); per tile the *distinct* goal positions sit in a kiddo k-d tree
+//! (identical positions — every entry of the paper's condition 1 — share one point, which also
+//! keeps kiddo's buckets from overflowing), each point listing its trajectories.
+//!
+//! # Performance
+//! A `paper` query costs one smoothing (~7 µs), one k-NN in one tile, `k` pose tests and one Eq. 5
+//! per surviving candidate (runs and prefix sums). See `docs/PERFORMANCE.md`.
+
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+use kiddo::{KdTree, SquaredEuclidean};
+use robot::Iso;
+use scene::{GridSpec, Kernel, MapArena, TileId, Tiling, VoxelMap, smooth};
+use serde::Serialize;
+
+use crate::pose::{PoseFilter, pose_filter_accepts};
+
+/// Why the index refused something.
+#[derive(Debug, thiserror::Error)]
+pub enum RetrievalError {
+    /// An entry or a query does not fit the index (grid, joint count, non-finite pose...).
+    #[error("{field}: {message}")]
+    Invalid {
+        /// The field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+fn invalid(field: impl Into<String>, message: impl Into<String>) -> RetrievalError {
+    RetrievalError::Invalid {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+/// One trajectory as the index receives it.
+#[derive(Clone, Debug)]
+pub struct IndexTrajectory {
+    /// The goal hand pose (robot root frame).
+    pub goal: Iso,
+    /// The path's waypoints.
+    pub waypoints: Vec<Vec<f64>>,
+}
+
+/// One entry as the index receives it (decoded from the store by the caller).
+#[derive(Clone, Debug)]
+pub struct IndexEntry {
+    /// The store's sequence number.
+    pub id: i64,
+    /// The arrangement map (goal excluded).
+    pub map: VoxelMap,
+    /// Its trajectories (index = ordinal).
+    pub trajectories: Vec<IndexTrajectory>,
+}
+
+struct Stored {
+    id: i64,
+    map: usize,
+    trajectories: Vec<IndexTrajectory>,
+}
+
+#[derive(Default)]
+struct Tile {
+    tree: KdTree<f64, 3>,
+    /// Per k-d tree point: the trajectories `(entry, ordinal)` whose goal is there.
+    points: Vec<Vec<(u32, u16)>>,
+    by_position: HashMap<[u64; 3], u64>,
+}
+
+/// Options of a query.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct QueryOptions {
+    /// `k` of the k-NN step (the paper's first extraction step).
+    pub k: usize,
+    /// The pose filter (Eq. 2–4).
+    pub pose: PoseFilter,
+}
+
+impl Default for QueryOptions {
+    fn default() -> Self {
+        QueryOptions {
+            k: 64,
+            pose: PoseFilter::default(),
+        }
+    }
+}
+
+/// The stages of the pipeline, for counts, times and "which stage emptied the set".
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stage {
+    /// The goal hand position's tile (class).
+    Tile,
+    /// k-NN on goal hand positions within the tile.
+    Knn,
+    /// The pose filter.
+    PoseFilter,
+}
+
+/// Per-stage candidate counts and times of one query.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Diagnostics {
+    /// The tile of the goal, `[ix, iy]`, if it is on the tiled table.
+    pub tile: Option<[u16; 2]>,
+    /// Trajectories in that tile.
+    pub in_tile: usize,
+    /// Trajectories after k-NN.
+    pub after_knn: usize,
+    /// Trajectories after the pose filter (the paper's Reconstructed Action Data).
+    pub after_pose_filter: usize,
+    /// Smoothing the current map (Eq. 1).
+    pub smooth_time: Duration,
+    /// Tile, k-NN and pose filter.
+    pub select_time: Duration,
+    /// Eq. 5 over the candidates and the choice of the best.
+    pub score_time: Duration,
+}
+
+/// A retrieved trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Answer {
+    /// The store's entry id.
+    pub entry: i64,
+    /// The trajectory's ordinal in the entry.
+    pub ordinal: u16,
+    /// Its similarity S (Eq. 5).
+    pub similarity: f64,
+    /// Its stored goal hand pose.
+    pub goal: robot::Pose,
+    /// Its waypoints.
+    pub waypoints: Vec<Vec<f64>>,
+}
+
+/// "No usable sample" (the paper's failure class), and which stage emptied the candidate set.
+#[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
+#[error("no usable sample: no candidate left after the {stage:?} stage")]
+pub struct NoUsableSample {
+    /// The stage after which nothing was left.
+    pub stage: Stage,
+}
+
+/// The in-memory index.
+pub struct Index {
+    grid: GridSpec,
+    tiling: Tiling,
+    kernel: Kernel,
+    /// Robot root (WAIST) → map (TABLE) frame.
+    to_map: Iso,
+    joints: usize,
+    arena: MapArena,
+    entries: Vec<Stored>,
+    tiles: HashMap<TileId, Tile>,
+    trajectories: usize,
+    last_id: i64,
+}
+
+impl std::fmt::Debug for Index {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Index")
+            .field("entries", &self.entries.len())
+            .field("trajectories", &self.trajectories)
+            .field("tiles", &self.tiles.len())
+            .finish()
+    }
+}
+
+impl Index {
+    /// An empty index for maps on `grid`, classes from `tiling`, smoothing with `kernel`,
+    /// trajectories of `joints` joints, and the table (map frame) at `table_pose` in the robot's
+    /// root frame.
+    pub fn new(
+        grid: GridSpec,
+        tiling: Tiling,
+        kernel: Kernel,
+        table_pose: Iso,
+        joints: usize,
+    ) -> Self {
+        Index {
+            grid,
+            tiling,
+            kernel,
+            to_map: table_pose.inverse(),
+            joints,
+            arena: MapArena::new(),
+            entries: Vec::new(),
+            tiles: HashMap::new(),
+            trajectories: 0,
+            last_id: 0,
+        }
+    }
+
+    /// Entries indexed.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether the index is empty.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// Trajectories indexed.
+    pub fn trajectory_count(&self) -> usize {
+        self.trajectories
+    }
+
+    /// The highest store sequence number indexed (what to catch up from).
+    pub fn last_id(&self) -> i64 {
+        self.last_id
+    }
+
+    /// The tile of a goal hand position given in the robot's root frame.
+    pub fn tile_of(&self, goal: &Iso) -> Option<TileId> {
+        let p = self.to_map * nalgebra::Point3::from(goal.translation.vector);
+        self.tiling.tile_of([p.x, p.y])
+    }
+
+    /// Adds an entry. Entries must come in increasing id order (as the store returns them); an
+    /// entry already indexed (id not above [`Index::last_id`]) is refused.
+    pub fn insert(&mut self, e: IndexEntry) -> Result<(), RetrievalError> {
+        if e.id <= self.last_id {
+            return Err(invalid(
+                "id",
+                format!("entry {} is not after {}", e.id, self.last_id),
+            ));
+        }
+        if e.map.spec() != self.grid {
+            return Err(invalid("map", "the map's grid is not the index's grid"));
+        }
+        if e.trajectories.is_empty() {
+            return Err(invalid(
+                "trajectories",
+                "an entry needs at least one trajectory",
+            ));
+        }
+        let mut placed = Vec::with_capacity(e.trajectories.len());
+        for (k, t) in e.trajectories.iter().enumerate() {
+            if t.waypoints.iter().any(|w| w.len() != self.joints) {
+                return Err(invalid(
+                    format!("trajectories[{k}].waypoints"),
+                    format!("every waypoint needs {} joint values", self.joints),
+                ));
+            }
+            let p = t.goal.translation.vector;
+            if !p.iter().all(|v| v.is_finite()) {
+                return Err(invalid(format!("trajectories[{k}].goal"), "not finite"));
+            }
+            let tile = self.tile_of(&t.goal).ok_or_else(|| {
+                invalid(
+                    format!("trajectories[{k}].goal"),
+                    "the goal hand position is outside the tiled table area",
+                )
+            })?;
+            placed.push(tile);
+        }
+        let n = self.entries.len() as u32;
+        for (k, (t, tile)) in e.trajectories.iter().zip(placed).enumerate() {
+            let p = t.goal.translation.vector;
+            let key = [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+            let slot = self.tiles.entry(tile).or_default();
+            let point = match slot.by_position.get(&key) {
+                Some(&i) => i,
+                None => {
+                    let i = slot.points.len() as u64;
+                    slot.tree.add(&[p.x, p.y, p.z], i);
+                    slot.points.push(Vec::new());
+                    slot.by_position.insert(key, i);
+                    i
+                }
+            };
+            slot.points[point as usize].push((n, k as u16));
+        }
+        let map = self.arena.push(&e.map);
+        self.trajectories += e.trajectories.len();
+        self.last_id = e.id;
+        self.entries.push(Stored {
+            id: e.id,
+            map,
+            trajectories: e.trajectories,
+        });
+        Ok(())
+    }
+
+    /// The paper's pipeline (mode `paper`): smooth `current` (Eq. 1) → tile of `goal` → k-NN on
+    /// the goal hand position → pose filter (Eq. 2–4) → S (Eq. 5) → the best candidate. `goal` is
+    /// in the robot's root frame; `current` is the current arrangement map (goal excluded).
+    pub fn query_paper(
+        &self,
+        current: &VoxelMap,
+        goal: &Iso,
+        opts: &QueryOptions,
+    ) -> Result<(Result<Answer, NoUsableSample>, Diagnostics), RetrievalError> {
+        if current.spec() != self.grid {
+            return Err(invalid(
+                "map",
+                "the current map's grid is not the index's grid",
+            ));
+        }
+        let p = goal.translation.vector;
+        if !p
+            .iter()
+            .chain(goal.rotation.coords.iter())
+            .all(|v| v.is_finite())
+        {
+            return Err(invalid("goal", "pose must be finite"));
+        }
+        if opts.k == 0 {
+            return Err(invalid("k", "must be at least 1"));
+        }
+        let mut d = Diagnostics::default();
+        let t0 = Instant::now();
+        let smoothed = smooth(current, &self.kernel);
+        d.smooth_time = t0.elapsed();
+        let t1 = Instant::now();
+        let tile = self.tile_of(goal);
+        d.tile = tile.map(|t| [t.ix, t.iy]);
+        let Some(slot) = tile.and_then(|t| self.tiles.get(&t)) else {
+            d.select_time = t1.elapsed();
+            return Ok((Err(NoUsableSample { stage: Stage::Tile }), d));
+        };
+        d.in_tile = slot.points.iter().map(Vec::len).sum();
+        // k nearest trajectories by goal position: nearest distinct points until k are covered.
+        let mut knn: Vec<(u32, u16)> = Vec::with_capacity(opts.k);
+        let mut want = opts.k.min(slot.points.len());
+        loop {
+            knn.clear();
+            let near = slot
+                .tree
+                .nearest_n::<SquaredEuclidean>(&[p.x, p.y, p.z], want);
+            for nb in &near {
+                for &t in &slot.points[nb.item as usize] {
+                    if knn.len() < opts.k {
+                        knn.push(t);
+                    }
+                }
+            }
+            if knn.len() >= opts.k || want >= slot.points.len() {
+                break;
+            }
+            want = (want * 2).min(slot.points.len());
+        }
+        d.after_knn = knn.len();
+        let candidates: Vec<(u32, u16)> = knn
+            .into_iter()
+            .filter(|&(e, k)| {
+                let stored = &self.entries[e as usize].trajectories[k as usize].goal;
+                pose_filter_accepts(&opts.pose, goal, stored)
+            })
+            .collect();
+        d.after_pose_filter = candidates.len();
+        d.select_time = t1.elapsed();
+        if candidates.is_empty() {
+            let stage = if d.after_knn == 0 {
+                Stage::Knn
+            } else {
+                Stage::PoseFilter
+            };
+            return Ok((Err(NoUsableSample { stage }), d));
+        }
+        let t2 = Instant::now();
+        // Highest S; ties go to the lowest entry id (the oldest), then the lowest ordinal.
+        let mut best: Option<(f64, u32, u16)> = None;
+        for (e, k) in candidates {
+            let s = self
+                .arena
+                .similarity(&smoothed, self.entries[e as usize].map);
+            let better = match best {
+                None => true,
+                Some((bs, be, bk)) => s > bs || (s == bs && (e, k) < (be, bk)),
+            };
+            if better {
+                best = Some((s, e, k));
+            }
+        }
+        d.score_time = t2.elapsed();
+        let Some((s, e, k)) = best else {
+            return Ok((
+                Err(NoUsableSample {
+                    stage: Stage::PoseFilter,
+                }),
+                d,
+            ));
+        };
+        let stored = &self.entries[e as usize];
+        let t = &stored.trajectories[k as usize];
+        Ok((
+            Ok(Answer {
+                entry: stored.id,
+                ordinal: k,
+                similarity: s,
+                goal: robot::Pose::from_iso(&t.goal),
+                waypoints: t.waypoints.clone(),
+            }),
+            d,
+        ))
+    }
+}
