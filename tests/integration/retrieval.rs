@@ -6,7 +6,7 @@ use std::sync::Arc;
 use ingest::GenerateSpec;
 use nalgebra::{Translation3, Vector3};
 use planner::GraspOptions;
-use retrieval::{Index, QueryOptions, Stage};
+use retrieval::{Index, Mode, QueryOptions, Stage};
 use robot::{Iso, Robot};
 use scene::{Scenario, Scene};
 use store::Store;
@@ -64,7 +64,7 @@ fn a_stored_scene_retrieves_its_own_entry_and_the_pose_filter_cuts_at_its_thresh
             }
             .to_iso("goal")
             .unwrap();
-            let (answer, d) = index.query_paper(&current, &goal, &opts).unwrap();
+            let (answer, d) = index.query(&current, &goal, &opts).unwrap();
             let a = answer.unwrap_or_else(|n| panic!("entry {}: {n} ({d:?})", e.id));
             assert_eq!(a.entry, e.id, "{d:?}");
             assert_eq!(a.ordinal as usize, k);
@@ -90,26 +90,22 @@ fn a_stored_scene_retrieves_its_own_entry_and_the_pose_filter_cuts_at_its_thresh
             goal.rotation,
         )
     };
-    let (near, _) = index
-        .query_paper(&current, &shifted(0.0029), &opts)
-        .unwrap();
+    let (near, _) = index.query(&current, &shifted(0.0029), &opts).unwrap();
     assert_eq!(near.unwrap().entry, e.id);
-    let (far, d) = index
-        .query_paper(&current, &shifted(0.0031), &opts)
-        .unwrap();
+    let (far, d) = index.query(&current, &shifted(0.0031), &opts).unwrap();
     let none = far.unwrap_err();
     assert_eq!(none.stage, Stage::PoseFilter, "{d:?}");
     assert!(d.after_knn > 0 && d.after_pose_filter == 0);
     assert!(none.to_string().contains("no usable sample"));
     // Off the table: no class.
     let off = Iso::from_parts(Translation3::new(2.0, 0.0, 0.0), goal.rotation);
-    let (r, d) = index.query_paper(&current, &off, &opts).unwrap();
+    let (r, d) = index.query(&current, &off, &opts).unwrap();
     assert_eq!(r.unwrap_err().stage, Stage::Tile);
     assert_eq!(d.tile, None);
     // Bad input is an error, not an answer.
     assert!(
         index
-            .query_paper(&current, &goal, &QueryOptions { k: 0, ..opts })
+            .query(&current, &goal, &QueryOptions { k: 0, ..opts })
             .is_err()
     );
     // Entries only go in once, in order.
@@ -135,7 +131,7 @@ fn condition_1_goals_all_at_one_position_share_one_kd_tree_point() {
     .to_iso("goal")
     .unwrap();
     let (a, d) = index
-        .query_paper(
+        .query(
             &current,
             &goal,
             &QueryOptions {
@@ -153,4 +149,75 @@ fn condition_1_goals_all_at_one_position_share_one_kd_tree_point() {
         &scene::SparseMap::from(&current),
     );
     assert!(a.similarity >= own - 1e-9, "{} < {own}", a.similarity);
+}
+
+#[test]
+fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
+    // Condition 1: every entry has the same goal, so every entry with the same grasp is a
+    // candidate; the current scenes are other seeded condition-1 scenes.
+    let (sc, st, index) = build("1", 40, 0, "swept");
+    let stored = st.load_all().unwrap();
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let (mut paper_hits, mut swept_hits, mut queries) = (0, 0, 0);
+    for seed in 1000..1030 {
+        let scene = scene::random_scene(&sc, &robot, "1", seed).unwrap();
+        let current = scene.map(&sc, false).unwrap();
+        let t0 = &stored[0].trajectories[0];
+        let goal = robot::Pose {
+            position: t0.goal.position,
+            orientation: t0.goal.orientation,
+        }
+        .to_iso("goal")
+        .unwrap();
+        let opts = QueryOptions {
+            k: 1000,
+            ..QueryOptions::default()
+        };
+        let (paper, _) = index.query(&current, &goal, &opts).unwrap();
+        let (swept, d) = index
+            .query(
+                &current,
+                &goal,
+                &QueryOptions {
+                    mode: Mode::Swept,
+                    ..opts
+                },
+            )
+            .unwrap();
+        let (paper, swept) = (paper.unwrap(), swept.unwrap());
+        // Brute force over every stored trajectory to this goal: the fewest swept voxels that
+        // meet the current map.
+        let overlap = |entry: i64, ordinal: u16| {
+            let e = stored.iter().find(|e| e.id == entry).unwrap();
+            let m = scene::codec::decode(&e.trajectories[ordinal as usize].swept).unwrap();
+            m.words()
+                .iter()
+                .zip(current.words())
+                .map(|(a, b)| (a & b).count_ones() as usize)
+                .sum::<usize>()
+        };
+        let mut best = usize::MAX;
+        let mut free = 0;
+        for e in &stored {
+            for (k, t) in e.trajectories.iter().enumerate() {
+                if t.goal == t0.goal {
+                    let o = overlap(e.id, k as u16);
+                    best = best.min(o);
+                    free += usize::from(o == 0);
+                }
+            }
+        }
+        assert_eq!(swept.swept_overlap, Some(best), "scene {seed}");
+        assert_eq!(overlap(swept.entry, swept.ordinal), best);
+        assert_eq!(d.swept_free, Some(free), "scene {seed}");
+        assert_eq!(paper.swept_overlap, None);
+        queries += 1;
+        paper_hits += usize::from(overlap(paper.entry, paper.ordinal) > 0);
+        swept_hits += usize::from(best > 0);
+    }
+    println!(
+        "{queries} condition-1 queries: the paper's choice sweeps through an obstacle voxel in \
+         {paper_hits}, the swept mode's in {swept_hits} (where no candidate is free)"
+    );
+    assert!(swept_hits <= paper_hits);
 }

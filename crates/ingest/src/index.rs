@@ -18,9 +18,12 @@ pub fn index_entry(e: &StoredEntry) -> Result<IndexEntry, String> {
             }
             .to_iso(&format!("entry {} trajectory {k} goal", e.id))
             .map_err(|err| err.to_string())?;
+            let swept = scene::codec::decode(&t.swept)
+                .map_err(|err| format!("entry {} trajectory {k}: swept: {err}", e.id))?;
             Ok(IndexTrajectory {
                 goal,
                 waypoints: t.waypoints.clone(),
+                swept,
             })
         })
         .collect::<Result<_, String>>()?;

@@ -1,4 +1,4 @@
-//! Criterion benchmarks of the `paper` query at 1,000, 10,000, 50,000 and 100,000 condition-2
+//! Criterion benchmarks of the `paper` and `swept` queries at 1,000, 10,000, 50,000 and 100,000 condition-2
 //! entries, one thread. Entries are built from 500 seeded condition-2 scenes (their real
 //! arrangement maps and grasp poses, 1.7 trajectories of 5 waypoints per entry on average); entry
 //! `i` uses scene `i % 500` with its goal moved along the table's x by a seeded offset within
@@ -15,7 +15,7 @@ use std::sync::Arc;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Translation3, Vector3};
 use rand::{Rng, SeedableRng};
-use retrieval::{Index, IndexEntry, IndexTrajectory, QueryOptions};
+use retrieval::{Index, IndexEntry, IndexTrajectory, Mode, QueryOptions};
 use robot::{Iso, Robot};
 use scene::{Scenario, VoxelMap, random_scene};
 
@@ -33,6 +33,7 @@ fn rss_bytes() -> u64 {
 struct Template {
     map: VoxelMap,
     goals: Vec<Iso>,
+    swept: VoxelMap,
 }
 
 fn bench(c: &mut Criterion) {
@@ -42,13 +43,22 @@ fn bench(c: &mut Criterion) {
     let templates: Vec<Template> = (0..500)
         .map(|s| {
             let scene = random_scene(&sc, &robot, "2", s).expect("scene");
+            // A swept volume of the size real ones have: the arm from `home` to a configuration
+            // of the scene's first grasp (or `home` alone when IK has none).
+            let goals: Vec<Iso> = scene.grasp_candidates(&sc).iter().map(|g| g.pose).collect();
+            let end = robot::ik::solve(&robot, &goals[0], &robot::ik::IkOptions::default(), None)
+                .expect("ik")
+                .into_iter()
+                .next()
+                .map_or(home.clone(), |s| s.joints);
             Template {
                 map: scene.map(&sc, false).expect("map"),
-                goals: scene.grasp_candidates(&sc).iter().map(|g| g.pose).collect(),
+                swept: scene::swept_map(&sc, &robot, &[home.clone(), end], 0.015).expect("swept"),
+                goals,
             }
         })
         .collect();
-    let mut group = c.benchmark_group("query_paper");
+    let mut group = c.benchmark_group("query");
     for &n in &[1_000usize, 10_000, 50_000, 100_000] {
         let before = rss_bytes();
         let mut index = Index::new(
@@ -78,6 +88,7 @@ fn bench(c: &mut Criterion) {
                         g.rotation,
                     ),
                     waypoints: vec![home.clone(); 5],
+                    swept: t.swept.clone(),
                 })
                 .filter(|t| index.tile_of(&t.goal).is_some())
                 .collect::<Vec<_>>();
@@ -102,22 +113,28 @@ fn bench(c: &mut Criterion) {
             grown,
             grown as f64 / index.len() as f64
         );
-        let opts = QueryOptions::default();
-        let mut q = 0usize;
-        let (mut answered, mut asked) = (0usize, 0usize);
-        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| {
-                q = (q + 1) % templates.len();
-                let t = &templates[q];
-                let (r, _) = index
-                    .query_paper(black_box(&t.map), black_box(&t.goals[0]), &opts)
-                    .expect("query");
-                asked += 1;
-                answered += usize::from(r.is_ok());
-                black_box(r)
-            })
-        });
-        eprintln!("{n}: {answered} of {asked} benchmark queries answered");
+        for mode in [Mode::Paper, Mode::Swept] {
+            let opts = QueryOptions {
+                mode,
+                ..QueryOptions::default()
+            };
+            let mut q = 0usize;
+            let (mut answered, mut asked) = (0usize, 0usize);
+            let name = format!("{mode:?}").to_lowercase();
+            group.bench_with_input(BenchmarkId::new(&name, n), &n, |b, _| {
+                b.iter(|| {
+                    q = (q + 1) % templates.len();
+                    let t = &templates[q];
+                    let (r, _) = index
+                        .query(black_box(&t.map), black_box(&t.goals[0]), &opts)
+                        .expect("query");
+                    asked += 1;
+                    answered += usize::from(r.is_ok());
+                    black_box(r)
+                })
+            });
+            eprintln!("{name} {n}: {answered} of {asked} benchmark queries answered");
+        }
     }
     group.finish();
 }

@@ -47,6 +47,15 @@ pub struct IndexTrajectory {
     pub goal: Iso,
     /// The path's waypoints.
     pub waypoints: Vec<Vec<f64>>,
+    /// The voxels the robot sweeps along the path (for the `swept` mode).
+    pub swept: VoxelMap,
+}
+
+struct StoredTrajectory {
+    goal: Iso,
+    waypoints: Vec<Vec<f64>>,
+    /// The swept map's nonzero words: `swept_words[start..start + len]`.
+    swept: (u32, u16),
 }
 
 /// One entry as the index receives it (decoded from the store by the caller).
@@ -63,7 +72,7 @@ pub struct IndexEntry {
 struct Stored {
     id: i64,
     map: usize,
-    trajectories: Vec<IndexTrajectory>,
+    trajectories: Vec<StoredTrajectory>,
 }
 
 #[derive(Default)]
@@ -74,20 +83,38 @@ struct Tile {
     by_position: HashMap<[u64; 3], u64>,
 }
 
+/// How candidates that passed the pose filter are ranked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// The paper: highest S (Eq. 5).
+    Paper,
+    /// Trajectory-aware (the paper's own proposed fix, Section VI-C): fewest swept voxels that
+    /// meet the current scene's occupied voxels (dilated by `swept_margin`) first — a free swept
+    /// volume beats any other — then highest S.
+    Swept,
+}
+
 /// Options of a query.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct QueryOptions {
+    /// How to rank the candidates.
+    pub mode: Mode,
     /// `k` of the k-NN step (the paper's first extraction step).
     pub k: usize,
     /// The pose filter (Eq. 2–4).
     pub pose: PoseFilter,
+    /// `swept` mode: dilate the current map by this many voxels before meeting swept volumes.
+    pub swept_margin: usize,
 }
 
 impl Default for QueryOptions {
     fn default() -> Self {
         QueryOptions {
+            mode: Mode::Paper,
             k: 64,
             pose: PoseFilter::default(),
+            swept_margin: 0,
         }
     }
 }
@@ -119,8 +146,10 @@ pub struct Diagnostics {
     pub smooth_time: Duration,
     /// Tile, k-NN and pose filter.
     pub select_time: Duration,
-    /// Eq. 5 over the candidates and the choice of the best.
+    /// Eq. 5 (and swept overlaps) over the candidates and the choice of the best.
     pub score_time: Duration,
+    /// `swept` mode: candidates whose swept volume is free of the (dilated) current map.
+    pub swept_free: Option<usize>,
 }
 
 /// A retrieved trajectory.
@@ -132,6 +161,8 @@ pub struct Answer {
     pub ordinal: u16,
     /// Its similarity S (Eq. 5).
     pub similarity: f64,
+    /// `swept` mode: its swept voxels that meet the (dilated) current map (0: free).
+    pub swept_overlap: Option<usize>,
     /// Its stored goal hand pose.
     pub goal: robot::Pose,
     /// Its waypoints.
@@ -155,6 +186,8 @@ pub struct Index {
     to_map: Iso,
     joints: usize,
     arena: MapArena,
+    swept_index: Vec<u16>,
+    swept_words: Vec<u64>,
     entries: Vec<Stored>,
     tiles: HashMap<TileId, Tile>,
     trajectories: usize,
@@ -189,6 +222,8 @@ impl Index {
             to_map: table_pose.inverse(),
             joints,
             arena: MapArena::new(),
+            swept_index: Vec::new(),
+            swept_words: Vec::new(),
             entries: Vec::new(),
             tiles: HashMap::new(),
             trajectories: 0,
@@ -248,6 +283,12 @@ impl Index {
                     format!("every waypoint needs {} joint values", self.joints),
                 ));
             }
+            if t.swept.spec() != self.grid {
+                return Err(invalid(
+                    format!("trajectories[{k}].swept"),
+                    "the swept map's grid is not the index's grid",
+                ));
+            }
             let p = t.goal.translation.vector;
             if !p.iter().all(|v| v.is_finite()) {
                 return Err(invalid(format!("trajectories[{k}].goal"), "not finite"));
@@ -280,18 +321,49 @@ impl Index {
         let map = self.arena.push(&e.map);
         self.trajectories += e.trajectories.len();
         self.last_id = e.id;
+        let trajectories = e
+            .trajectories
+            .into_iter()
+            .map(|t| {
+                let start = self.swept_words.len() as u32;
+                for (w, bits) in t.swept.words().iter().enumerate() {
+                    if *bits != 0 {
+                        self.swept_index.push(w as u16);
+                        self.swept_words.push(*bits);
+                    }
+                }
+                let len = (self.swept_words.len() as u32 - start) as u16;
+                StoredTrajectory {
+                    goal: t.goal,
+                    waypoints: t.waypoints,
+                    swept: (start, len),
+                }
+            })
+            .collect();
         self.entries.push(Stored {
             id: e.id,
             map,
-            trajectories: e.trajectories,
+            trajectories,
         });
         Ok(())
     }
 
-    /// The paper's pipeline (mode `paper`): smooth `current` (Eq. 1) → tile of `goal` → k-NN on
-    /// the goal hand position → pose filter (Eq. 2–4) → S (Eq. 5) → the best candidate. `goal` is
-    /// in the robot's root frame; `current` is the current arrangement map (goal excluded).
-    pub fn query_paper(
+    /// Voxels of trajectory `(e, k)`'s swept map that are set in `words`.
+    fn swept_overlap(&self, e: u32, k: u16, words: &[u64]) -> usize {
+        let (start, len) = self.entries[e as usize].trajectories[k as usize].swept;
+        let r = start as usize..start as usize + len as usize;
+        self.swept_index[r.clone()]
+            .iter()
+            .zip(&self.swept_words[r])
+            .map(|(&w, &bits)| (bits & words[w as usize]).count_ones() as usize)
+            .sum()
+    }
+
+    /// Answers a query: smooth `current` (Eq. 1) → tile of `goal` → k-NN on the goal hand
+    /// position → pose filter (Eq. 2–4) → rank by `opts.mode` (S of Eq. 5; in `swept` mode free
+    /// swept volumes first) → the best candidate. `goal` is in the robot's root frame; `current`
+    /// is the current arrangement map (goal excluded).
+    pub fn query(
         &self,
         current: &VoxelMap,
         goal: &Iso,
@@ -365,22 +437,37 @@ impl Index {
             return Ok((Err(NoUsableSample { stage }), d));
         }
         let t2 = Instant::now();
-        // Highest S; ties go to the lowest entry id (the oldest), then the lowest ordinal.
-        let mut best: Option<(f64, u32, u16)> = None;
+        let dilated;
+        let occupied: Option<&[u64]> = match opts.mode {
+            Mode::Paper => None,
+            Mode::Swept => {
+                dilated = current.dilated(opts.swept_margin);
+                Some(dilated.words())
+            }
+        };
+        // Fewest swept overlaps (swept mode), then highest S; ties go to the lowest entry id
+        // (the oldest), then the lowest ordinal.
+        let mut best: Option<(usize, f64, u32, u16)> = None;
+        let mut free = 0;
         for (e, k) in candidates {
+            let overlap = occupied.map_or(0, |w| self.swept_overlap(e, k, w));
+            free += usize::from(overlap == 0);
             let s = self
                 .arena
                 .similarity(&smoothed, self.entries[e as usize].map);
             let better = match best {
                 None => true,
-                Some((bs, be, bk)) => s > bs || (s == bs && (e, k) < (be, bk)),
+                Some((bo, bs, be, bk)) => {
+                    overlap < bo || (overlap == bo && (s > bs || (s == bs && (e, k) < (be, bk))))
+                }
             };
             if better {
-                best = Some((s, e, k));
+                best = Some((overlap, s, e, k));
             }
         }
         d.score_time = t2.elapsed();
-        let Some((s, e, k)) = best else {
+        d.swept_free = occupied.map(|_| free);
+        let Some((overlap, s, e, k)) = best else {
             return Ok((
                 Err(NoUsableSample {
                     stage: Stage::PoseFilter,
@@ -395,6 +482,7 @@ impl Index {
                 entry: stored.id,
                 ordinal: k,
                 similarity: s,
+                swept_overlap: occupied.map(|_| overlap),
                 goal: robot::Pose::from_iso(&t.goal),
                 waypoints: t.waypoints.clone(),
             }),

@@ -273,9 +273,32 @@ impl VoxelMap {
         self.spec == other.spec && self.bits.iter().zip(&other.bits).any(|(a, b)| a & b != 0)
     }
 
-    /// The raw words (for the codec).
-    pub(crate) fn words(&self) -> &[u64] {
+    /// The raw bit words: voxel with linear index `i` is bit `i % 64` of word `i / 64`.
+    pub fn words(&self) -> &[u64] {
         &self.bits
+    }
+
+    /// The map grown by `voxels` in every direction (each occupied voxel marks its 26-neighbourhood,
+    /// `voxels` times).
+    pub fn dilated(&self, voxels: usize) -> VoxelMap {
+        let spec = self.spec();
+        let mut cur = self.clone();
+        let [nx, ny, nz] = spec.dims.map(usize::from);
+        for _ in 0..voxels {
+            let mut next = cur.clone();
+            for v in cur.occupied() {
+                let [i, j, k] = spec.coords(v);
+                for dk in k.saturating_sub(1)..=(k + 1).min(nz - 1) {
+                    for dj in j.saturating_sub(1)..=(j + 1).min(ny - 1) {
+                        for di in i.saturating_sub(1)..=(i + 1).min(nx - 1) {
+                            next.set(spec.index(di, dj, dk));
+                        }
+                    }
+                }
+            }
+            cur = next;
+        }
+        cur
     }
 
     /// A map from raw words (for the codec); the caller guarantees the length.
