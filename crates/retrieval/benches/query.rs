@@ -106,11 +106,11 @@ fn bench(c: &mut Criterion) {
         let build = t0.elapsed();
         let grown = rss_bytes().saturating_sub(before);
         eprintln!(
-            "index of {} entries ({} trajectories): built in {:.3} s, RSS grew by {} bytes = {:.0} bytes per entry",
+            "index of {} entries ({} trajectories): built in {:.3} s, content {:.0} bytes per entry, RSS grew by {:.0} bytes per entry",
             index.len(),
             index.trajectory_count(),
             build.as_secs_f64(),
-            grown,
+            index.content_bytes() as f64 / index.len() as f64,
             grown as f64 / index.len() as f64
         );
         for mode in [Mode::Paper, Mode::Swept] {

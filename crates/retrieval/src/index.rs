@@ -53,7 +53,8 @@ pub struct IndexTrajectory {
 
 struct StoredTrajectory {
     goal: Iso,
-    waypoints: Vec<Vec<f64>>,
+    /// The waypoints' values: `waypoint_values[start..start + count * joints]`.
+    waypoints: (u32, u16),
     /// The swept map's nonzero words: `swept_words[start..start + len]`.
     swept: (u32, u16),
 }
@@ -188,6 +189,7 @@ pub struct Index {
     arena: MapArena,
     swept_index: Vec<u16>,
     swept_words: Vec<u64>,
+    waypoint_values: Vec<f64>,
     entries: Vec<Stored>,
     tiles: HashMap<TileId, Tile>,
     trajectories: usize,
@@ -224,6 +226,7 @@ impl Index {
             arena: MapArena::new(),
             swept_index: Vec::new(),
             swept_words: Vec::new(),
+            waypoint_values: Vec::new(),
             entries: Vec::new(),
             tiles: HashMap::new(),
             trajectories: 0,
@@ -244,6 +247,28 @@ impl Index {
     /// Trajectories indexed.
     pub fn trajectory_count(&self) -> usize {
         self.trajectories
+    }
+
+    /// Bytes of the index's own data — maps (runs), swept words, waypoints, per-entry and
+    /// per-trajectory records, k-d tree points and their trajectory lists — counted from lengths,
+    /// not capacities; the k-d trees' internal nodes are counted as 40 bytes per point (an
+    /// estimate: kiddo does not report its size).
+    pub fn content_bytes(&self) -> usize {
+        let tiles: usize = self
+            .tiles
+            .values()
+            .map(|t| {
+                t.points.len() * (40 + std::mem::size_of::<Vec<(u32, u16)>>() + 32)
+                    + t.points.iter().map(|p| p.len() * 8).sum::<usize>()
+            })
+            .sum();
+        self.arena.content_bytes()
+            + self.swept_index.len() * 2
+            + self.swept_words.len() * 8
+            + self.waypoint_values.len() * 8
+            + self.entries.len() * std::mem::size_of::<Stored>()
+            + self.trajectories * std::mem::size_of::<StoredTrajectory>()
+            + tiles
     }
 
     /// The highest store sequence number indexed (what to catch up from).
@@ -277,6 +302,16 @@ impl Index {
         }
         let mut placed = Vec::with_capacity(e.trajectories.len());
         for (k, t) in e.trajectories.iter().enumerate() {
+            if t.waypoints.is_empty() || t.waypoints.len() > usize::from(u16::MAX) {
+                return Err(invalid(
+                    format!("trajectories[{k}].waypoints"),
+                    format!(
+                        "expected 1 to {} waypoints, got {}",
+                        u16::MAX,
+                        t.waypoints.len()
+                    ),
+                ));
+            }
             if t.waypoints.iter().any(|w| w.len() != self.joints) {
                 return Err(invalid(
                     format!("trajectories[{k}].waypoints"),
@@ -333,9 +368,13 @@ impl Index {
                     }
                 }
                 let len = (self.swept_words.len() as u32 - start) as u16;
+                let first = self.waypoint_values.len() as u32;
+                for w in &t.waypoints {
+                    self.waypoint_values.extend_from_slice(w);
+                }
                 StoredTrajectory {
                     goal: t.goal,
-                    waypoints: t.waypoints,
+                    waypoints: (first, t.waypoints.len() as u16),
                     swept: (start, len),
                 }
             })
@@ -484,7 +523,14 @@ impl Index {
                 similarity: s,
                 swept_overlap: occupied.map(|_| overlap),
                 goal: robot::Pose::from_iso(&t.goal),
-                waypoints: t.waypoints.clone(),
+                waypoints: {
+                    let (first, count) = t.waypoints;
+                    let n = self.joints;
+                    self.waypoint_values[first as usize..first as usize + count as usize * n]
+                        .chunks_exact(n)
+                        .map(<[f64]>::to_vec)
+                        .collect()
+                },
             }),
             d,
         ))

@@ -222,6 +222,11 @@ pub struct MapArena {
 }
 
 impl MapArena {
+    /// Bytes the arena's contents occupy (runs and offsets, not spare capacity).
+    pub fn content_bytes(&self) -> usize {
+        self.runs.len() * std::mem::size_of::<[u16; 2]>() + self.offsets.len() * 4
+    }
+
     /// An empty arena.
     pub fn new() -> Self {
         MapArena {
