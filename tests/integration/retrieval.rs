@@ -11,6 +11,16 @@ use robot::{Iso, Robot};
 use scene::{Scenario, Scene};
 use store::Store;
 
+/// A stored trajectory's goal hand pose as an isometry.
+fn goal_of(t: &store::TrajectoryRecord) -> Iso {
+    robot::Pose {
+        position: t.goal.position,
+        orientation: t.goal.orientation,
+    }
+    .to_iso("goal")
+    .unwrap()
+}
+
 fn build(condition: &str, count: u64, seed: u64, name: &str) -> (Scenario, Store, Index) {
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
@@ -58,12 +68,7 @@ fn a_stored_scene_retrieves_its_own_entry_and_the_pose_filter_cuts_at_its_thresh
         let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
         let current = scene.map(&sc, false).unwrap();
         for (k, t) in e.trajectories.iter().enumerate() {
-            let goal = robot::Pose {
-                position: t.goal.position,
-                orientation: t.goal.orientation,
-            }
-            .to_iso("goal")
-            .unwrap();
+            let goal = goal_of(t);
             let (answer, d) = index.query(&current, &goal, &opts).unwrap();
             let a = answer.unwrap_or_else(|n| panic!("entry {}: {n} ({d:?})", e.id));
             assert_eq!(a.entry, e.id, "{d:?}");
@@ -78,12 +83,7 @@ fn a_stored_scene_retrieves_its_own_entry_and_the_pose_filter_cuts_at_its_thresh
     let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
     let current = scene.map(&sc, false).unwrap();
     let t = &e.trajectories[0];
-    let goal = robot::Pose {
-        position: t.goal.position,
-        orientation: t.goal.orientation,
-    }
-    .to_iso("goal")
-    .unwrap();
+    let goal = goal_of(t);
     let shifted = |dz: f64| {
         Iso::from_parts(
             Translation3::from(goal.translation.vector + Vector3::new(0.0, 0.0, dz)),
@@ -124,12 +124,7 @@ fn condition_1_goals_all_at_one_position_share_one_kd_tree_point() {
     let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
     let current = scene.map(&sc, false).unwrap();
     let t = &e.trajectories[0];
-    let goal = robot::Pose {
-        position: t.goal.position,
-        orientation: t.goal.orientation,
-    }
-    .to_iso("goal")
-    .unwrap();
+    let goal = goal_of(t);
     let (a, d) = index
         .query(
             &current,
@@ -163,12 +158,7 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
         let scene = scene::random_scene(&sc, &robot, "1", seed).unwrap();
         let current = scene.map(&sc, false).unwrap();
         let t0 = &stored[0].trajectories[0];
-        let goal = robot::Pose {
-            position: t0.goal.position,
-            orientation: t0.goal.orientation,
-        }
-        .to_iso("goal")
-        .unwrap();
+        let goal = goal_of(t0);
         let opts = QueryOptions {
             k: 1000,
             ..QueryOptions::default()
