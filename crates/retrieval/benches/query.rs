@@ -118,6 +118,28 @@ fn bench(c: &mut Criterion) {
                 mode,
                 ..QueryOptions::default()
             };
+            // Per-query latency distribution (criterion reports per-sample means): 20,000 single
+            // queries, each timed on its own.
+            let mut lat: Vec<f64> = (0..20_000)
+                .map(|i| {
+                    let t = &templates[i % templates.len()];
+                    let t0 = std::time::Instant::now();
+                    let r = index.query(&t.map, &t.goals[0], &opts).expect("query");
+                    let dt = t0.elapsed().as_secs_f64() * 1e6;
+                    let _ = black_box(r);
+                    dt
+                })
+                .collect();
+            lat.sort_by(f64::total_cmp);
+            let pct = |p: f64| {
+                lat[((p / 100.0 * lat.len() as f64).ceil() as usize).clamp(1, lat.len()) - 1]
+            };
+            eprintln!(
+                "{mode:?} {n}: single-query latency median {:.1} µs, p99 {:.1} µs, max {:.1} µs",
+                pct(50.0),
+                pct(99.0),
+                lat[lat.len() - 1]
+            );
             let mut q = 0usize;
             let (mut answered, mut asked) = (0usize, 0usize);
             let name = format!("{mode:?}").to_lowercase();
