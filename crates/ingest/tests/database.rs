@@ -237,27 +237,21 @@ fn export_import_and_backup_from_the_command_line() {
     ]);
     assert_eq!(e["entries"], 6);
     let b = d.join("b.sqlite");
-    let i = run(&[
-        "import",
-        "--db",
-        b.to_str().unwrap(),
-        "--file",
-        file.to_str().unwrap(),
-    ]);
+    let import = || {
+        let i = run(&[
+            "import",
+            "--db",
+            b.to_str().unwrap(),
+            "--file",
+            file.to_str().unwrap(),
+        ]);
+        (i["stored"].as_u64(), i["duplicates"].as_u64())
+    };
+    assert_eq!(import(), (Some(6), Some(0)));
     assert_eq!(
-        (i["stored"].as_u64(), i["duplicates"].as_u64()),
-        (Some(6), Some(0))
-    );
-    let i = run(&[
-        "import",
-        "--db",
-        b.to_str().unwrap(),
-        "--file",
-        file.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        (i["stored"].as_u64(), i["duplicates"].as_u64()),
-        (Some(0), Some(6))
+        import(),
+        (Some(0), Some(6)),
+        "a second import stores nothing"
     );
     assert_eq!(sorted_hashes(&a), sorted_hashes(&b));
     let c = d.join("c.sqlite");
