@@ -211,3 +211,41 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
     );
     assert!(swept_hits <= paper_hits);
 }
+
+#[test]
+fn entries_stored_after_the_index_was_built_are_found_after_a_catch_up() {
+    let (sc, mut st, mut index) = build("2", 10, 500, "catchup");
+    assert_eq!(index.len(), 10);
+    assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 0);
+    // More entries arrive (another generate run writing to the same file).
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let spec = GenerateSpec {
+        condition: "2".into(),
+        count: 5,
+        seed: 900,
+        batch: 8,
+    };
+    ingest::generate(
+        &mut st,
+        &sc,
+        &robot,
+        &GraspOptions::default(),
+        &spec,
+        |_| {},
+    )
+    .unwrap();
+    assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 5);
+    assert_eq!(index.len(), 15);
+    // The newest entry is served.
+    let newest = st.load_all_with_scenes().unwrap().pop().unwrap();
+    let scene: Scene = serde_json::from_str(newest.scene.as_deref().unwrap()).unwrap();
+    let (a, _) = index
+        .query(
+            &scene.map(&sc, false).unwrap(),
+            &goal_of(&newest.trajectories[0]),
+            &QueryOptions::default(),
+        )
+        .unwrap();
+    assert_eq!(a.unwrap().entry, newest.id);
+    assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 0);
+}

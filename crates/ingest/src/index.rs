@@ -1,4 +1,5 @@
-//! From stored entries to the retrieval index: decode the map blob and the goal poses.
+//! From stored entries to the retrieval index: decode the map blob, the goal poses and the swept
+//! voxels; and catch an index up with the store.
 
 use retrieval::{IndexEntry, IndexTrajectory};
 use robot::Pose;
@@ -32,4 +33,20 @@ pub fn index_entry(e: &StoredEntry) -> Result<IndexEntry, String> {
         map,
         trajectories,
     })
+}
+
+/// Brings `index` up to date with `store`: loads the entries with a sequence number above the
+/// index's last one and inserts them. Returns how many were added. An entry that does not decode
+/// stops the catch-up with its reason (nothing after it is added, so nothing is skipped silently).
+pub fn catch_up(index: &mut retrieval::Index, store: &store::Store) -> Result<usize, String> {
+    let fresh = store
+        .load_since(index.last_id())
+        .map_err(|e| e.to_string())?;
+    let n = fresh.len();
+    for e in &fresh {
+        index
+            .insert(index_entry(e)?)
+            .map_err(|err| format!("entry {}: {err}", e.id))?;
+    }
+    Ok(n)
 }
