@@ -21,6 +21,24 @@ fn goal_of(t: &store::TrajectoryRecord) -> Iso {
     .unwrap()
 }
 
+/// Runs `generate` into `st` (seeded, batches of 8).
+fn generate_into(
+    st: &mut Store,
+    sc: &Scenario,
+    robot: &Arc<Robot>,
+    condition: &str,
+    count: u64,
+    seed: u64,
+) {
+    let spec = GenerateSpec {
+        condition: condition.into(),
+        count,
+        seed,
+        batch: 8,
+    };
+    ingest::generate(st, sc, robot, &GraspOptions::default(), &spec, |_| {}).unwrap();
+}
+
 fn build(condition: &str, count: u64, seed: u64, name: &str) -> (Scenario, Store, Index) {
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
@@ -28,21 +46,7 @@ fn build(condition: &str, count: u64, seed: u64, name: &str) -> (Scenario, Store
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let mut st = Store::open(&dir.join("a.sqlite")).unwrap();
-    let spec = GenerateSpec {
-        condition: condition.into(),
-        count,
-        seed,
-        batch: 8,
-    };
-    ingest::generate(
-        &mut st,
-        &sc,
-        &robot,
-        &GraspOptions::default(),
-        &spec,
-        |_| {},
-    )
-    .unwrap();
+    generate_into(&mut st, &sc, &robot, condition, count, seed);
     let mut index = Index::new(
         sc.grid().unwrap(),
         sc.tiling().unwrap(),
@@ -219,21 +223,7 @@ fn entries_stored_after_the_index_was_built_are_found_after_a_catch_up() {
     assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 0);
     // More entries arrive (another generate run writing to the same file).
     let robot = Arc::new(Robot::hiro().unwrap());
-    let spec = GenerateSpec {
-        condition: "2".into(),
-        count: 5,
-        seed: 900,
-        batch: 8,
-    };
-    ingest::generate(
-        &mut st,
-        &sc,
-        &robot,
-        &GraspOptions::default(),
-        &spec,
-        |_| {},
-    )
-    .unwrap();
+    generate_into(&mut st, &sc, &robot, "2", 5, 900);
     assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 5);
     assert_eq!(index.len(), 15);
     // The newest entry is served.

@@ -79,9 +79,9 @@ pub fn plan_seed(
     )
 }
 
-/// Errors of a run.
+/// Errors of a `generate` run or a worker.
 #[derive(Debug, thiserror::Error)]
-pub enum GenerateError {
+pub enum ServiceError {
     /// Planning input was refused.
     #[error(transparent)]
     Ingest(#[from] IngestError),
@@ -98,17 +98,9 @@ pub fn generate(
     opts: &GraspOptions,
     spec: &GenerateSpec,
     mut progress: impl FnMut(Progress),
-) -> Result<Progress, GenerateError> {
+) -> Result<Progress, ServiceError> {
     let run = run_name(spec);
-    let start = robot
-        .named_pose("home")
-        .ok_or_else(|| {
-            IngestError::Robot(robot::RobotError::Config {
-                path: "robot.toml".into(),
-                message: "no named pose `home`".into(),
-            })
-        })?
-        .to_vec();
+    let start = crate::plan::home(robot)?;
     let t0 = Instant::now();
     let tried = store.generated_seeds(&run)?;
     let mut entries = tried.iter().filter(|(_, e)| e.is_some()).count() as u64;

@@ -66,6 +66,19 @@ pub struct ScenePlan {
     pub total_time: Duration,
 }
 
+/// The robot's `home` configuration, where every planned trajectory starts.
+pub fn home(robot: &Robot) -> Result<Vec<f64>, IngestError> {
+    robot
+        .named_pose("home")
+        .map(<[f64]>::to_vec)
+        .ok_or_else(|| {
+            IngestError::Robot(robot::RobotError::Config {
+                path: "robot.toml".into(),
+                message: "no named pose `home`".into(),
+            })
+        })
+}
+
 /// The seed of candidate `index` of a scene planned with `seed` (SplitMix64 of both), so that
 /// candidates draw independent random numbers and any one can be re-planned alone.
 pub fn target_seed(seed: u64, index: usize) -> u64 {

@@ -15,6 +15,7 @@ use scene::{Scenario, Scene};
 use store::{Job, Source, SourceKind, Store};
 
 use crate::entry::entry_from_plan;
+use crate::generate::ServiceError;
 use crate::plan::plan_scene;
 
 /// What a worker did.
@@ -85,11 +86,8 @@ pub fn work(
     opts: &GraspOptions,
     w: &WorkerOptions,
     stop: &AtomicBool,
-) -> Result<WorkerReport, store::StoreError> {
-    let start = robot
-        .named_pose("home")
-        .map(<[f64]>::to_vec)
-        .unwrap_or_default();
+) -> Result<WorkerReport, ServiceError> {
+    let start = crate::plan::home(robot)?;
     let (name, until_empty, poll) = (w.name.as_str(), w.until_empty, w.poll);
     store.requeue_running(name)?;
     let mut report = WorkerReport::default();

@@ -32,7 +32,7 @@ use crate::robot::Robot;
 /// more than this between two checked states.
 pub const DEFAULT_MOTION_RESOLUTION: f64 = 0.010;
 
-/// Largest joint change (radians) of one piece of a motion in [`CollisionWorld::motion_bound`].
+/// Largest joint change (radians) of one piece of a motion in [`motion_bound`].
 pub const MOTION_BOUND_PIECE: f64 = 0.1;
 
 /// One robot collision primitive.
@@ -469,7 +469,7 @@ pub struct Scratch {
     stamp: u32,
     q: Vec<f64>,
     /// Frames of a motion's piece ends (for its step bound).
-    motion_frames: [Vec<Iso>; 2],
+    motion_frames: Vec<Iso>,
 }
 
 /// A robot in an environment: answers "is this configuration free?" and related queries.
@@ -586,10 +586,7 @@ impl CollisionWorld {
             link_stamp: vec![0; cm.bounds.len()],
             stamp: 0,
             q: vec![0.0; self.robot.dof()],
-            motion_frames: [
-                vec![Iso::identity(); self.robot.chain().frame_count()],
-                vec![Iso::identity(); self.robot.chain().frame_count()],
-            ],
+            motion_frames: vec![Iso::identity(); self.robot.chain().frame_count()],
         }
     }
 
@@ -870,7 +867,7 @@ impl CollisionWorld {
     ///
     /// The segment is cut into `n` equal steps such that no point of any primitive travels more
     /// than `resolution` metres between two consecutive checked states: `n` is
-    /// [`CollisionWorld::motion_bound`] divided by the resolution, rounded up. States are visited
+    /// [`motion_bound`] divided by the resolution, rounded up. States are visited
     /// in bisection order (ends, middle, quarters, ...) so that a collision is usually found early.
     pub fn check_motion_with(
         &self,
@@ -889,109 +886,10 @@ impl CollisionWorld {
         Ok(self.check_motion_unchecked(qa, qb, resolution, &mut self.scratch()))
     }
 
-    /// Number of steps [`CollisionWorld::check_motion_with`] uses for a segment.
+    /// Number of steps [`CollisionWorld::check_motion_with`] uses for a segment (see
+    /// [`motion_steps`]).
     pub fn motion_steps(&self, qa: &[f64], qb: &[f64], resolution: f64) -> usize {
-        self.motion_steps_with(qa, qb, resolution, &mut self.scratch())
-    }
-
-    /// An upper bound on how far any point of any primitive travels (path length, metres) per unit
-    /// of the segment parameter along the straight joint-space segment from `qa` to `qb`, at its
-    /// fastest: `n` uniform steps move no point more than this bound divided by `n`.
-    ///
-    /// Joint `k` turning by `Δq_k` moves a point at distance `r` from its axis by `r · |Δq_k|`.
-    /// The distance of a carried point from axis `k` changes only through the joints after `k`,
-    /// by at most `G_k = Σ_{j > k} reach_j · |Δq_j|` over a piece of the segment (linearly in the
-    /// segment parameter), so along the piece it stays below `(r_k(a) + r_k(b) + G_k) / 2`, where
-    /// `r_k(q)` is the largest distance from axis `k` of a link bounding sphere it carries at `q`
-    /// and `a`, `b` are the piece's ends. The segment is cut into pieces of at most
-    /// [`MOTION_BOUND_PIECE`] radians in every joint; each piece's bound is the smaller of that sum
-    /// and the configuration-free `Σ reach_k · |Δq_k|`, and the segment's is the largest piece's
-    /// (times the number of pieces). Prismatic joints move points by `|Δq_k|`.
-    ///
-    /// # Performance
-    /// One group forward kinematics and one pass over the link bounding spheres per piece end,
-    /// about as much as one validity check. `check_motion` skips it for motions short enough for
-    /// the configuration-free bound to need at most 4 steps.
-    pub fn motion_bound(&self, qa: &[f64], qb: &[f64], s: &mut Scratch) -> f64 {
-        let cm = self.robot.collision_model();
-        let chain = self.robot.chain();
-        let reach = cm.reach();
-        let n = qa.len();
-        let dq: Vec<f64> = (0..n).map(|k| (qb[k] - qa[k]).abs()).collect();
-        let global: f64 = (0..n).map(|k| dq[k] * reach[k]).sum();
-        let widest = dq.iter().cloned().fold(0.0, f64::max);
-        if widest == 0.0 {
-            return global;
-        }
-        let pieces = (widest / MOTION_BOUND_PIECE).ceil().max(1.0) as usize;
-        let growth: Vec<f64> = (0..n)
-            .map(|k| {
-                (k + 1..n)
-                    .filter(|&j| chain.frame_is_ancestor(k + 1, j + 1))
-                    .map(|j| dq[j] * reach[j])
-                    .sum::<f64>()
-                    / pieces as f64
-            })
-            .collect();
-        let farthest = |frames: &[Iso], out: &mut [f64]| {
-            for (k, r) in out.iter_mut().enumerate() {
-                let jf = k + 1;
-                let o = frames[jf].translation.vector;
-                let u = frames[jf].rotation * chain.axis(k).into_inner();
-                *r = cm
-                    .bounds
-                    .iter()
-                    .filter(|lb| chain.frame_is_ancestor(jf, lb.frame))
-                    .map(|lb| {
-                        let c = (frames[lb.frame] * lb.centre).coords - o;
-                        (c - u * c.dot(&u)).norm() + lb.radius
-                    })
-                    .fold(0.0, f64::max);
-            }
-        };
-        let [fa, _] = &mut s.motion_frames;
-        let mut q = qa.to_vec();
-        chain.frames_into(&q, fa);
-        let mut r_prev = vec![0.0; n];
-        let mut r_next = vec![0.0; n];
-        farthest(fa, &mut r_prev);
-        let mut worst = 0.0f64;
-        for i in 1..=pieces {
-            let t = i as f64 / pieces as f64;
-            for k in 0..n {
-                q[k] = qa[k] + t * (qb[k] - qa[k]);
-            }
-            chain.frames_into(&q, fa);
-            farthest(fa, &mut r_next);
-            let mut b = 0.0;
-            for k in 0..n {
-                let d = dq[k] / pieces as f64;
-                if d == 0.0 {
-                    continue;
-                }
-                b += if chain.is_prismatic(k) {
-                    d
-                } else {
-                    d * (0.5 * (r_prev[k] + r_next[k] + growth[k])).min(reach[k])
-                };
-            }
-            worst = worst.max(b);
-            std::mem::swap(&mut r_prev, &mut r_next);
-        }
-        (worst * pieces as f64).min(global)
-    }
-
-    fn motion_steps_with(&self, qa: &[f64], qb: &[f64], resolution: f64, s: &mut Scratch) -> usize {
-        let global: f64 = qa
-            .iter()
-            .zip(qb)
-            .zip(self.robot.collision_model().reach())
-            .map(|((a, b), r)| (b - a).abs() * r)
-            .sum();
-        if global <= 4.0 * resolution {
-            return ((global / resolution).ceil() as usize).max(1);
-        }
-        ((self.motion_bound(qa, qb, s) / resolution).ceil() as usize).max(1)
+        motion_steps(&self.robot, qa, qb, resolution, &mut Vec::new())
     }
 
     /// The hot path of [`CollisionWorld::check_motion_with`] (inputs already validated).
@@ -1002,7 +900,7 @@ impl CollisionWorld {
         resolution: f64,
         s: &mut Scratch,
     ) -> MotionCheck {
-        let n = self.motion_steps_with(qa, qb, resolution, s);
+        let n = motion_steps(&self.robot, qa, qb, resolution, &mut s.motion_frames);
         let mut q = std::mem::take(&mut s.q);
         q.resize(qa.len(), 0.0);
         let mut result = MotionCheck {
@@ -1047,6 +945,126 @@ impl CollisionWorld {
         result.valid = ok;
         result
     }
+}
+
+/// The number of uniform steps of the straight joint-space segment from `qa` to `qb` after which
+/// no point of any of `robot`'s collision primitives has travelled more than `resolution`:
+/// [`motion_bound`] divided by the resolution, rounded up (at least 1). Segments short enough for
+/// the configuration-free bound `Σ reach_k · |Δq_k|` to need at most 4 steps use that bound and
+/// skip the kinematics. `frames` is a reusable buffer. A property of the robot, not of a scene.
+pub fn motion_steps(
+    robot: &Robot,
+    qa: &[f64],
+    qb: &[f64],
+    resolution: f64,
+    frames: &mut Vec<Iso>,
+) -> usize {
+    let global = free_bound(robot, qa, qb);
+    let bound = if global <= 4.0 * resolution {
+        global
+    } else {
+        tight_bound(robot, qa, qb, global, frames)
+    };
+    ((bound / resolution).ceil() as usize).max(1)
+}
+
+/// The configuration-free bound `Σ reach_k · |Δq_k|`.
+fn free_bound(robot: &Robot, qa: &[f64], qb: &[f64]) -> f64 {
+    qa.iter()
+        .zip(qb)
+        .zip(robot.collision_model().reach())
+        .map(|((a, b), r)| (b - a).abs() * r)
+        .sum()
+}
+
+/// An upper bound on how far any point of any of `robot`'s collision primitives travels (path
+/// length, metres) per unit of the segment parameter along the straight joint-space segment from
+/// `qa` to `qb`, at its fastest: `n` uniform steps move no point more than this bound divided by
+/// `n`.
+///
+/// Joint `k` turning by `Δq_k` moves a point at distance `r` from its axis by `r · |Δq_k|`.
+/// The distance of a carried point from axis `k` changes only through the joints after `k`,
+/// by at most `G_k = Σ_{j > k} reach_j · |Δq_j|` over a piece of the segment (linearly in the
+/// segment parameter), so along the piece it stays below `(r_k(a) + r_k(b) + G_k) / 2`, where
+/// `r_k(q)` is the largest distance from axis `k` of a link bounding sphere it carries at `q`
+/// and `a`, `b` are the piece's ends. The segment is cut into pieces of at most
+/// [`MOTION_BOUND_PIECE`] radians in every joint; each piece's bound is the smaller of that sum
+/// and the configuration-free `Σ reach_k · |Δq_k|`, and the segment's is the largest piece's
+/// (times the number of pieces). Prismatic joints move points by `|Δq_k|`.
+///
+/// # Performance
+/// One group forward kinematics and one pass over the link bounding spheres per piece end,
+/// about as much as one validity check.
+pub fn motion_bound(robot: &Robot, qa: &[f64], qb: &[f64], frames: &mut Vec<Iso>) -> f64 {
+    tight_bound(robot, qa, qb, free_bound(robot, qa, qb), frames)
+}
+
+fn tight_bound(robot: &Robot, qa: &[f64], qb: &[f64], global: f64, fa: &mut Vec<Iso>) -> f64 {
+    let cm = robot.collision_model();
+    let chain = robot.chain();
+    let reach = cm.reach();
+    let n = qa.len();
+    let dq: Vec<f64> = (0..n).map(|k| (qb[k] - qa[k]).abs()).collect();
+    let widest = dq.iter().cloned().fold(0.0, f64::max);
+    if widest == 0.0 {
+        return global;
+    }
+    fa.resize(chain.frame_count(), Iso::identity());
+    let pieces = (widest / MOTION_BOUND_PIECE).ceil().max(1.0) as usize;
+    let growth: Vec<f64> = (0..n)
+        .map(|k| {
+            (k + 1..n)
+                .filter(|&j| chain.frame_is_ancestor(k + 1, j + 1))
+                .map(|j| dq[j] * reach[j])
+                .sum::<f64>()
+                / pieces as f64
+        })
+        .collect();
+    let farthest = |frames: &[Iso], out: &mut [f64]| {
+        for (k, r) in out.iter_mut().enumerate() {
+            let jf = k + 1;
+            let o = frames[jf].translation.vector;
+            let u = frames[jf].rotation * chain.axis(k).into_inner();
+            *r = cm
+                .bounds
+                .iter()
+                .filter(|lb| chain.frame_is_ancestor(jf, lb.frame))
+                .map(|lb| {
+                    let c = (frames[lb.frame] * lb.centre).coords - o;
+                    (c - u * c.dot(&u)).norm() + lb.radius
+                })
+                .fold(0.0, f64::max);
+        }
+    };
+    let mut q = qa.to_vec();
+    chain.frames_into(&q, fa);
+    let mut r_prev = vec![0.0; n];
+    let mut r_next = vec![0.0; n];
+    farthest(fa, &mut r_prev);
+    let mut worst = 0.0f64;
+    for i in 1..=pieces {
+        let t = i as f64 / pieces as f64;
+        for k in 0..n {
+            q[k] = qa[k] + t * (qb[k] - qa[k]);
+        }
+        chain.frames_into(&q, fa);
+        farthest(fa, &mut r_next);
+        let mut b = 0.0;
+        for k in 0..n {
+            let d = dq[k] / pieces as f64;
+            if d == 0.0 {
+                continue;
+            }
+            b += if chain.is_prismatic(k) {
+                d
+            } else {
+                d * (0.5 * (r_prev[k] + r_next[k] + growth[k])).min(reach[k])
+            };
+        }
+        worst = worst.max(b);
+        std::mem::swap(&mut r_prev, &mut r_next);
+    }
+    (worst * pieces as f64).min(global)
 }
 
 /// Whether link bound `lb` can meet obstacle `o` in any configuration. Exact pruning only for links

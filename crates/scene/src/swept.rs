@@ -2,7 +2,7 @@
 //! compares with the current scene, precomputed once per stored trajectory.
 //!
 //! The path is sampled so that no point of any collision primitive travels more than `step`
-//! between two samples (the robot crate's motion bound); at every sample each primitive is
+//! between two samples (`robot::collision::motion_steps`); at every sample each primitive is
 //! rasterized grown by `step / 2`, so everything the robot passes through between samples is
 //! covered too. The map is conservative: it may include voxels the robot only comes near.
 //!
@@ -12,8 +12,9 @@
 
 use std::sync::Arc;
 
+use robot::Robot;
+use robot::collision::motion_steps;
 use robot::model::Primitive;
-use robot::{CollisionWorld, Environment, Robot};
 
 use crate::error::{Result, SceneError};
 use crate::grid::VoxelMap;
@@ -57,7 +58,6 @@ pub fn swept_map(
     }
     let spec = sc.grid()?;
     let mut map = VoxelMap::new(spec);
-    let free = CollisionWorld::new(robot.clone(), &Environment::default())?;
     let chain = robot.chain();
     let colliders = robot.collision_model().colliders();
     let corrections: Vec<_> = colliders
@@ -66,6 +66,7 @@ pub fn swept_map(
         .collect();
     let to_map = sc.table_pose().inverse();
     let mut frames = vec![robot::Iso::identity(); chain.frame_count()];
+    let mut bound_frames = Vec::new();
     let mut solids = Vec::with_capacity(colliders.len());
     let mut sample = |q: &[f64], map: &mut VoxelMap| {
         chain.frames_into(q, &mut frames);
@@ -83,7 +84,7 @@ pub fn swept_map(
     }
     let mut q = Vec::new();
     for (i, w) in path.windows(2).enumerate() {
-        let n = free.motion_steps(&w[0], &w[1], step);
+        let n = motion_steps(robot, &w[0], &w[1], step, &mut bound_frames);
         for k in usize::from(i > 0)..=n {
             let t = k as f64 / n as f64;
             q.clear();
