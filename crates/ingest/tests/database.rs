@@ -87,10 +87,11 @@ fn generate_killed_at_random_moments_resumes_to_exactly_the_requested_entries() 
     for (round, (lo, hi)) in [(2u64, 10u64), (12, 18)].into_iter().enumerate() {
         let threshold = lo + rand(hi - lo);
         let delay = std::time::Duration::from_millis(rand(40));
+        let log = d.join(format!("round{round}.stderr"));
         let mut child = bin()
             .args(args(&killed))
             .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
+            .stderr(std::fs::File::create(&log).unwrap())
             .spawn()
             .unwrap();
         let t0 = Instant::now();
@@ -108,7 +109,8 @@ fn generate_killed_at_random_moments_resumes_to_exactly_the_requested_entries() 
         let status = child.wait().unwrap();
         assert!(
             status.code().is_none(),
-            "round {round}: finished before the kill ({status})"
+            "round {round}: finished before the kill ({status}): {}",
+            std::fs::read_to_string(&log).unwrap_or_default()
         );
         let so_far = Store::open(&killed).unwrap().entry_count().unwrap();
         println!("round {round}: killed {delay:?} after {threshold} entries, {so_far} stored");

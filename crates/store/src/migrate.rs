@@ -1,7 +1,7 @@
 //! Schema migrations: the numbered SQL files of the top-level `migrations/` directory, compiled
 //! in, applied in order, tracked with `PRAGMA user_version`.
 
-use rusqlite::Connection;
+use rusqlite::{Connection, TransactionBehavior};
 
 use crate::error::{Result, StoreError};
 
@@ -23,24 +23,30 @@ pub fn apply(conn: &mut Connection) -> Result<()> {
 }
 
 /// Applies migrations up to `target` (tests build databases of every earlier version with it).
+///
+/// Each step reads `user_version` and applies the next migration inside one `IMMEDIATE`
+/// transaction, so processes opening a fresh file at the same moment (a server and a generator
+/// started together) serialise on SQLite's write lock instead of both creating the tables.
 pub fn apply_up_to(conn: &mut Connection, target: u32) -> Result<()> {
-    let current: u32 = conn.query_row("PRAGMA user_version", [], |r| r.get(0))?;
-    if current > latest() {
-        return Err(StoreError::NewerSchema {
-            found: current,
-            known: latest(),
-        });
-    }
-    for (n, _name, sql) in MIGRATIONS {
-        if *n <= current || *n > target {
-            continue;
+    loop {
+        let tx = conn.transaction_with_behavior(TransactionBehavior::Immediate)?;
+        let current: u32 = tx.query_row("PRAGMA user_version", [], |r| r.get(0))?;
+        if current > latest() {
+            return Err(StoreError::NewerSchema {
+                found: current,
+                known: latest(),
+            });
         }
-        let tx = conn.transaction()?;
+        let Some((n, _name, sql)) = MIGRATIONS
+            .iter()
+            .find(|(n, _, _)| *n > current && *n <= target)
+        else {
+            return Ok(()); // Nothing to do: the read-only transaction just ends.
+        };
         tx.execute_batch(sql)?;
         tx.pragma_update(None, "user_version", n)?;
         tx.commit()?;
     }
-    Ok(())
 }
 
 #[cfg(test)]

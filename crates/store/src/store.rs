@@ -35,6 +35,23 @@ pub struct Store {
     path: PathBuf,
 }
 
+/// Switches the file to WAL. On a fresh file another process may be switching it at the same
+/// moment, and SQLite answers `SQLITE_BUSY` to that without calling the busy handler: retry for
+/// the busy timeout.
+fn set_wal(conn: &Connection) -> Result<()> {
+    let t0 = std::time::Instant::now();
+    loop {
+        match conn.pragma_update(None, "journal_mode", "WAL") {
+            Err(rusqlite::Error::SqliteFailure(e, _))
+                if e.code == rusqlite::ErrorCode::DatabaseBusy && t0.elapsed() < BUSY_TIMEOUT =>
+            {
+                std::thread::sleep(std::time::Duration::from_millis(2));
+            }
+            r => return Ok(r?),
+        }
+    }
+}
+
 impl Store {
     /// Opens (creating if needed) the database at `path`: WAL journal, `foreign_keys=ON`, a busy
     /// timeout, `synchronous=FULL` (a commit that returned is on disk: writes are acknowledged to
@@ -42,7 +59,7 @@ impl Store {
     pub fn open(path: &Path) -> Result<Store> {
         let conn = Connection::open(path)?;
         conn.busy_timeout(BUSY_TIMEOUT)?;
-        conn.pragma_update(None, "journal_mode", "WAL")?;
+        set_wal(&conn)?;
         conn.pragma_update(None, "synchronous", "FULL")?;
         conn.pragma_update(None, "foreign_keys", "ON")?;
         let check: String = conn.query_row("PRAGMA quick_check", [], |r| r.get(0))?;

@@ -121,6 +121,35 @@ fn migrations_apply_from_empty_and_from_every_earlier_version_and_reopen() {
 }
 
 #[test]
+fn processes_opening_a_fresh_file_at_once_all_succeed() {
+    // A server and a generator started together both find an empty file and migrate it; the
+    // migration serialises on SQLite's write lock (the CI failure this test was written for).
+    let d = dir("race");
+    for round in 0..20 {
+        let path = d.join(format!("r{round}.sqlite"));
+        let barrier = std::sync::Barrier::new(6);
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..6)
+                .map(|_| {
+                    scope.spawn(|| {
+                        barrier.wait();
+                        Store::open(&path).map(|s| s.schema_version().unwrap())
+                    })
+                })
+                .collect();
+            for h in handles {
+                let v = h.join().unwrap();
+                assert_eq!(
+                    v.as_ref().ok(),
+                    Some(&store::migrate::latest()),
+                    "round {round}: {v:?}"
+                );
+            }
+        });
+    }
+}
+
+#[test]
 fn entries_round_trip_duplicates_are_stored_once_and_load_since_catches_up() {
     let d = dir("roundtrip");
     let mut s = Store::open(&d.join("a.sqlite")).unwrap();
