@@ -5,10 +5,11 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use aad_tests::assert_trajectory_ok;
 use ingest::plan_scene;
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use planner::{GraspFailure, GraspOptions, GraspPlanner, TimingOptions, time_parameterize};
-use robot::{CollisionWorld, Iso, Robot, Trajectory};
+use robot::{CollisionWorld, Iso, Robot};
 use scene::{Scenario, random_scene};
 
 fn setup() -> (Scenario, Arc<Robot>) {
@@ -16,62 +17,6 @@ fn setup() -> (Scenario, Arc<Robot>) {
         Scenario::from_file(&Scenario::default_path()).unwrap(),
         Arc::new(Robot::hiro().unwrap()),
     )
-}
-
-/// Checks a trajectory without the planner's own validation code: limits by hand, motion between
-/// consecutive points re-checked at 1 mm against the exact scene.
-fn assert_trajectory_ok(robot: &Robot, exact: &CollisionWorld, t: &Trajectory, what: &str) {
-    let g = robot.group();
-    assert_eq!(t.joint_names, g.joint_names, "{what}");
-    assert_eq!(t.points[0].time_from_start, 0.0, "{what}");
-    for (i, p) in t.points.iter().enumerate() {
-        for (k, l) in g.limits.iter().enumerate() {
-            let (q, v, a) = (p.positions[k], p.velocities[k], p.accelerations[k]);
-            assert!(
-                q >= l.lower && q <= l.upper,
-                "{what}: point {i} joint {k} at {q}"
-            );
-            assert!(
-                v.abs() <= l.velocity * (1.0 + 1e-9),
-                "{what}: point {i} v{k} = {v}"
-            );
-            let amax = l.acceleration.unwrap();
-            assert!(
-                a.abs() <= amax * (1.0 + 1e-9),
-                "{what}: point {i} a{k} = {a}"
-            );
-        }
-        if i > 0 {
-            let prev = &t.points[i - 1];
-            let dt = p.time_from_start - prev.time_from_start;
-            assert!(dt > 0.0, "{what}: time not increasing at point {i}");
-            for (k, l) in g.limits.iter().enumerate() {
-                let speed = (p.positions[k] - prev.positions[k]).abs() / dt;
-                assert!(
-                    speed <= l.velocity * (1.0 + 1e-9),
-                    "{what}: mean speed {speed}"
-                );
-                let acc = (p.velocities[k] - prev.velocities[k]).abs() / dt;
-                let amax = l.acceleration.unwrap();
-                assert!(
-                    acc <= amax * (1.0 + 1e-9),
-                    "{what}: mean acceleration {acc}"
-                );
-            }
-            let m = exact
-                .check_motion_with(&prev.positions, &p.positions, 0.001)
-                .unwrap();
-            assert!(
-                m.valid,
-                "{what}: collision between points {} and {i} at t = {:?}: {:?}",
-                i - 1,
-                m.invalid_at,
-                exact.contacts(&p.positions).unwrap()
-            );
-        }
-    }
-    // The planner's own validation agrees.
-    robot.validate_trajectory("trajectory", t).unwrap();
 }
 
 #[test]

@@ -21,6 +21,14 @@ fn goal_of(t: &store::TrajectoryRecord) -> Iso {
     .unwrap()
 }
 
+/// The index's options in mode `paper`.
+fn paper() -> QueryOptions {
+    QueryOptions {
+        mode: Mode::Paper,
+        ..QueryOptions::default()
+    }
+}
+
 /// Runs `generate` into `st` (seeded, batches of 8).
 fn generate_into(
     st: &mut Store,
@@ -66,7 +74,7 @@ fn build(condition: &str, count: u64, seed: u64, name: &str) -> (Scenario, Store
 fn a_stored_scene_retrieves_its_own_entry_and_the_pose_filter_cuts_at_its_thresholds() {
     let (sc, st, index) = build("2", 30, 100, "c2");
     assert_eq!(index.len(), 30);
-    let opts = QueryOptions::default();
+    let opts = paper();
     let entries = st.load_all_with_scenes().unwrap();
     for e in &entries {
         let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
@@ -130,14 +138,7 @@ fn condition_1_goals_all_at_one_position_share_one_kd_tree_point() {
     let t = &e.trajectories[0];
     let goal = goal_of(t);
     let (a, d) = index
-        .query(
-            &current,
-            &goal,
-            &QueryOptions {
-                k: 1000,
-                ..QueryOptions::default()
-            },
-        )
+        .query(&current, &goal, &QueryOptions { k: 1000, ..paper() })
         .unwrap();
     let a = a.unwrap();
     // All entries with this grasp are candidates; Eq. 5 (unnormalised) picks the best overlap,
@@ -163,10 +164,7 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
         let current = scene.map(&sc, false).unwrap();
         let t0 = &stored[0].trajectories[0];
         let goal = goal_of(t0);
-        let opts = QueryOptions {
-            k: 1000,
-            ..QueryOptions::default()
-        };
+        let opts = QueryOptions { k: 1000, ..paper() };
         let (paper, _) = index.query(&current, &goal, &opts).unwrap();
         let (swept, d) = index
             .query(
@@ -233,9 +231,309 @@ fn entries_stored_after_the_index_was_built_are_found_after_a_catch_up() {
         .query(
             &scene.map(&sc, false).unwrap(),
             &goal_of(&newest.trajectories[0]),
-            &QueryOptions::default(),
+            &paper(),
         )
         .unwrap();
     assert_eq!(a.unwrap().entry, newest.id);
     assert_eq!(ingest::index::catch_up(&mut index, &st).unwrap(), 0);
+}
+
+/// Checks a `verified` answer independently: limits, the exact scene at 1 mm between points,
+/// the start state exactly, the requested grasp pose at the end.
+fn assert_verified(
+    robot: &Arc<Robot>,
+    env: &robot::Environment,
+    plan: &retrieval::Plan,
+    start: &[f64],
+    goal: &Iso,
+    what: &str,
+) {
+    assert!(plan.checked, "{what}");
+    let exact = robot::CollisionWorld::new(robot.clone(), env).unwrap();
+    aad_tests::assert_trajectory_ok(robot, &exact, &plan.trajectory, what);
+    assert_eq!(plan.trajectory.points[0].positions, start, "{what}");
+    let end = robot
+        .grasp_pose(&plan.trajectory.points.last().unwrap().positions)
+        .unwrap();
+    let dp = (end.translation.vector - goal.translation.vector).norm();
+    let da = end.rotation.angle_to(&goal.rotation).to_degrees();
+    assert!(
+        dp < 2e-4 && da < 0.1,
+        "{what}: ends {dp} m / {da}° off the goal"
+    );
+}
+
+#[test]
+fn verified_answers_are_never_in_collision_over_random_scenes() {
+    // Condition 1 (the mug is fixed, so every stored entry is a candidate for its grasps) and 60
+    // other seeded scenes; a third of the goals moved within the pose filter (refinement), a
+    // quarter of the starts moved off `home` (start links). Every answer is re-checked at 1 mm
+    // against the exact scene; the paper's choice is checked too, to show what verification buys.
+    use rand::{Rng, SeedableRng};
+    let (sc, st, index) = build("1", 40, 0, "verified");
+    // The reachable grasps: the goals stored (the scenario's other approach angles mostly have
+    // no collision-free IK).
+    let mut grasps: Vec<Iso> = Vec::new();
+    for e in st.load_all().unwrap() {
+        for t in &e.trajectories {
+            let g = goal_of(t);
+            if !grasps.iter().any(|h| {
+                (h.translation.vector - g.translation.vector).norm() < 1e-9
+                    && h.rotation.angle_to(&g.rotation) < 1e-9
+            }) {
+                grasps.push(g);
+            }
+        }
+    }
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let engine = retrieval::Engine::new(robot.clone()).unwrap();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    let mut paper_collides = 0;
+    for seed in 3000..3060u64 {
+        let scene = scene::random_scene(&sc, &robot, "1", seed).unwrap();
+        let env = scene.environment(&sc).unwrap();
+        let map = scene.map(&sc, false).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let mut goal = grasps[rng.random_range(0..grasps.len())];
+        if seed % 3 == 0 {
+            let shift = Vector3::new(0.0015, -0.001, 0.0005);
+            let turn = nalgebra::UnitQuaternion::from_euler_angles(0.02, -0.015, 0.03);
+            goal = Iso::from_parts(
+                Translation3::from(goal.translation.vector + shift),
+                goal.rotation * turn,
+            );
+        }
+        let start: Vec<f64> = if seed % 4 == 0 {
+            home.iter()
+                .map(|q| q + rng.random_range(-0.05..0.05))
+                .collect()
+        } else {
+            home.clone()
+        };
+        let req = retrieval::Request {
+            map: &map,
+            environment: Some(&env),
+            goal,
+            start: Some(&start),
+        };
+        let verify = retrieval::VerifyOptions {
+            seed,
+            ..Default::default()
+        };
+        let (r, d) = engine
+            .plan(&index, &req, &QueryOptions::default(), &verify)
+            .unwrap();
+        let what = format!("scene {seed}");
+        let key = match &r {
+            Ok(p) => {
+                assert_verified(&robot, &env, p, &start, &goal, &what);
+                assert_eq!(Some(p.provenance), d.provenance);
+                if p.provenance == retrieval::Provenance::Retrieved && seed % 4 != 0 {
+                    assert_eq!(p.start, retrieval::StartHandling::AsStored, "{what}");
+                }
+                format!("{:?}", p.provenance).to_lowercase()
+            }
+            Err(f) => {
+                assert!(
+                    matches!(f, retrieval::Failure::NoSolution { .. }),
+                    "{what}: {f}"
+                );
+                format!("failed ({})", f.code())
+            }
+        };
+        *counts.entry(key).or_default() += 1;
+        // The paper's choice for the same request, checked against the same exact scene.
+        let (p, _) = engine.plan(&index, &req, &paper(), &verify).unwrap();
+        if let Ok(p) = p {
+            assert!(!p.checked);
+            let exact = robot::CollisionWorld::new(robot.clone(), &env).unwrap();
+            let free = p
+                .path
+                .windows(2)
+                .all(|w| exact.check_motion_with(&w[0], &w[1], 0.001).unwrap().valid);
+            paper_collides += usize::from(!free);
+        }
+    }
+    println!(
+        "60 condition-1 scenes, verified mode: {counts:?}; the paper's choice collides in {paper_collides}"
+    );
+    // Every way through the engine was taken (the seeds are fixed: this is deterministic).
+    for k in ["retrieved", "refined"] {
+        assert!(counts.get(k).copied().unwrap_or(0) > 0, "{counts:?}");
+    }
+}
+
+#[test]
+fn verified_repairs_a_blocked_transit_connects_the_start_and_refuses_bad_input() {
+    let (sc, st, index) = build("2", 30, 100, "repair");
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let engine = retrieval::Engine::new(robot.clone()).unwrap();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let e = st.load_all_with_scenes().unwrap().remove(3);
+    let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
+    let map = scene.map(&sc, false).unwrap();
+    let t = &e.trajectories[0];
+    let goal = goal_of(t);
+    let mut env = scene.environment(&sc).unwrap();
+    let verify = retrieval::VerifyOptions::default();
+    let opts = QueryOptions::default();
+    // As stored: retrieved, the stored path itself.
+    let req = retrieval::Request {
+        map: &map,
+        environment: Some(&env),
+        goal,
+        start: None,
+    };
+    let (r, d) = engine.plan(&index, &req, &opts, &verify).unwrap();
+    let p = r.unwrap();
+    assert_eq!(
+        (p.provenance, p.entry, p.start),
+        (
+            retrieval::Provenance::Retrieved,
+            Some(e.id),
+            retrieval::StartHandling::AsStored
+        ),
+        "{d:?}"
+    );
+    assert_eq!(p.path, t.waypoints);
+    assert_verified(&robot, &env, &p, &home, &goal, "as stored");
+    // A ball where the hand passes in the middle of the transit (not in the map, so the ranking
+    // does not see it): the stored transit collides and is repaired around the ball.
+    let ip = retrieval::verify::pregrasp_index(&robot, &t.waypoints, 0.05);
+    assert!(ip >= 2, "transit of {ip} segments");
+    let mid = {
+        let (a, b) = (&t.waypoints[ip / 2 - 1], &t.waypoints[ip / 2]);
+        let q: Vec<f64> = a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect();
+        robot.grasp_pose(&q).unwrap().translation.vector
+    };
+    env.obstacles.push(robot::Obstacle {
+        name: "ball".into(),
+        shape: robot::SolidPrimitive::sphere(0.03),
+        pose: robot::Pose::from_iso(&Iso::translation(mid.x, mid.y, mid.z)),
+    });
+    let req = retrieval::Request {
+        map: &map,
+        environment: Some(&env),
+        goal,
+        start: None,
+    };
+    let (paper_answer, _) = engine.plan(&index, &req, &paper(), &verify).unwrap();
+    assert_eq!(
+        paper_answer.unwrap().path,
+        t.waypoints,
+        "paper mode does not look"
+    );
+    let (r, d) = engine.plan(&index, &req, &opts, &verify).unwrap();
+    let p = r.unwrap_or_else(|f| panic!("{f}: {d:?}"));
+    assert_eq!(p.provenance, retrieval::Provenance::Repaired, "{d:?}");
+    assert_eq!(p.entry, Some(e.id));
+    assert!(
+        d.rejected[0].reason.contains("stored transit collides"),
+        "{d:?}"
+    );
+    assert_verified(&robot, &env, &p, &home, &goal, "repaired");
+    // The same ball on the approach: nothing stored is usable; planned or a clear failure.
+    let end = robot.grasp_pose(t.waypoints.last().unwrap()).unwrap();
+    let near = end * Iso::translation(0.0, 0.0, -0.03);
+    env.obstacles.last_mut().unwrap().pose = robot::Pose::from_iso(&Iso::translation(
+        near.translation.x,
+        near.translation.y,
+        near.translation.z,
+    ));
+    let req = retrieval::Request {
+        map: &map,
+        environment: Some(&env),
+        goal,
+        start: None,
+    };
+    let (r, d) = engine.plan(&index, &req, &opts, &verify).unwrap();
+    assert!(d.rejected.iter().all(|x| x.entry == e.id), "{d:?}");
+    match r {
+        Ok(p) => {
+            assert_eq!(p.provenance, retrieval::Provenance::Planned);
+            assert_verified(&robot, &env, &p, &home, &goal, "planned");
+        }
+        Err(f) => assert!(matches!(f, retrieval::Failure::NoSolution { .. }), "{f}"),
+    }
+    // The start state off home: `paper` says so, `verified` links it.
+    env.obstacles.pop();
+    let moved: Vec<f64> = home.iter().map(|q| q + 0.1).collect();
+    let req = retrieval::Request {
+        map: &map,
+        environment: Some(&env),
+        goal,
+        start: Some(&moved),
+    };
+    let (r, _) = engine.plan(&index, &req, &paper(), &verify).unwrap();
+    let p = r.unwrap();
+    assert_eq!(p.start, retrieval::StartHandling::Mismatch);
+    assert!((p.start_offset - 0.1).abs() < 1e-9);
+    assert_eq!(p.path[0], home, "returned as stored");
+    let (r, d) = engine.plan(&index, &req, &opts, &verify).unwrap();
+    let p = r.unwrap_or_else(|f| panic!("{f}: {d:?}"));
+    assert!(
+        matches!(
+            p.start,
+            retrieval::StartHandling::Straight | retrieval::StartHandling::Planned
+        ),
+        "{:?}",
+        p.start
+    );
+    assert_verified(&robot, &env, &p, &moved, &goal, "start link");
+    // Bad input names the field; a start inside an obstacle is an outcome.
+    let short = vec![0.0; 6];
+    let err = |start: &[f64], env: Option<&robot::Environment>| {
+        engine
+            .plan(
+                &index,
+                &retrieval::Request {
+                    map: &map,
+                    environment: env,
+                    goal,
+                    start: Some(start),
+                },
+                &opts,
+                &verify,
+            )
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(
+        err(&short, Some(&env)).contains("start"),
+        "{}",
+        err(&short, Some(&env))
+    );
+    let mut out = home.clone();
+    out[0] = 10.0;
+    assert!(err(&out, Some(&env)).contains("start"));
+    assert!(err(&home, None).contains("scene"));
+    let mut nan = env.clone();
+    nan.obstacles[1].pose.position[0] = f64::NAN;
+    assert!(
+        err(&home, Some(&nan)).contains("obstacles[1]"),
+        "{}",
+        err(&home, Some(&nan))
+    );
+    let mut inside = env.clone();
+    let hand = robot.grasp_pose(&home).unwrap().translation.vector;
+    inside.obstacles.push(robot::Obstacle {
+        name: "box".into(),
+        shape: robot::SolidPrimitive::sphere(0.05),
+        pose: robot::Pose::from_iso(&Iso::translation(hand.x, hand.y, hand.z)),
+    });
+    let (r, _) = engine
+        .plan(
+            &index,
+            &retrieval::Request {
+                map: &map,
+                environment: Some(&inside),
+                goal,
+                start: None,
+            },
+            &opts,
+            &verify,
+        )
+        .unwrap();
+    assert_eq!(r.unwrap_err().code(), "start_in_collision");
 }

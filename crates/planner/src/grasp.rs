@@ -275,6 +275,17 @@ impl GraspPlanner {
     /// Plans a trajectory from the start to `target` (the grasp frame's pose, root frame). `seed`
     /// drives IK restarts, RRT sampling and shortcutting; the same seed gives the same result.
     pub fn plan(&self, target: &Iso, seed: u64) -> Result<GraspAttempt, GraspPlannerError> {
+        self.plan_within(target, seed, self.opts.plan.timeout)
+    }
+
+    /// [`GraspPlanner::plan`] with its own time budget instead of `plan.timeout` (a caller that
+    /// has already spent part of a request's deadline).
+    pub fn plan_within(
+        &self,
+        target: &Iso,
+        seed: u64,
+        timeout: Duration,
+    ) -> Result<GraspAttempt, GraspPlannerError> {
         let p = target.translation.vector;
         let r = target.rotation.coords;
         for (i, v) in p.iter().enumerate() {
@@ -284,9 +295,9 @@ impl GraspPlanner {
             robot::math::check_finite(&format!("target.orientation[{i}]"), *v)?;
         }
         let t0 = Instant::now();
-        let deadline = self.opts.plan.timeout;
+        let deadline = timeout;
         let mut stats = GraspStats::default();
-        let result = self.plan_inner(target, seed, t0, &mut stats);
+        let result = self.plan_inner(target, seed, t0, timeout, &mut stats);
         stats.total_time = t0.elapsed();
         // A search cut short by the deadline says so, whichever stage it was in.
         let result = match result {
@@ -305,13 +316,14 @@ impl GraspPlanner {
         target: &Iso,
         seed: u64,
         t0: Instant,
+        timeout: Duration,
         stats: &mut GraspStats,
     ) -> Result<GraspPlan, GraspFailure> {
         let robot = &*self.robot;
         let opts = &self.opts;
         let ik = IkOptions {
             seed,
-            deadline: Some(t0 + opts.plan.timeout),
+            deadline: Some(t0 + timeout),
             ..opts.ik.clone()
         };
         let dist = |q: &[f64]| -> f64 {
@@ -366,8 +378,8 @@ impl GraspPlanner {
             }
             let sol = solutions[k].clone();
             k += 1;
-            if t0.elapsed() >= opts.plan.timeout {
-                return Err(GraspFailure::Deadline(opts.plan.timeout));
+            if t0.elapsed() >= timeout {
+                return Err(GraspFailure::Deadline(timeout));
             }
             stats.solutions_tried = k;
             let ta = Instant::now();
@@ -384,7 +396,7 @@ impl GraspPlanner {
             let tr = Instant::now();
             let plan_opts = PlanOptions {
                 seed: seed.wrapping_add(k as u64 - 1),
-                timeout: opts.plan.timeout.saturating_sub(t0.elapsed()),
+                timeout: timeout.saturating_sub(t0.elapsed()),
                 ..opts.plan.clone()
             };
             let planned = rrt_connect(&self.transit, &self.start, &pregrasp, &plan_opts);
@@ -437,6 +449,90 @@ impl GraspPlanner {
             });
         }
         Err(last_failure)
+    }
+
+    /// The start configuration.
+    pub fn start(&self) -> &[f64] {
+        &self.start
+    }
+
+    /// The options.
+    pub fn options(&self) -> &GraspOptions {
+        &self.opts
+    }
+
+    /// A checked straight approach to `target` from an IK solution found first from `near` (a
+    /// stored trajectory's final configuration, so the arm stays on its branch), for re-aiming a
+    /// stored trajectory at a slightly different grasp pose. Returns the approach (pre-grasp
+    /// configuration first) and the states checked; the IK is collision-checked in the approach
+    /// world, the approach as in [`GraspPlanner::plan`].
+    pub fn approach_near(
+        &self,
+        target: &Iso,
+        near: &[f64],
+        seed: u64,
+        deadline: Instant,
+    ) -> Result<(Vec<Vec<f64>>, usize), GraspFailure> {
+        self.robot
+            .validate("near", near)
+            .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+        let ik = IkOptions {
+            max_solutions: 1,
+            attempts: 4,
+            seed,
+            initial: Some(near.to_vec()),
+            deadline: Some(deadline),
+            ..self.opts.ik.clone()
+        };
+        let sol = solve(&self.robot, target, &ik, Some(&self.approach))
+            .map_err(|e| GraspFailure::Internal(e.to_string()))?
+            .into_iter()
+            .next()
+            .ok_or(GraspFailure::NoIk)?;
+        let mut stats = GraspStats::default();
+        let path = self
+            .approach_path(target, &sol.joints, &mut stats)
+            .map_err(GraspFailure::Approach)?;
+        Ok((path, stats.collision_checks))
+    }
+
+    /// A checked transit path from `a` to `b` (both must be free in the transit world): the
+    /// straight segment if it is free, else RRT-Connect and shortcutting, within `deadline`.
+    /// Returns the path (both ends included) and the states checked.
+    pub fn connect(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        seed: u64,
+        deadline: Instant,
+    ) -> Result<(Vec<Vec<f64>>, usize), GraspFailure> {
+        let now = Instant::now();
+        if now >= deadline {
+            return Err(GraspFailure::Deadline(Duration::ZERO));
+        }
+        let opts = PlanOptions {
+            seed,
+            timeout: deadline - now,
+            ..self.opts.plan.clone()
+        };
+        let planned = rrt_connect(&self.transit, a, b, &opts).map_err(|e| match e {
+            PlanError::Input(e) => GraspFailure::Internal(e.to_string()),
+            e => GraspFailure::NoPath(e.to_string()),
+        })?;
+        let mut checks = planned.stats.collision_checks;
+        if planned.path.len() == 2 {
+            return Ok((planned.path, checks));
+        }
+        let short = shortcut(
+            &self.transit,
+            &planned.path,
+            self.opts.shortcut_iterations,
+            self.opts.plan.resolution,
+            seed,
+        )
+        .ok_or_else(|| GraspFailure::NoPath("shortcut re-validation failed".into()))?;
+        checks += short.collision_checks;
+        Ok((short.path, checks))
     }
 
     /// The approach from the pre-grasp configuration to `grasp` (both included), checked.

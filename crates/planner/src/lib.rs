@@ -14,7 +14,10 @@ pub mod rrt;
 pub mod shortcut;
 pub mod timing;
 
-pub use grasp::{GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspStats};
+pub use grasp::{
+    GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspPlannerError,
+    GraspStats,
+};
 pub use rrt::{PlanError, PlanOptions, PlanStats, Planned, rrt_connect};
 pub use shortcut::{Shortened, shortcut};
 pub use timing::{TimingError, TimingOptions, time_parameterize};

@@ -31,6 +31,12 @@ pub enum RetrievalError {
         /// What is wrong.
         message: String,
     },
+    /// Bad robot-side input: a joint state, an obstacle (the robot's error names the field).
+    #[error(transparent)]
+    Robot(#[from] robot::RobotError),
+    /// The engine's own output failed its check (a bug); nothing was returned.
+    #[error("internal error: {0}")]
+    Internal(String),
 }
 
 fn invalid(field: impl Into<String>, message: impl Into<String>) -> RetrievalError {
@@ -85,7 +91,7 @@ struct Tile {
 }
 
 /// How candidates that passed the pose filter are ranked.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Mode {
     /// The paper: highest S (Eq. 5).
@@ -94,6 +100,36 @@ pub enum Mode {
     /// meet the current scene's occupied voxels (dilated by `swept_margin`) first — a free swept
     /// volume beats any other — then highest S.
     Swept,
+    #[default]
+    /// The default. Ranked like `swept`; then the best candidates are checked exactly against the current
+    /// scene, and repaired or planned when none is free (see [`crate::verify`]; the index alone
+    /// only ranks).
+    Verified,
+}
+
+impl Mode {
+    /// The mode's name on the wire.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Paper => "paper",
+            Mode::Swept => "swept",
+            Mode::Verified => "verified",
+        }
+    }
+}
+
+impl std::str::FromStr for Mode {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "paper" => Ok(Mode::Paper),
+            "swept" => Ok(Mode::Swept),
+            "verified" => Ok(Mode::Verified),
+            other => Err(format!(
+                "unknown mode `{other}` (expected paper, swept or verified)"
+            )),
+        }
+    }
 }
 
 /// Options of a query.
@@ -112,7 +148,7 @@ pub struct QueryOptions {
 impl Default for QueryOptions {
     fn default() -> Self {
         QueryOptions {
-            mode: Mode::Paper,
+            mode: Mode::default(),
             k: 64,
             pose: PoseFilter::default(),
             swept_margin: 0,
@@ -399,15 +435,30 @@ impl Index {
     }
 
     /// Answers a query: smooth `current` (Eq. 1) → tile of `goal` → k-NN on the goal hand
-    /// position → pose filter (Eq. 2–4) → rank by `opts.mode` (S of Eq. 5; in `swept` mode free
-    /// swept volumes first) → the best candidate. `goal` is in the robot's root frame; `current`
-    /// is the current arrangement map (goal excluded).
+    /// position → pose filter (Eq. 2–4) → rank by `opts.mode` (S of Eq. 5; in `swept` and
+    /// `verified` mode free swept volumes first) → the best candidate. `goal` is in the robot's
+    /// root frame; `current` is the current arrangement map (goal excluded).
     pub fn query(
         &self,
         current: &VoxelMap,
         goal: &Iso,
         opts: &QueryOptions,
     ) -> Result<(Result<Answer, NoUsableSample>, Diagnostics), RetrievalError> {
+        let (ranked, d) = self.ranked(current, goal, opts, 1)?;
+        Ok((
+            ranked.map(|mut r| r.swap_remove(0)), // `ranked` never returns an empty list
+            d,
+        ))
+    }
+
+    /// Like [`Index::query`], returning the best `n` candidates (at least one), best first.
+    pub fn ranked(
+        &self,
+        current: &VoxelMap,
+        goal: &Iso,
+        opts: &QueryOptions,
+        n: usize,
+    ) -> Result<(Result<Vec<Answer>, NoUsableSample>, Diagnostics), RetrievalError> {
         if current.spec() != self.grid {
             return Err(invalid(
                 "map",
@@ -425,6 +476,7 @@ impl Index {
         if opts.k == 0 {
             return Err(invalid("k", "must be at least 1"));
         }
+        let n = n.max(1);
         let mut d = Diagnostics::default();
         let t0 = Instant::now();
         let smoothed = smooth(current, &self.kernel);
@@ -479,14 +531,19 @@ impl Index {
         let dilated;
         let occupied: Option<&[u64]> = match opts.mode {
             Mode::Paper => None,
-            Mode::Swept => {
+            Mode::Swept | Mode::Verified => {
                 dilated = current.dilated(opts.swept_margin);
                 Some(dilated.words())
             }
         };
         // Fewest swept overlaps (swept mode), then highest S; ties go to the lowest entry id
         // (the oldest), then the lowest ordinal.
-        let mut best: Option<(usize, f64, u32, u16)> = None;
+        let rank = |a: &(usize, f64, u32, u16), b: &(usize, f64, u32, u16)| {
+            a.0.cmp(&b.0)
+                .then(b.1.total_cmp(&a.1))
+                .then((a.2, a.3).cmp(&(b.2, b.3)))
+        };
+        let mut best: Vec<(usize, f64, u32, u16)> = Vec::with_capacity(n + 1);
         let mut free = 0;
         for (e, k) in candidates {
             let overlap = occupied.map_or(0, |w| self.swept_overlap(e, k, w));
@@ -494,45 +551,37 @@ impl Index {
             let s = self
                 .arena
                 .similarity(&smoothed, self.entries[e as usize].map);
-            let better = match best {
-                None => true,
-                Some((bo, bs, be, bk)) => {
-                    overlap < bo || (overlap == bo && (s > bs || (s == bs && (e, k) < (be, bk))))
-                }
-            };
-            if better {
-                best = Some((overlap, s, e, k));
+            let c = (overlap, s, e, k);
+            // Keep the best n, sorted (n is small: insertion into a short list).
+            let at = best.partition_point(|b| rank(b, &c).is_lt());
+            if at < n {
+                best.insert(at, c);
+                best.truncate(n);
             }
         }
         d.score_time = t2.elapsed();
         d.swept_free = occupied.map(|_| free);
-        let Some((overlap, s, e, k)) = best else {
-            return Ok((
-                Err(NoUsableSample {
-                    stage: Stage::PoseFilter,
-                }),
-                d,
-            ));
-        };
-        let stored = &self.entries[e as usize];
-        let t = &stored.trajectories[k as usize];
-        Ok((
-            Ok(Answer {
-                entry: stored.id,
-                ordinal: k,
-                similarity: s,
-                swept_overlap: occupied.map(|_| overlap),
-                goal: robot::Pose::from_iso(&t.goal),
-                waypoints: {
-                    let (first, count) = t.waypoints;
-                    let n = self.joints;
-                    self.waypoint_values[first as usize..first as usize + count as usize * n]
-                        .chunks_exact(n)
+        let answers = best
+            .into_iter()
+            .map(|(overlap, s, e, k)| {
+                let stored = &self.entries[e as usize];
+                let t = &stored.trajectories[k as usize];
+                let (first, count) = t.waypoints;
+                let j = self.joints;
+                Answer {
+                    entry: stored.id,
+                    ordinal: k,
+                    similarity: s,
+                    swept_overlap: occupied.map(|_| overlap),
+                    goal: robot::Pose::from_iso(&t.goal),
+                    waypoints: self.waypoint_values
+                        [first as usize..first as usize + count as usize * j]
+                        .chunks_exact(j)
                         .map(<[f64]>::to_vec)
-                        .collect()
-                },
-            }),
-            d,
-        ))
+                        .collect(),
+                }
+            })
+            .collect();
+        Ok((Ok(answers), d))
     }
 }

@@ -14,9 +14,14 @@
 
 pub mod index;
 pub mod pose;
+pub mod verify;
 
 pub use index::{
     Answer, Diagnostics, Index, IndexEntry, IndexTrajectory, Mode, NoUsableSample, QueryOptions,
     RetrievalError, Stage,
 };
 pub use pose::{PoseFilter, pose_filter_accepts};
+pub use verify::{
+    Engine, Failure, Plan, PlanDiagnostics, Provenance, Rejection, Request, StartHandling,
+    VerifyOptions,
+};

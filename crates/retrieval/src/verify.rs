@@ -1,0 +1,670 @@
+//! [`Engine`]: the whole answer to a plan request — the index's ranking, then, in mode
+//! `verified`, the exact check of the best candidates against the current scene, goal
+//! refinement, the start-state connection, repair and planning; and the timing of the result.
+//!
+//! Mode `verified`, for the ranked candidates (swept ranking, best first):
+//! 1. **Split** the stored path at its pre-grasp configuration (found by FK: the last waypoint at
+//!    least the pre-grasp distance from the final hand position). Before it is the transit,
+//!    after it the straight approach.
+//! 2. **Goal refinement**: when the stored goal differs from the requested one (the pose filter
+//!    let it through), a new approach to the requested pose is solved by IK starting from the
+//!    stored final configuration and walked back along the approach axis, checked like a planned
+//!    one ([`GraspPlanner::approach_near`]); the stored pre-grasp configuration is linked to the
+//!    new one. Otherwise the stored approach is checked as it is.
+//! 3. **Start state**: the transit starts at the request's start state (the robot's `home` when
+//!    the request has none): the stored first waypoint is replaced by it when they agree within
+//!    [`VerifyOptions::start_tolerance`], else the start is linked to it.
+//! 4. **Exact check**: every transit segment in the planner's transit world (obstacles grown by
+//!    half the transit resolution, checked at that resolution), every approach segment in its
+//!    approach world — the same guarantee as a planned trajectory: every state of the returned
+//!    trajectory is free of the exact obstacles. A link (start, refinement) that is not free is
+//!    connected by RRT-Connect ([`GraspPlanner::connect`]).
+//! 5. A candidate whose stored transit collides is **repaired** in a second pass over the same
+//!    candidates: the stretch from the first to the last colliding segment is re-planned between
+//!    its free ends. When no candidate can be used, the target is **planned** from scratch
+//!    ([`GraspPlanner::plan_within`]) in the time left of [`VerifyOptions::deadline`].
+//!
+//! Modes `paper` and `swept` return the best candidate's stored path as it is, timed; when the
+//! request's start state is not the path's first waypoint they say so
+//! ([`Plan::start_offset`]) and do not pretend otherwise.
+//!
+//! **Architecture Invariant:** a trajectory returned in mode `verified` has been checked against
+//! the request's exact obstacles in full; nothing unchecked is ever appended to it.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use planner::{GraspOptions, GraspPlanner, GraspPlannerError, TimingOptions};
+use robot::{Environment, Iso, Robot, Trajectory};
+use scene::VoxelMap;
+use serde::Serialize;
+
+use crate::RetrievalError;
+use crate::index::{Answer, Diagnostics, Index, Mode, NoUsableSample, QueryOptions};
+
+/// Options of mode `verified` (and the timing of every mode).
+#[derive(Clone, Debug)]
+pub struct VerifyOptions {
+    /// Ranked candidates checked exactly (and, if none is free, considered for repair).
+    pub candidates: usize,
+    /// A start state within this of a stored path's first waypoint (radians, every joint)
+    /// replaces it; a larger difference is linked by a checked segment.
+    pub start_tolerance: f64,
+    /// A stored goal within this distance (metres) and angle (radians) of the requested one is
+    /// the same goal; beyond, the approach is refined.
+    pub goal_tolerance: (f64, f64),
+    /// The whole request, planning included.
+    pub deadline: Duration,
+    /// The planner: collision worlds, IK, approach, RRT-Connect, shortcutting, timing.
+    pub grasp: GraspOptions,
+    /// Seed of IK restarts and RRT sampling: the same request and seed give the same answer.
+    pub seed: u64,
+}
+
+impl Default for VerifyOptions {
+    fn default() -> Self {
+        VerifyOptions {
+            candidates: 8,
+            start_tolerance: 1e-3,
+            goal_tolerance: (1e-4, 0.05f64.to_radians()),
+            deadline: Duration::from_secs(1),
+            grasp: GraspOptions::default(),
+            seed: 0,
+        }
+    }
+}
+
+/// One plan request, as the engine receives it.
+#[derive(Clone, Debug)]
+pub struct Request<'a> {
+    /// The current objects-arrangement map (goal excluded), for ranking.
+    pub map: &'a VoxelMap,
+    /// The current scene's exact obstacles (robot root frame; table, obstacles and goal object),
+    /// for mode `verified`.
+    pub environment: Option<&'a Environment>,
+    /// The requested grasp hand pose (robot root frame).
+    pub goal: Iso,
+    /// The robot's current joint state (group order); `home` when absent.
+    pub start: Option<&'a [f64]>,
+}
+
+/// Where an answer came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Provenance {
+    /// A stored path, as stored (apart from a start link).
+    Retrieved,
+    /// A stored path whose final approach was re-aimed at the requested pose by IK.
+    Refined,
+    /// A stored path part of whose transit was re-planned.
+    Repaired,
+    /// Planned from scratch: no stored candidate could be used.
+    Planned,
+}
+
+/// How the trajectory's start was handled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StartHandling {
+    /// The stored path starts at the start state (within the tolerance).
+    AsStored,
+    /// A straight checked segment from the start state to the stored path (mode `verified`).
+    Straight,
+    /// A planned (RRT-Connect) connection (mode `verified`).
+    Planned,
+    /// Modes `paper` and `swept`: the stored path starts elsewhere, and was returned unchanged.
+    Mismatch,
+}
+
+/// An answer.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Plan {
+    /// Where it came from.
+    pub provenance: Provenance,
+    /// The stored entry used (not for `planned`).
+    pub entry: Option<i64>,
+    /// The trajectory's ordinal in that entry.
+    pub ordinal: Option<u16>,
+    /// Its similarity S (Eq. 5).
+    pub similarity: Option<f64>,
+    /// Its swept voxels that meet the current map (`swept`/`verified` ranking).
+    pub swept_overlap: Option<usize>,
+    /// The stored goal hand pose (for `planned`: the requested one).
+    pub stored_goal: robot::Pose,
+    /// Largest joint difference between the start state and the stored path's first waypoint
+    /// (radians), before any link.
+    pub start_offset: f64,
+    /// How the start was handled.
+    pub start: StartHandling,
+    /// Whether the trajectory was checked against the request's exact obstacles (`verified`).
+    pub checked: bool,
+    /// The waypoints.
+    pub path: Vec<Vec<f64>>,
+    /// The timed trajectory along them.
+    pub trajectory: Trajectory,
+}
+
+/// Why a request got no trajectory (an outcome, not an error).
+#[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
+#[serde(tag = "code", rename_all = "snake_case")]
+pub enum Failure {
+    /// Modes `paper` and `swept`: no stored candidate.
+    #[error(transparent)]
+    NoUsableSample(NoUsableSample),
+    /// The start state collides (or is within the transit margin of an obstacle).
+    #[error("the start state is in collision (or within {margin} m of an obstacle)")]
+    StartInCollision {
+        /// The transit margin (metres).
+        margin: f64,
+    },
+    /// Mode `verified`: no candidate was free or repairable, and planning failed.
+    #[error("no collision-free trajectory: {reason}")]
+    NoSolution {
+        /// The planner's failure code (`no_ik`, `approach_blocked`, `no_path`, `deadline`).
+        planner: &'static str,
+        /// Its message.
+        reason: String,
+    },
+}
+
+impl Failure {
+    /// A short machine-readable name.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Failure::NoUsableSample(_) => "no_usable_sample",
+            Failure::StartInCollision { .. } => "start_in_collision",
+            Failure::NoSolution { planner, .. } => planner,
+        }
+    }
+}
+
+/// A candidate that mode `verified` did not use, and why.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Rejection {
+    /// Entry id.
+    pub entry: i64,
+    /// Trajectory ordinal.
+    pub ordinal: u16,
+    /// Why.
+    pub reason: String,
+}
+
+/// Everything measured while answering one request.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct PlanDiagnostics {
+    /// The mode.
+    pub mode: Mode,
+    /// The index's stages: counts and times.
+    pub retrieval: Diagnostics,
+    /// Where the answer came from (none on failure).
+    pub provenance: Option<Provenance>,
+    /// `verified`: candidates checked exactly.
+    pub candidates_checked: usize,
+    /// `verified`: candidates not used, in rank order, with the reason.
+    pub rejected: Vec<Rejection>,
+    /// `verified`: single-configuration collision checks (IK's own excluded).
+    pub collision_checks: usize,
+    /// `verified`: exact checks, refinement and start links of the first pass.
+    pub verify_time: Duration,
+    /// `verified`: the repair pass.
+    pub repair_time: Duration,
+    /// `verified`: planning from scratch.
+    pub plan_time: Duration,
+    /// Time parameterization of the answer.
+    pub timing_time: Duration,
+    /// Everything.
+    pub total_time: Duration,
+}
+
+/// The engine: the robot, its `home`, and the timing; stateless between requests, `Sync`.
+#[derive(Debug, Clone)]
+pub struct Engine {
+    robot: Arc<Robot>,
+    home: Vec<f64>,
+    timing: TimingOptions,
+}
+
+/// What a transit segment is: stored, or a link the engine added.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Segment {
+    Stored,
+    Link,
+}
+
+/// A stored candidate made usable.
+struct Assembled {
+    path: Vec<Vec<f64>>,
+    provenance: Provenance,
+    start: StartHandling,
+}
+
+impl Engine {
+    /// An engine for `robot`, whose default start state is its named pose `home`.
+    pub fn new(robot: Arc<Robot>) -> Result<Self, RetrievalError> {
+        let home = robot
+            .named_pose("home")
+            .ok_or_else(|| RetrievalError::Invalid {
+                field: "robot".into(),
+                message: "the robot has no named pose `home`".into(),
+            })?
+            .to_vec();
+        Ok(Engine {
+            robot,
+            home,
+            timing: TimingOptions::default(),
+        })
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Arc<Robot> {
+        &self.robot
+    }
+
+    /// Answers `req` from `index` in `opts.mode`. Bad input (map grid, non-finite goal, start
+    /// state of the wrong size or outside the limits, a malformed obstacle, `verified` without
+    /// obstacles) is an `Err`; "no trajectory" is an `Ok(Err(Failure))` with its reason.
+    pub fn plan(
+        &self,
+        index: &Index,
+        req: &Request<'_>,
+        opts: &QueryOptions,
+        verify: &VerifyOptions,
+    ) -> Result<(Result<Plan, Failure>, PlanDiagnostics), RetrievalError> {
+        let t0 = Instant::now();
+        let start = match req.start {
+            Some(s) => {
+                self.robot.validate("start", s)?;
+                s
+            }
+            None => &self.home[..],
+        };
+        let mut d = PlanDiagnostics {
+            mode: opts.mode,
+            ..PlanDiagnostics::default()
+        };
+        let result = match opts.mode {
+            Mode::Paper | Mode::Swept => {
+                let (answer, rd) = index.query(req.map, &req.goal, opts)?;
+                d.retrieval = rd;
+                match answer {
+                    Err(n) => Err(Failure::NoUsableSample(n)),
+                    Ok(a) => {
+                        let offset = max_difference(start, &a.waypoints[0]);
+                        let handling = if offset <= verify.start_tolerance {
+                            StartHandling::AsStored
+                        } else {
+                            StartHandling::Mismatch
+                        };
+                        let path = a.waypoints.clone();
+                        self.finish(
+                            &a,
+                            Provenance::Retrieved,
+                            handling,
+                            offset,
+                            false,
+                            path,
+                            &mut d,
+                        )
+                        .map(Ok)?
+                    }
+                }
+            }
+            Mode::Verified => self.verified(index, req, start, opts, verify, t0, &mut d)?,
+        };
+        d.provenance = result.as_ref().ok().map(|p| p.provenance);
+        d.total_time = t0.elapsed();
+        Ok((result, d))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        a: &Answer,
+        provenance: Provenance,
+        start: StartHandling,
+        start_offset: f64,
+        checked: bool,
+        path: Vec<Vec<f64>>,
+        d: &mut PlanDiagnostics,
+    ) -> Result<Plan, RetrievalError> {
+        let tt = Instant::now();
+        let trajectory = planner::time_parameterize(&self.robot, &path, &self.timing)
+            .map_err(|e| RetrievalError::Internal(format!("timing: {e}")))?;
+        d.timing_time = tt.elapsed();
+        Ok(Plan {
+            provenance,
+            entry: Some(a.entry),
+            ordinal: Some(a.ordinal),
+            similarity: Some(a.similarity),
+            swept_overlap: a.swept_overlap,
+            stored_goal: a.goal,
+            start_offset,
+            start,
+            checked,
+            path,
+            trajectory,
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn verified(
+        &self,
+        index: &Index,
+        req: &Request<'_>,
+        start: &[f64],
+        opts: &QueryOptions,
+        verify: &VerifyOptions,
+        t0: Instant,
+        d: &mut PlanDiagnostics,
+    ) -> Result<Result<Plan, Failure>, RetrievalError> {
+        let env = req.environment.ok_or_else(|| RetrievalError::Invalid {
+            field: "scene".into(),
+            message: "mode verified needs the scene's obstacles".into(),
+        })?;
+        let deadline = t0 + verify.deadline;
+        let mut grasp = verify.grasp.clone();
+        grasp.plan.timeout = verify.deadline;
+        let planner = match GraspPlanner::new(self.robot.clone(), env, start, grasp) {
+            Ok(p) => p,
+            Err(GraspPlannerError::StartInCollision { margin }) => {
+                return Ok(Err(Failure::StartInCollision { margin }));
+            }
+            Err(GraspPlannerError::Input(e)) => return Err(e.into()),
+            Err(GraspPlannerError::Options { field, message }) => {
+                return Err(RetrievalError::Invalid { field, message });
+            }
+        };
+        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, verify.candidates)?;
+        d.retrieval = rd;
+        let candidates = ranked.unwrap_or_default();
+        // Pass 1: candidates usable without re-planning stored segments; pass 2: repairs.
+        let tv = Instant::now();
+        let mut repairable = Vec::new();
+        for (rank, a) in candidates.iter().enumerate() {
+            if Instant::now() >= deadline {
+                break;
+            }
+            d.candidates_checked += 1;
+            match self.assemble(&planner, a, req, start, verify, deadline, false, rank, d) {
+                Ok(x) => {
+                    d.verify_time = tv.elapsed();
+                    let offset = max_difference(start, &a.waypoints[0]);
+                    return Ok(Ok(self.finish(
+                        a,
+                        x.provenance,
+                        x.start,
+                        offset,
+                        true,
+                        x.path,
+                        d,
+                    )?));
+                }
+                Err((reason, can_repair)) => {
+                    if can_repair {
+                        repairable.push((rank, a));
+                    }
+                    d.rejected.push(Rejection {
+                        entry: a.entry,
+                        ordinal: a.ordinal,
+                        reason,
+                    });
+                }
+            }
+        }
+        d.verify_time = tv.elapsed();
+        let tr = Instant::now();
+        for (rank, a) in repairable {
+            if Instant::now() >= deadline {
+                break;
+            }
+            match self.assemble(&planner, a, req, start, verify, deadline, true, rank, d) {
+                Ok(x) => {
+                    d.repair_time = tr.elapsed();
+                    let offset = max_difference(start, &a.waypoints[0]);
+                    return Ok(Ok(self.finish(
+                        a,
+                        x.provenance,
+                        x.start,
+                        offset,
+                        true,
+                        x.path,
+                        d,
+                    )?));
+                }
+                Err((reason, _)) => d.rejected.push(Rejection {
+                    entry: a.entry,
+                    ordinal: a.ordinal,
+                    reason: format!("repair: {reason}"),
+                }),
+            }
+        }
+        d.repair_time = tr.elapsed();
+        // Nothing stored is usable: plan from scratch in the time left.
+        let tp = Instant::now();
+        let left = deadline.saturating_duration_since(tp);
+        let attempt = planner.plan_within(&req.goal, verify.seed, left);
+        d.plan_time = tp.elapsed();
+        let attempt = match attempt {
+            Ok(a) => a,
+            Err(GraspPlannerError::Input(e)) => return Err(e.into()),
+            Err(e) => return Err(RetrievalError::Internal(e.to_string())),
+        };
+        d.collision_checks += attempt.stats.collision_checks;
+        match attempt.result {
+            Ok(p) => Ok(Ok(Plan {
+                provenance: Provenance::Planned,
+                entry: None,
+                ordinal: None,
+                similarity: None,
+                swept_overlap: None,
+                stored_goal: robot::Pose::from_iso(&req.goal),
+                start_offset: 0.0,
+                start: StartHandling::AsStored,
+                checked: true,
+                path: p.path,
+                trajectory: p.trajectory,
+            })),
+            Err(f) => Ok(Err(Failure::NoSolution {
+                planner: f.code(),
+                reason: f.to_string(),
+            })),
+        }
+    }
+
+    /// Makes candidate `a` usable (see the module doc), or says why not and whether a repair
+    /// pass could help (the approach and the links are fine, a stored transit segment is not).
+    #[allow(clippy::too_many_arguments)]
+    fn assemble(
+        &self,
+        planner: &GraspPlanner,
+        a: &Answer,
+        req: &Request<'_>,
+        start: &[f64],
+        verify: &VerifyOptions,
+        deadline: Instant,
+        repair: bool,
+        rank: usize,
+        d: &mut PlanDiagnostics,
+    ) -> Result<Assembled, (String, bool)> {
+        let robot = &*self.robot;
+        let g = &verify.grasp;
+        let p = &a.waypoints;
+        if let Err(e) = p.iter().try_for_each(|q| robot.validate("waypoint", q)) {
+            return Err((format!("stored path: {e}"), false));
+        }
+        let seed = verify.seed.wrapping_add(rank as u64);
+        let ip = pregrasp_index(robot, p, g.pregrasp_distance);
+        // The approach: stored, or re-aimed at the requested pose.
+        let stored_goal = a.goal.to_iso("goal").map_err(|e| (e.to_string(), false))?;
+        let same_goal = (stored_goal.translation.vector - req.goal.translation.vector).norm()
+            <= verify.goal_tolerance.0
+            && stored_goal.rotation.angle_to(&req.goal.rotation) <= verify.goal_tolerance.1;
+        let approach_world = planner.approach_world();
+        let transit_world = planner.transit_world();
+        let mut s = transit_world.scratch();
+        let offset = max_difference(start, &p[0]);
+        let start_link = offset > verify.start_tolerance;
+        let approach: Vec<Vec<f64>> = if same_goal {
+            let mut stored = p[ip..].to_vec();
+            if ip == 0 && !start_link {
+                stored[0] = start.to_vec(); // the start state replaces the first waypoint
+            }
+            for w in stored.windows(2) {
+                let m = approach_world.check_motion_unchecked(
+                    &w[0],
+                    &w[1],
+                    g.approach_resolution,
+                    &mut s,
+                );
+                d.collision_checks += m.states_checked;
+                if !m.valid {
+                    return Err(("the stored approach collides".into(), false));
+                }
+            }
+            stored
+        } else {
+            let last = &p[p.len() - 1];
+            match planner.approach_near(&req.goal, last, seed, deadline) {
+                Ok((ap, checks)) => {
+                    d.collision_checks += checks;
+                    ap
+                }
+                Err(f) => return Err((format!("refinement: {f}"), false)),
+            }
+        };
+        // The transit: the start state, the stored waypoints up to the pre-grasp configuration,
+        // and the new pre-grasp configuration when refined.
+        let mut transit: Vec<Vec<f64>> = vec![start.to_vec()];
+        let mut kinds: Vec<Segment> = Vec::new();
+        let first = if start_link { 0 } else { 1 };
+        for (i, q) in p[..=ip].iter().enumerate().skip(first) {
+            transit.push(q.clone());
+            // The segment into stored waypoint 0 leaves the start state: a link.
+            kinds.push(if i == 0 {
+                Segment::Link
+            } else {
+                Segment::Stored
+            });
+        }
+        let end = transit.last().cloned().unwrap_or_default();
+        if !same_goal && max_difference(&end, &approach[0]) > 0.0 {
+            transit.push(approach[0].clone());
+            kinds.push(Segment::Link);
+        }
+        // Exact check of every transit segment; which are bad.
+        let mut bad = Vec::new();
+        for (i, w) in transit.windows(2).enumerate() {
+            let m = transit_world.check_motion_unchecked(&w[0], &w[1], g.plan.resolution, &mut s);
+            d.collision_checks += m.states_checked;
+            if !m.valid {
+                bad.push(i);
+            }
+        }
+        if bad.is_empty() {
+            let provenance = if same_goal {
+                Provenance::Retrieved
+            } else {
+                Provenance::Refined
+            };
+            let handling = if start_link {
+                StartHandling::Straight
+            } else {
+                StartHandling::AsStored
+            };
+            return Ok(Assembled {
+                path: join(transit, &approach),
+                provenance,
+                start: handling,
+            });
+        }
+        let stored_bad = bad.iter().any(|&i| kinds[i] == Segment::Stored);
+        if stored_bad && !repair {
+            return Err((
+                format!(
+                    "the stored transit collides ({} of {} segments)",
+                    bad.iter().filter(|&&i| kinds[i] == Segment::Stored).count(),
+                    kinds.len()
+                ),
+                true,
+            ));
+        }
+        // Connect around the bad segments: each bad link alone, or (repair) the whole stretch
+        // from the first to the last bad segment, between free ends.
+        let spans: Vec<(usize, usize)> = if stored_bad {
+            vec![(bad[0], bad[bad.len() - 1] + 1)]
+        } else {
+            bad.iter().map(|&i| (i, i + 1)).collect()
+        };
+        let mut out: Vec<Vec<f64>> = Vec::new();
+        let mut next = 0;
+        let mut planned_start = false;
+        for (lo, hi) in spans {
+            out.extend(transit[next..lo].iter().cloned());
+            // The far end must be free itself (the near end is the start or ends a free segment).
+            let free_end = transit_world.is_valid_unchecked(&transit[hi], &mut s);
+            d.collision_checks += 1;
+            if !free_end {
+                return Err((format!("waypoint {hi} of the transit collides"), false));
+            }
+            match planner.connect(&transit[lo], &transit[hi], seed, deadline) {
+                Ok((piece, checks)) => {
+                    d.collision_checks += checks;
+                    planned_start |= lo == 0 && piece.len() > 2;
+                    out.extend(piece[..piece.len() - 1].iter().cloned());
+                }
+                Err(f) => return Err((format!("connection: {f}"), false)),
+            }
+            next = hi;
+        }
+        out.extend(transit[next..].iter().cloned());
+        let provenance = if stored_bad {
+            Provenance::Repaired
+        } else if same_goal {
+            Provenance::Retrieved
+        } else {
+            Provenance::Refined
+        };
+        let handling = if !start_link {
+            StartHandling::AsStored
+        } else if planned_start || bad.first() == Some(&0) {
+            StartHandling::Planned
+        } else {
+            StartHandling::Straight
+        };
+        Ok(Assembled {
+            path: join(out, &approach),
+            provenance,
+            start: handling,
+        })
+    }
+}
+
+/// The transit followed by the approach (whose first configuration ends the transit).
+fn join(mut transit: Vec<Vec<f64>>, approach: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    transit.extend(approach.iter().skip(1).cloned());
+    transit
+}
+
+/// Largest joint difference.
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Index of a path's pre-grasp configuration: the last waypoint whose hand is at least
+/// `distance` (less 1 mm) from the final hand position; 0 when there is none.
+pub fn pregrasp_index(robot: &Robot, path: &[Vec<f64>], distance: f64) -> usize {
+    let Some(last) = path.last() else {
+        return 0;
+    };
+    let end = robot.grasp_pose_unchecked(last).translation.vector;
+    (0..path.len())
+        .rev()
+        .find(|&i| {
+            (robot.grasp_pose_unchecked(&path[i]).translation.vector - end).norm()
+                >= distance - 1e-3
+        })
+        .unwrap_or(0)
+}
