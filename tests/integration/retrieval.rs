@@ -537,3 +537,69 @@ fn verified_repairs_a_blocked_transit_connects_the_start_and_refuses_bad_input()
         .unwrap();
     assert_eq!(r.unwrap_err().code(), "start_in_collision");
 }
+
+#[test]
+fn a_live_index_finds_a_new_entry_within_a_second_while_queries_keep_running() {
+    let (sc, mut st, _) = build("2", 10, 500, "live");
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let empty = Index::new(
+        sc.grid().unwrap(),
+        sc.tiling().unwrap(),
+        sc.kernel().unwrap(),
+        sc.table_pose(),
+        robot.dof(),
+    );
+    let live =
+        ingest::index::LiveIndex::start(st.path(), empty, std::time::Duration::from_millis(100))
+            .unwrap();
+    assert_eq!(live.read().len(), 10, "caught up at start");
+    // A robot querying all the time, on another thread.
+    let first = st.load_all_with_scenes().unwrap().remove(0);
+    let scene: Scene = serde_json::from_str(first.scene.as_deref().unwrap()).unwrap();
+    let map = scene.map(&sc, false).unwrap();
+    let goal = goal_of(&first.trajectories[0]);
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let (queries, slowest) = std::thread::scope(|s| {
+        let reader = s.spawn(|| {
+            let (mut n, mut slowest) = (0usize, std::time::Duration::ZERO);
+            while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                let t = std::time::Instant::now();
+                let (a, _) = live.read().query(&map, &goal, &paper()).unwrap();
+                assert_eq!(a.unwrap().entry, first.id);
+                slowest = slowest.max(t.elapsed());
+                n += 1;
+            }
+            (n, slowest)
+        });
+        // Another writer (the ingest service) stores five more entries.
+        generate_into(&mut st, &sc, &robot, "2", 5, 900);
+        let committed = std::time::Instant::now();
+        let newest = st.load_all_with_scenes().unwrap().pop().unwrap();
+        let scene: Scene = serde_json::from_str(newest.scene.as_deref().unwrap()).unwrap();
+        let nmap = scene.map(&sc, false).unwrap();
+        let ngoal = goal_of(&newest.trajectories[0]);
+        loop {
+            let (a, _) = live.read().query(&nmap, &ngoal, &paper()).unwrap();
+            if a.is_ok_and(|a| a.entry == newest.id) {
+                break;
+            }
+            assert!(
+                committed.elapsed() < std::time::Duration::from_secs(1),
+                "entry {} not served a second after its commit: {:?}",
+                newest.id,
+                live.status()
+            );
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        println!(
+            "the newest entry was served {:?} after the commit",
+            committed.elapsed()
+        );
+        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        reader.join().unwrap()
+    });
+    let status = live.status();
+    println!("{queries} queries during the catch-up, the slowest {slowest:?}; {status:?}");
+    assert_eq!((status.entries, status.error), (15, None));
+    assert!(queries > 0 && status.refreshes >= 1);
+}
