@@ -132,6 +132,9 @@ fn self_collision_is_detected_and_named() {
         );
     }
     assert!(!world.is_valid(&q).unwrap());
+    // The environment-only check (for stored paths re-checked in a new scene) ignores it.
+    let mut s = world.scratch();
+    assert!(world.is_free_of_environment_unchecked(&q, &mut s));
     // The named poses are free.
     for name in ["home", "init", "zero"] {
         let q = robot.named_pose(name).unwrap();
@@ -160,6 +163,10 @@ fn check_motion_rejects_a_segment_through_an_obstacle_with_free_ends() {
     let m = world.check_motion(&a, &b).unwrap();
     assert!(!m.valid, "{m:?}");
     assert!(m.invalid_at.is_some());
+    // The environment-only check visits the same states and finds the same post.
+    let e = world.check_motion_environment_unchecked(&a, &b, 0.01, &mut world.scratch());
+    assert_eq!((e.valid, e.steps), (false, m.steps));
+    assert!(!world.is_free_of_environment_unchecked(&init, &mut world.scratch()));
     // Without the post the same motion is free and every state was checked.
     let free = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1)])).unwrap();
     let m = free.check_motion(&a, &b).unwrap();

@@ -1,22 +1,32 @@
-//! Criterion benchmarks of the `paper` and `swept` queries at 1,000, 10,000, 50,000 and 100,000 condition-2
-//! entries, one thread. Entries are built from 500 seeded condition-2 scenes (their real
-//! arrangement maps and grasp poses, 1.7 trajectories of 5 waypoints per entry on average); entry
-//! `i` uses scene `i % 500` with its goal moved along the table's x by a seeded offset within
-//! ±10 cm (condition 2 draws the mug's x from a 20 cm range), so that goal positions are spread as
-//! condition 2 spreads them. Queries are the 500 scenes with their own grasp poses. The index's
-//! resident memory (RSS growth while building, from /proc) is printed per size.
-//! Results: `docs/PERFORMANCE.md`.
+//! Criterion benchmarks of a plan request through [`retrieval::Engine`] in each mode (`paper`,
+//! `swept`, `verified`) at 1,000, 10,000, 50,000 and 100,000 condition-2 entries, one thread, and
+//! of the index's query alone (`index/paper`, `index/swept`).
+//!
+//! Entries are real: 200 seeded condition-2 scenes planned from `home` by the grasp planner (their
+//! arrangement maps, goal poses, paths and swept volumes). Entry `i` uses scene `i % T` (`T` the
+//! scenes with at least one trajectory); past the first `T` its goals are moved along the
+//! table's x by a seeded offset within ±10 cm (condition 2 draws the mug's x from a 20 cm
+//! range), so goal positions are spread as condition 2 spreads them. Queries are the planned
+//! scenes with their own grasp poses and exact obstacles, so in mode `verified` a free stored
+//! candidate exists (the case the 1 ms target is about). Per size it prints the index build
+//! time, its memory per entry (content bytes, and RSS growth while building, from /proc), and per
+//! mode the single-request latency distribution of 5,000 requests and where the answers came
+//! from. Results: `docs/PERFORMANCE.md`.
 
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
+use std::collections::BTreeMap;
 use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Translation3, Vector3};
+use planner::{GraspOptions, GraspPlanner};
 use rand::{Rng, SeedableRng};
-use retrieval::{Index, IndexEntry, IndexTrajectory, Mode, QueryOptions};
-use robot::{Iso, Robot};
+use retrieval::{
+    Engine, Index, IndexEntry, IndexTrajectory, Mode, QueryOptions, Request, VerifyOptions,
+};
+use robot::{Environment, Iso, Robot};
 use scene::{Scenario, VoxelMap, random_scene};
 
 fn rss_bytes() -> u64 {
@@ -30,34 +40,68 @@ fn rss_bytes() -> u64 {
         .map_or(0, |pages| pages * 4096)
 }
 
+/// One planned scene.
 struct Template {
     map: VoxelMap,
-    goals: Vec<Iso>,
-    swept: VoxelMap,
+    env: Environment,
+    trajectories: Vec<IndexTrajectory>,
+}
+
+fn templates(sc: &Scenario, robot: &Arc<Robot>, home: &[f64]) -> Vec<Template> {
+    (0..200u64)
+        .filter_map(|s| {
+            let scene = random_scene(sc, robot, "2", s).expect("scene");
+            let env = scene.environment(sc).expect("environment");
+            let planner = GraspPlanner::new(robot.clone(), &env, home, GraspOptions::default())
+                .expect("planner");
+            let trajectories: Vec<IndexTrajectory> = scene
+                .grasp_candidates(sc)
+                .iter()
+                .enumerate()
+                .filter_map(|(k, g)| {
+                    let plan = planner
+                        .plan(&g.pose, s * 100 + k as u64)
+                        .ok()?
+                        .result
+                        .ok()?;
+                    Some(IndexTrajectory {
+                        goal: g.pose,
+                        swept: scene::swept_map(sc, robot, &plan.path, 0.015).expect("swept"),
+                        waypoints: plan.path,
+                    })
+                })
+                .collect();
+            (!trajectories.is_empty()).then(|| Template {
+                map: scene.map(sc, false).expect("map"),
+                env,
+                trajectories,
+            })
+        })
+        .collect()
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((p / 100.0 * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
 }
 
 fn bench(c: &mut Criterion) {
     let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
     let robot = Arc::new(Robot::hiro().expect("robot"));
     let home = robot.named_pose("home").expect("home").to_vec();
-    let templates: Vec<Template> = (0..500)
-        .map(|s| {
-            let scene = random_scene(&sc, &robot, "2", s).expect("scene");
-            // A swept volume of the size real ones have: the arm from `home` to a configuration
-            // of the scene's first grasp (or `home` alone when IK has none).
-            let goals: Vec<Iso> = scene.grasp_candidates(&sc).iter().map(|g| g.pose).collect();
-            let end = robot::ik::solve(&robot, &goals[0], &robot::ik::IkOptions::default(), None)
-                .expect("ik")
-                .into_iter()
-                .next()
-                .map_or(home.clone(), |s| s.joints);
-            Template {
-                map: scene.map(&sc, false).expect("map"),
-                swept: scene::swept_map(&sc, &robot, &[home.clone(), end], 0.015).expect("swept"),
-                goals,
-            }
-        })
-        .collect();
+    let t0 = std::time::Instant::now();
+    let templates = templates(&sc, &robot, &home);
+    let per: f64 = templates
+        .iter()
+        .map(|t| t.trajectories.len() as f64)
+        .sum::<f64>()
+        / templates.len() as f64;
+    eprintln!(
+        "{} planned scenes of 200 ({per:.2} trajectories each) in {:.1} s",
+        templates.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    let engine = Engine::new(robot.clone()).expect("engine");
+    let verify = VerifyOptions::default();
     let mut group = c.benchmark_group("query");
     for &n in &[1_000usize, 10_000, 50_000, 100_000] {
         let before = rss_bytes();
@@ -69,93 +113,125 @@ fn bench(c: &mut Criterion) {
             robot.dof(),
         );
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(n as u64);
-        let t0 = std::time::Instant::now();
-        for i in 0..n {
-            let t = &templates[i % templates.len()];
-            let dx: f64 = if i < templates.len() {
-                0.0
-            } else {
-                rng.random_range(-0.1..0.1)
-            };
-            let count = if i % 10 < 7 { 2 } else { 1 };
-            let trajectories = t
-                .goals
-                .iter()
-                .take(count)
-                .map(|g| IndexTrajectory {
-                    goal: Iso::from_parts(
-                        Translation3::from(g.translation.vector + Vector3::new(dx, 0.0, 0.0)),
-                        g.rotation,
-                    ),
-                    waypoints: vec![home.clone(); 5],
-                    swept: t.swept.clone(),
-                })
-                .filter(|t| index.tile_of(&t.goal).is_some())
-                .collect::<Vec<_>>();
-            if trajectories.is_empty() {
-                continue;
-            }
-            index
-                .insert(IndexEntry {
+        let entries: Vec<IndexEntry> = (0..n)
+            .filter_map(|i| {
+                let t = &templates[i % templates.len()];
+                let dx: f64 = if i < templates.len() {
+                    0.0
+                } else {
+                    rng.random_range(-0.1..0.1)
+                };
+                let trajectories: Vec<IndexTrajectory> = t
+                    .trajectories
+                    .iter()
+                    .map(|tr| IndexTrajectory {
+                        goal: Iso::from_parts(
+                            Translation3::from(
+                                tr.goal.translation.vector + Vector3::new(dx, 0.0, 0.0),
+                            ),
+                            tr.goal.rotation,
+                        ),
+                        ..tr.clone()
+                    })
+                    .filter(|tr| index.tile_of(&tr.goal).is_some())
+                    .collect();
+                (!trajectories.is_empty()).then(|| IndexEntry {
                     id: i as i64 + 1,
                     map: t.map.clone(),
                     trajectories,
                 })
-                .expect("insert");
+            })
+            .collect();
+        let t0 = std::time::Instant::now();
+        for e in entries {
+            index.insert(e).expect("insert");
         }
         let build = t0.elapsed();
         let grown = rss_bytes().saturating_sub(before);
         eprintln!(
-            "index of {} entries ({} trajectories): built in {:.3} s, content {:.0} bytes per entry, RSS grew by {:.0} bytes per entry",
+            "index of {} entries ({} trajectories): inserted in {:.3} s, content {:.0} bytes per entry, RSS grew by {:.0} bytes per entry (decoded inputs included)",
             index.len(),
             index.trajectory_count(),
             build.as_secs_f64(),
             index.content_bytes() as f64 / index.len() as f64,
             grown as f64 / index.len() as f64
         );
-        for mode in [Mode::Paper, Mode::Swept] {
+        // Requests: every planned scene's every stored goal, in turn.
+        let requests: Vec<(usize, Iso)> = templates
+            .iter()
+            .enumerate()
+            .flat_map(|(i, t)| t.trajectories.iter().map(move |tr| (i, tr.goal)))
+            .collect();
+        for mode in [Mode::Paper, Mode::Swept, Mode::Verified] {
             let opts = QueryOptions {
                 mode,
                 ..QueryOptions::default()
             };
-            // Per-query latency distribution (criterion reports per-sample means): 20,000 single
-            // queries, each timed on its own.
-            let mut lat: Vec<f64> = (0..20_000)
+            let request = |i: usize| {
+                let (t, goal) = requests[i % requests.len()];
+                let t = &templates[t];
+                Request {
+                    map: &t.map,
+                    environment: Some(&t.env),
+                    goal,
+                    start: None,
+                }
+            };
+            // Per-request latency distribution (criterion reports per-sample means).
+            let mut from: BTreeMap<String, usize> = BTreeMap::new();
+            let mut lat: Vec<f64> = (0..5_000)
                 .map(|i| {
-                    let t = &templates[i % templates.len()];
+                    let req = request(i);
                     let t0 = std::time::Instant::now();
-                    let r = index.query(&t.map, &t.goals[0], &opts).expect("query");
+                    let (r, _) = engine.plan(&index, &req, &opts, &verify).expect("plan");
                     let dt = t0.elapsed().as_secs_f64() * 1e6;
+                    let key = match &r {
+                        Ok(p) => format!("{:?}", p.provenance).to_lowercase(),
+                        Err(f) => f.code().to_string(),
+                    };
+                    *from.entry(key).or_default() += 1;
                     let _ = black_box(r);
                     dt
                 })
                 .collect();
             lat.sort_by(f64::total_cmp);
-            let pct = |p: f64| {
-                lat[((p / 100.0 * lat.len() as f64).ceil() as usize).clamp(1, lat.len()) - 1]
-            };
             eprintln!(
-                "{mode:?} {n}: single-query latency median {:.1} µs, p99 {:.1} µs, max {:.1} µs",
-                pct(50.0),
-                pct(99.0),
+                "{} {n}: single-request latency median {:.1} µs, p99 {:.1} µs, max {:.1} µs; answers {from:?}",
+                mode.name(),
+                percentile(&lat, 50.0),
+                percentile(&lat, 99.0),
                 lat[lat.len() - 1]
             );
             let mut q = 0usize;
-            let (mut answered, mut asked) = (0usize, 0usize);
-            let name = format!("{mode:?}").to_lowercase();
-            group.bench_with_input(BenchmarkId::new(&name, n), &n, |b, _| {
+            group.bench_with_input(BenchmarkId::new(mode.name(), n), &n, |b, _| {
                 b.iter(|| {
-                    q = (q + 1) % templates.len();
-                    let t = &templates[q];
-                    let (r, _) = index
-                        .query(black_box(&t.map), black_box(&t.goals[0]), &opts)
-                        .expect("query");
-                    asked += 1;
-                    answered += usize::from(r.is_ok());
-                    black_box(r)
+                    q += 1;
+                    let req = request(q);
+                    black_box(
+                        engine
+                            .plan(&index, black_box(&req), &opts, &verify)
+                            .expect("plan"),
+                    )
                 })
             });
-            eprintln!("{name} {n}: {answered} of {asked} benchmark queries answered");
+            if mode != Mode::Verified {
+                let mut q = 0usize;
+                group.bench_with_input(
+                    BenchmarkId::new(format!("index/{}", mode.name()), n),
+                    &n,
+                    |b, _| {
+                        b.iter(|| {
+                            q += 1;
+                            let req = request(q);
+                            black_box(
+                                index
+                                    .query(black_box(req.map), black_box(&req.goal), &opts)
+                                    .expect("query"),
+                            )
+                        })
+                    },
+                );
+            }
         }
     }
     group.finish();

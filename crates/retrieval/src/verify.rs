@@ -17,8 +17,11 @@
 //! 4. **Exact check**: every transit segment in the planner's transit world (obstacles grown by
 //!    half the transit resolution, checked at that resolution), every approach segment in its
 //!    approach world — the same guarantee as a planned trajectory: every state of the returned
-//!    trajectory is free of the exact obstacles. A link (start, refinement) that is not free is
-//!    connected by RRT-Connect ([`GraspPlanner::connect`]).
+//!    trajectory is free of the exact obstacles. Stored segments are checked against the
+//!    environment only: their self-collision does not depend on the scene and was checked when
+//!    they were made (see the invariant below). Links (start, refinement) and the segment leaving
+//!    the start state get the full check; a link that is not free is connected by RRT-Connect
+//!    ([`GraspPlanner::connect`]).
 //! 5. A candidate whose stored transit collides is **repaired** in a second pass over the same
 //!    candidates: the stretch from the first to the last colliding segment is re-planned between
 //!    its free ends. When no candidate can be used, the target is **planned** from scratch
@@ -30,12 +33,16 @@
 //!
 //! **Architecture Invariant:** a trajectory returned in mode `verified` has been checked against
 //! the request's exact obstacles in full; nothing unchecked is ever appended to it.
+//!
+//! **Architecture Invariant:** the store holds only paths whose segments were checked for
+//! self-collision when they were made (the planner's output; uploads must be checked before they
+//! are stored), so the engine re-checks stored segments against the environment only.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use planner::{GraspOptions, GraspPlanner, GraspPlannerError, TimingOptions};
-use robot::{Environment, Iso, Robot, Trajectory};
+use robot::{CollisionWorld, Environment, Iso, Robot, Trajectory};
 use scene::VoxelMap;
 use serde::Serialize;
 
@@ -374,6 +381,7 @@ impl Engine {
                 return Err(RetrievalError::Invalid { field, message });
             }
         };
+        let coarse = Coarse::new(&self.robot, env, &verify.grasp)?;
         let (ranked, rd) = index.ranked(req.map, &req.goal, opts, verify.candidates)?;
         d.retrieval = rd;
         let candidates = ranked.unwrap_or_default();
@@ -385,7 +393,9 @@ impl Engine {
                 break;
             }
             d.candidates_checked += 1;
-            match self.assemble(&planner, a, req, start, verify, deadline, false, rank, d) {
+            match self.assemble(
+                &planner, &coarse, a, req, start, verify, deadline, false, rank, d,
+            ) {
                 Ok(x) => {
                     d.verify_time = tv.elapsed();
                     let offset = max_difference(start, &a.waypoints[0]);
@@ -417,7 +427,9 @@ impl Engine {
             if Instant::now() >= deadline {
                 break;
             }
-            match self.assemble(&planner, a, req, start, verify, deadline, true, rank, d) {
+            match self.assemble(
+                &planner, &coarse, a, req, start, verify, deadline, true, rank, d,
+            ) {
                 Ok(x) => {
                     d.repair_time = tr.elapsed();
                     let offset = max_difference(start, &a.waypoints[0]);
@@ -477,6 +489,7 @@ impl Engine {
     fn assemble(
         &self,
         planner: &GraspPlanner,
+        coarse: &Coarse,
         a: &Answer,
         req: &Request<'_>,
         start: &[f64],
@@ -509,15 +522,19 @@ impl Engine {
             if ip == 0 && !start_link {
                 stored[0] = start.to_vec(); // the start state replaces the first waypoint
             }
-            for w in stored.windows(2) {
-                let m = approach_world.check_motion_unchecked(
-                    &w[0],
-                    &w[1],
+            for (i, w) in stored.windows(2).enumerate() {
+                // Stored: the environment only (the module doc), but a segment that now leaves
+                // the start state instead of the stored first waypoint gets the full check.
+                let full = i == 0 && ip == 0;
+                if !check_stored(
+                    approach_world,
+                    &coarse.approach,
+                    (&w[0], &w[1]),
                     g.approach_resolution,
+                    full,
                     &mut s,
-                );
-                d.collision_checks += m.states_checked;
-                if !m.valid {
+                    &mut d.collision_checks,
+                ) {
                     return Err(("the stored approach collides".into(), false));
                 }
             }
@@ -554,9 +571,19 @@ impl Engine {
         // Exact check of every transit segment; which are bad.
         let mut bad = Vec::new();
         for (i, w) in transit.windows(2).enumerate() {
-            let m = transit_world.check_motion_unchecked(&w[0], &w[1], g.plan.resolution, &mut s);
-            d.collision_checks += m.states_checked;
-            if !m.valid {
+            // A stored segment's self-collision was checked when it was made (and does not
+            // depend on the scene): the environment only. A link, and the first segment (which
+            // now leaves the start state), get the full check.
+            let full = kinds[i] == Segment::Link || i == 0;
+            if !check_stored(
+                transit_world,
+                &coarse.transit,
+                (&w[0], &w[1]),
+                g.plan.resolution,
+                full,
+                &mut s,
+                &mut d.collision_checks,
+            ) {
                 bad.push(i);
             }
         }
@@ -637,6 +664,57 @@ impl Engine {
             start: handling,
         })
     }
+}
+
+/// The planner's two worlds at twice their resolutions, obstacles grown by the resolution (twice
+/// the planner's margins): a segment free there is proven free with half the states.
+struct Coarse {
+    transit: CollisionWorld,
+    approach: CollisionWorld,
+}
+
+impl Coarse {
+    fn new(
+        robot: &Arc<Robot>,
+        env: &Environment,
+        g: &GraspOptions,
+    ) -> Result<Self, RetrievalError> {
+        let all = |_: &str| true;
+        Ok(Coarse {
+            transit: CollisionWorld::with_margin(robot.clone(), env, g.plan.resolution, all)?,
+            approach: CollisionWorld::with_margin(robot.clone(), env, g.approach_resolution, all)?,
+        })
+    }
+}
+
+/// Checks segment `a`–`b` at `resolution` in `fine` (obstacles grown by half of it), first at
+/// twice the resolution in `coarse` (grown by all of it): both prove every intermediate state free
+/// of the exact obstacles, the coarse one with half the states, so the fine one runs only where
+/// the path comes within `resolution` of an obstacle. `full`: self-collision too.
+fn check_stored(
+    fine: &CollisionWorld,
+    coarse: &CollisionWorld,
+    (a, b): (&[f64], &[f64]),
+    resolution: f64,
+    full: bool,
+    s: &mut robot::Scratch,
+    checks: &mut usize,
+) -> bool {
+    let check = |w: &CollisionWorld, r: f64, s: &mut robot::Scratch| {
+        if full {
+            w.check_motion_unchecked(a, b, r, s)
+        } else {
+            w.check_motion_environment_unchecked(a, b, r, s)
+        }
+    };
+    let m = check(coarse, 2.0 * resolution, s);
+    *checks += m.states_checked;
+    if m.valid {
+        return true;
+    }
+    let m = check(fine, resolution, s);
+    *checks += m.states_checked;
+    m.valid
 }
 
 /// The transit followed by the approach (whose first configuration ends the transit).

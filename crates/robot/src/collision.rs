@@ -599,11 +599,22 @@ impl CollisionWorld {
 
     /// The hot path of [`CollisionWorld::is_valid`]: `q` must already be valid for the group.
     pub fn is_valid_unchecked(&self, q: &[f64], s: &mut Scratch) -> bool {
+        self.is_free_unchecked(q, s, true)
+    }
+
+    /// Like [`CollisionWorld::is_valid_unchecked`], checking the environment only (not
+    /// self-collision): for a path whose self-collision was checked when it was made, checked
+    /// again in a new scene.
+    pub fn is_free_of_environment_unchecked(&self, q: &[f64], s: &mut Scratch) -> bool {
+        self.is_free_unchecked(q, s, false)
+    }
+
+    fn is_free_unchecked(&self, q: &[f64], s: &mut Scratch, self_pairs: bool) -> bool {
         if !self.static_contacts.is_empty() {
             return false;
         }
         let mut hit = false;
-        self.visit_collisions(q, s, |_, _, _| {
+        self.visit_collisions(q, s, self_pairs, |_, _, _| {
             hit = true;
             Visit::Stop
         });
@@ -616,7 +627,7 @@ impl CollisionWorld {
         let links = self.robot.model().links();
         let cm = self.robot.collision_model();
         let mut out = self.static_contacts.clone();
-        self.visit_collisions(q, &mut self.scratch(), |a, b, env| {
+        self.visit_collisions(q, &mut self.scratch(), true, |a, b, env| {
             let an = links[cm.colliders[a].link].name.clone();
             let (bn, environment) = if env {
                 (self.obstacles[b].name.clone(), true)
@@ -639,6 +650,7 @@ impl CollisionWorld {
         &self,
         q: &[f64],
         s: &mut Scratch,
+        self_pairs: bool,
         mut f: impl FnMut(usize, usize, bool) -> Visit,
     ) {
         let chain = self.robot.chain();
@@ -719,6 +731,9 @@ impl CollisionWorld {
                     }
                 }
             }
+        }
+        if !self_pairs {
+            return;
         }
         for gp in &cm.group_pairs {
             let (ga, gb) = (&cm.groups[gp.a as usize], &cm.groups[gp.b as usize]);
@@ -900,6 +915,33 @@ impl CollisionWorld {
         resolution: f64,
         s: &mut Scratch,
     ) -> MotionCheck {
+        self.motion_unchecked(qa, qb, resolution, s, true)
+    }
+
+    /// Like [`CollisionWorld::check_motion_unchecked`], checking the environment only (see
+    /// [`CollisionWorld::is_free_of_environment_unchecked`]); the same states.
+    ///
+    /// # Performance
+    /// Self-collision is most of a check in free space: for stored HIRO transits in condition-2
+    /// scenes this takes about a fifth of the full check's time (`docs/PERFORMANCE.md`).
+    pub fn check_motion_environment_unchecked(
+        &self,
+        qa: &[f64],
+        qb: &[f64],
+        resolution: f64,
+        s: &mut Scratch,
+    ) -> MotionCheck {
+        self.motion_unchecked(qa, qb, resolution, s, false)
+    }
+
+    fn motion_unchecked(
+        &self,
+        qa: &[f64],
+        qb: &[f64],
+        resolution: f64,
+        s: &mut Scratch,
+        self_pairs: bool,
+    ) -> MotionCheck {
         let n = motion_steps(&self.robot, qa, qb, resolution, &mut s.motion_frames);
         let mut q = std::mem::take(&mut s.q);
         q.resize(qa.len(), 0.0);
@@ -919,7 +961,7 @@ impl CollisionWorld {
                 }
             }
             result.states_checked += 1;
-            let free = self.is_valid_unchecked(&q, s);
+            let free = self.is_free_unchecked(&q, s, self_pairs);
             if !free {
                 result.invalid_at = Some(t);
             }
