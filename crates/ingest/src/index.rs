@@ -5,6 +5,20 @@ use retrieval::{IndexEntry, IndexTrajectory};
 use robot::Pose;
 use store::StoredEntry;
 
+/// An empty index for `sc`'s grid, tiling, smoothing kernel and table, and `robot`'s group.
+pub fn new_index(
+    sc: &scene::Scenario,
+    robot: &robot::Robot,
+) -> Result<retrieval::Index, scene::SceneError> {
+    Ok(retrieval::Index::new(
+        sc.grid()?,
+        sc.tiling()?,
+        sc.kernel()?,
+        sc.table_pose(),
+        robot.dof(),
+    ))
+}
+
 /// The index form of a stored entry; `Err` names what does not decode.
 pub fn index_entry(e: &StoredEntry) -> Result<IndexEntry, String> {
     let map = scene::codec::decode(&e.map).map_err(|err| format!("entry {}: map: {err}", e.id))?;

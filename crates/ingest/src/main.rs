@@ -8,6 +8,7 @@
 //! aad-ingest submit --db data/aad.sqlite --scene scene.json   # queue a scene (as robots do)
 //! aad-ingest worker --db data/aad.sqlite                      # plan queued scenes
 //! aad-ingest stats --db data/aad.sqlite
+//! aad-ingest query --db data/aad.sqlite --condition 2 --seed 9000   # answer from the database
 //! aad-ingest export --db data/aad.sqlite --out dataset.aad.zst
 //! aad-ingest import --db other.sqlite --file dataset.aad.zst
 //! aad-ingest backup --db data/aad.sqlite --out backup.sqlite
@@ -178,6 +179,38 @@ enum Command {
         /// The copy to write (must not exist).
         #[arg(long)]
         out: PathBuf,
+    },
+    /// Answer plan requests from a database with the retrieval engine: one scene (a file, or a
+    /// seeded random scene), each of its grasp candidates (or one), and print every answer —
+    /// where it came from, the trajectory — with the engine's diagnostics.
+    Query {
+        /// The database file.
+        #[arg(long, env = "AAD_DB")]
+        db: PathBuf,
+        /// A scene file (JSON). Without it, a random scene of `--condition` and `--seed`.
+        #[arg(long, conflicts_with = "condition")]
+        scene: Option<PathBuf>,
+        /// The paper's condition of the random scene: 1 or 2.
+        #[arg(long, required_unless_present = "scene")]
+        condition: Option<String>,
+        /// Seed of the random scene and of the engine (IK restarts, RRT).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// paper, swept or verified.
+        #[arg(long, default_value = "verified")]
+        mode: retrieval::Mode,
+        /// Only this grasp candidate (its index in the scene's list).
+        #[arg(long)]
+        candidate: Option<usize>,
+        /// The robot's current joint state: a named pose or a JSON array (default: `home`).
+        #[arg(long)]
+        start: Option<String>,
+        /// k of the k-NN step.
+        #[arg(long, default_value_t = 64)]
+        k: usize,
+        /// Deadline of one request in mode `verified` (milliseconds).
+        #[arg(long, default_value_t = 1000)]
+        deadline_ms: u64,
     },
     /// Plan `--scenes` seeded random scenes one after the other (one thread) and report per-grasp
     /// planning times, outcomes, collision checks and path lengths.
@@ -412,6 +445,93 @@ fn run() -> Result<()> {
                 "collision_checks": p.grasps.iter().map(|g| g.attempt.stats.collision_checks).sum::<usize>(),
                 "prepare_ms": ms(p.prepare_time),
                 "total_ms": ms(p.total_time),
+            })
+        }
+        Command::Query {
+            db,
+            scene,
+            condition,
+            seed,
+            mode,
+            candidate,
+            start,
+            k,
+            deadline_ms,
+        } => {
+            let s: Scene = match (&scene, &condition) {
+                (Some(path), _) => {
+                    let text = std::fs::read_to_string(path)
+                        .with_context(|| format!("cannot read {}", path.display()))?;
+                    serde_json::from_str(&text)
+                        .with_context(|| format!("invalid scene {}", path.display()))?
+                }
+                (None, Some(c)) => random_scene(&sc, &robot, c, seed)?,
+                (None, None) => bail!("give --scene or --condition"),
+            };
+            let st = open(&db)?;
+            let t0 = std::time::Instant::now();
+            let mut index = ingest::index::new_index(&sc, &robot)?;
+            ingest::index::catch_up(&mut index, &st).map_err(anyhow::Error::msg)?;
+            let load = t0.elapsed();
+            let engine = retrieval::Engine::new(robot.clone())?;
+            let start = start.map(|s| start_configuration(&robot, &s)).transpose()?;
+            let map = s.map(&sc, false)?;
+            let env = s.environment(&sc)?;
+            let opts = retrieval::QueryOptions {
+                mode,
+                k,
+                ..retrieval::QueryOptions::default()
+            };
+            let verify = retrieval::VerifyOptions {
+                seed,
+                deadline: Duration::from_millis(deadline_ms),
+                ..retrieval::VerifyOptions::default()
+            };
+            let grasps = s.grasp_candidates(&sc);
+            if let Some(c) = candidate.filter(|&c| c >= grasps.len()) {
+                bail!(
+                    "--candidate: the scene has {} grasp candidates, not {}",
+                    grasps.len(),
+                    c + 1
+                );
+            }
+            let mut answers = Vec::new();
+            for (i, g) in grasps.iter().enumerate() {
+                if candidate.is_some_and(|c| c != i) {
+                    continue;
+                }
+                let req = retrieval::Request {
+                    map: &map,
+                    environment: Some(&env),
+                    goal: g.pose,
+                    start: start.as_deref(),
+                };
+                let (r, d) = engine.plan(&index, &req, &opts, &verify)?;
+                let mut v = json!({
+                    "candidate": i,
+                    "approach_angle": g.angle,
+                    "goal_pose": Pose::from_iso(&g.pose),
+                    "diagnostics": d,
+                });
+                match r {
+                    Ok(p) => {
+                        v["outcome"] = json!(p.provenance);
+                        v["answer"] = json!(p);
+                    }
+                    Err(f) => {
+                        v["outcome"] = json!(f.code());
+                        v["message"] = json!(f.to_string());
+                    }
+                }
+                answers.push(v);
+            }
+            json!({
+                "scene": s,
+                "mode": mode,
+                "entries": index.len(),
+                "trajectories": index.trajectory_count(),
+                "index_load_s": load.as_secs_f64(),
+                "answers": answers,
             })
         }
         Command::Report {

@@ -111,3 +111,84 @@ fn bad_input_is_a_json_error_naming_the_field() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn query_answers_a_stored_scene_from_the_database_in_every_mode() {
+    let dir = std::env::temp_dir().join(format!("aad-cli-query-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let db = dir.join("a.sqlite");
+    let db = db.to_str().unwrap();
+    let (code, out) = run(&[
+        "generate",
+        "--condition",
+        "2",
+        "--count",
+        "6",
+        "--seed",
+        "20",
+        "--db",
+        db,
+    ]);
+    assert_eq!(code, 0, "{out}");
+    // The first scene of that run that has an entry is a seed the generator kept.
+    let seed = (20..40)
+        .find(|s| {
+            let (_, out) = run(&["plan", "--condition", "2", "--seed", &s.to_string()]);
+            json(&out)["planned"].as_u64().unwrap_or(0) > 0
+        })
+        .unwrap()
+        .to_string();
+    for mode in ["paper", "swept", "verified"] {
+        let (code, out) = run(&[
+            "query",
+            "--db",
+            db,
+            "--condition",
+            "2",
+            "--seed",
+            &seed,
+            "--mode",
+            mode,
+        ]);
+        assert_eq!(code, 0, "{out}");
+        let v = json(&out);
+        assert_eq!(v["entries"], 6);
+        let answers = v["answers"].as_array().unwrap();
+        let hit = answers
+            .iter()
+            .find(|a| a["outcome"] == "retrieved")
+            .unwrap_or_else(|| panic!("{mode}: {out}"));
+        assert_eq!(hit["diagnostics"]["mode"], mode);
+        assert!(hit["answer"]["entry"].as_i64().unwrap() >= 1);
+        assert_eq!(hit["answer"]["checked"], mode == "verified");
+        let points = hit["answer"]["trajectory"]["points"].as_array().unwrap();
+        assert!(points.len() >= 2);
+        assert!(hit["diagnostics"]["total_time"].as_f64().unwrap() > 0.0);
+        assert!(
+            hit["diagnostics"]["retrieval"]["after_pose_filter"]
+                .as_u64()
+                .unwrap()
+                >= 1
+        );
+    }
+    for (args, field) in [
+        (vec!["--mode", "fast"], "mode"),
+        (vec!["--candidate", "99"], "--candidate"),
+        (vec!["--start", "[0,0]"], "start"),
+    ] {
+        let mut all = vec!["query", "--db", db, "--condition", "2", "--seed", &seed];
+        all.extend(args);
+        let out = Command::new(env!("CARGO_BIN_EXE_aad-ingest"))
+            .args(&all)
+            .output()
+            .unwrap();
+        assert!(!out.status.success());
+        let text = format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(text.contains(field), "{all:?}: {text}");
+    }
+}

@@ -10,8 +10,8 @@
 //! scenes with their own grasp poses and exact obstacles, so in mode `verified` a free stored
 //! candidate exists (the case the 1 ms target is about). Per size it prints the index build
 //! time, its memory per entry (content bytes, and RSS growth while building, from /proc), and per
-//! mode the single-request latency distribution of 5,000 requests and where the answers came
-//! from. Results: `docs/PERFORMANCE.md`.
+//! mode the single-request latency distribution of 5,000 requests, overall and by where the
+//! answers came from. Results: `docs/PERFORMANCE.md`.
 
 #![allow(missing_docs)] // criterion's macros generate undocumented functions
 
@@ -177,8 +177,9 @@ fn bench(c: &mut Criterion) {
                     start: None,
                 }
             };
-            // Per-request latency distribution (criterion reports per-sample means).
-            let mut from: BTreeMap<String, usize> = BTreeMap::new();
+            // Per-request latency distribution (criterion reports per-sample means), overall
+            // and by where the answer came from.
+            let mut by: BTreeMap<String, Vec<f64>> = BTreeMap::new();
             let mut lat: Vec<f64> = (0..5_000)
                 .map(|i| {
                     let req = request(i);
@@ -189,18 +190,31 @@ fn bench(c: &mut Criterion) {
                         Ok(p) => format!("{:?}", p.provenance).to_lowercase(),
                         Err(f) => f.code().to_string(),
                     };
-                    *from.entry(key).or_default() += 1;
+                    by.entry(key).or_default().push(dt);
                     let _ = black_box(r);
                     dt
                 })
                 .collect();
             lat.sort_by(f64::total_cmp);
+            let split: Vec<String> = by
+                .iter_mut()
+                .map(|(k, v)| {
+                    v.sort_by(f64::total_cmp);
+                    format!(
+                        "{k} {}: median {:.1} µs, p99 {:.1} µs",
+                        v.len(),
+                        percentile(v, 50.0),
+                        percentile(v, 99.0)
+                    )
+                })
+                .collect();
             eprintln!(
-                "{} {n}: single-request latency median {:.1} µs, p99 {:.1} µs, max {:.1} µs; answers {from:?}",
+                "{} {n}: single-request latency median {:.1} µs, p99 {:.1} µs, max {:.1} µs; by answer: {}",
                 mode.name(),
                 percentile(&lat, 50.0),
                 percentile(&lat, 99.0),
-                lat[lat.len() - 1]
+                lat[lat.len() - 1],
+                split.join("; ")
             );
             let mut q = 0usize;
             group.bench_with_input(BenchmarkId::new(mode.name(), n), &n, |b, _| {

@@ -180,10 +180,13 @@ pub struct Diagnostics {
     /// Trajectories after the pose filter (the paper's Reconstructed Action Data).
     pub after_pose_filter: usize,
     /// Smoothing the current map (Eq. 1).
+    #[serde(serialize_with = "crate::seconds")]
     pub smooth_time: Duration,
     /// Tile, k-NN and pose filter.
+    #[serde(serialize_with = "crate::seconds")]
     pub select_time: Duration,
     /// Eq. 5 (and swept overlaps) over the candidates and the choice of the best.
+    #[serde(serialize_with = "crate::seconds")]
     pub score_time: Duration,
     /// `swept` mode: candidates whose swept volume is free of the (dilated) current map.
     pub swept_free: Option<usize>,

@@ -25,3 +25,8 @@ pub use verify::{
     Engine, Failure, Plan, PlanDiagnostics, Provenance, Rejection, Request, StartHandling,
     VerifyOptions,
 };
+
+/// Serialises a duration as seconds (a float), as every time on the wire is.
+pub fn seconds<S: serde::Serializer>(d: &std::time::Duration, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(d.as_secs_f64())
+}

@@ -2,7 +2,9 @@
 //! `verified`, the exact check of the best candidates against the current scene, goal
 //! refinement, the start-state connection, repair and planning; and the timing of the result.
 //!
-//! Mode `verified`, for the ranked candidates (swept ranking, best first):
+//! Mode `verified`, for the ranked candidates (swept ranking — fewest swept voxels meeting the
+//! current map, then, among those, the ones stored for exactly the requested goal, then S — best
+//! first, at most [`VerifyOptions::candidates`]):
 //! 1. **Split** the stored path at its pre-grasp configuration (found by FK: the last waypoint at
 //!    least the pre-grasp distance from the final hand position). Before it is the transit,
 //!    after it the straight approach.
@@ -196,7 +198,7 @@ pub struct Rejection {
     pub reason: String,
 }
 
-/// Everything measured while answering one request.
+/// Everything measured while answering one request (times serialise as seconds).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct PlanDiagnostics {
     /// The mode.
@@ -212,14 +214,19 @@ pub struct PlanDiagnostics {
     /// `verified`: single-configuration collision checks (IK's own excluded).
     pub collision_checks: usize,
     /// `verified`: exact checks, refinement and start links of the first pass.
+    #[serde(serialize_with = "crate::seconds")]
     pub verify_time: Duration,
     /// `verified`: the repair pass.
+    #[serde(serialize_with = "crate::seconds")]
     pub repair_time: Duration,
     /// `verified`: planning from scratch.
+    #[serde(serialize_with = "crate::seconds")]
     pub plan_time: Duration,
     /// Time parameterization of the answer.
+    #[serde(serialize_with = "crate::seconds")]
     pub timing_time: Duration,
     /// Everything.
+    #[serde(serialize_with = "crate::seconds")]
     pub total_time: Duration,
 }
 
@@ -382,9 +389,21 @@ impl Engine {
             }
         };
         let coarse = Coarse::new(&self.robot, env, &verify.grasp)?;
-        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, verify.candidates)?;
+        // Every candidate that passed the pose filter, in the index's order (fewest swept
+        // overlaps, then S); of those with the fewest overlaps, the ones stored for this very
+        // goal first (their stored approach is used as it is; the others need refinement); then
+        // the first `candidates`.
+        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, opts.k)?;
         d.retrieval = rd;
-        let candidates = ranked.unwrap_or_default();
+        let mut candidates = ranked.unwrap_or_default();
+        candidates.sort_by_key(|a| {
+            let same = a
+                .goal
+                .to_iso("goal")
+                .is_ok_and(|g| same_goal(&g, &req.goal, verify.goal_tolerance));
+            (a.swept_overlap.unwrap_or(0), !same)
+        });
+        candidates.truncate(verify.candidates);
         // Pass 1: candidates usable without re-planning stored segments; pass 2: repairs.
         let tv = Instant::now();
         let mut repairable = Vec::new();
@@ -509,9 +528,7 @@ impl Engine {
         let ip = pregrasp_index(robot, p, g.pregrasp_distance);
         // The approach: stored, or re-aimed at the requested pose.
         let stored_goal = a.goal.to_iso("goal").map_err(|e| (e.to_string(), false))?;
-        let same_goal = (stored_goal.translation.vector - req.goal.translation.vector).norm()
-            <= verify.goal_tolerance.0
-            && stored_goal.rotation.angle_to(&req.goal.rotation) <= verify.goal_tolerance.1;
+        let same_goal = same_goal(&stored_goal, &req.goal, verify.goal_tolerance);
         let approach_world = planner.approach_world();
         let transit_world = planner.transit_world();
         let mut s = transit_world.scratch();
@@ -721,6 +738,12 @@ fn check_stored(
 fn join(mut transit: Vec<Vec<f64>>, approach: &[Vec<f64>]) -> Vec<Vec<f64>> {
     transit.extend(approach.iter().skip(1).cloned());
     transit
+}
+
+/// Whether a stored goal is the requested one within `(distance, angle)`.
+fn same_goal(stored: &Iso, goal: &Iso, (distance, angle): (f64, f64)) -> bool {
+    (stored.translation.vector - goal.translation.vector).norm() <= distance
+        && stored.rotation.angle_to(&goal.rotation) <= angle
 }
 
 /// Largest joint difference.
