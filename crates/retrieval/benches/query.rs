@@ -4,11 +4,14 @@
 //!
 //! Entries are real: 200 seeded condition-2 scenes planned from `home` by the grasp planner (their
 //! arrangement maps, goal poses, paths and swept volumes). Entry `i` uses scene `i % T` (`T` the
-//! scenes with at least one trajectory); past the first `T` its goals are moved along the
-//! table's x by a seeded offset within ±10 cm (condition 2 draws the mug's x from a 20 cm
-//! range), so goal positions are spread as condition 2 spreads them. Queries are the planned
-//! scenes with their own grasp poses and exact obstacles, so in mode `verified` a free stored
-//! candidate exists (the case the 1 ms target is about). Per size it prints the index build
+//! scenes with at least one trajectory); for `paper` and `swept`, past the first `T` its goals
+//! are moved along the table's x by a seeded offset within ±10 cm (condition 2 draws the mug's x
+//! from a 20 cm range), so goal positions are spread as condition 2 spreads them. `verified`
+//! checks the stored paths themselves, and a moved goal is not where its path ends (the engine
+//! would find the copies "stored for this goal" and reject their approaches): its index holds
+//! exact copies instead. Queries are the planned scenes with their own grasp poses and exact
+//! obstacles, so in mode `verified` a free stored candidate exists (the case the 1 ms target is
+//! about). Per size it prints the index build
 //! time, its memory per entry (content bytes, and RSS growth while building, from /proc), and per
 //! mode the single-request latency distribution of 5,000 requests, overall and by where the
 //! answers came from. Results: `docs/PERFORMANCE.md`.
@@ -84,6 +87,63 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((p / 100.0 * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
 }
 
+/// An index of `n` entries from the templates; `spread`: entries past the first `T` get their
+/// goals moved along x (see the module doc), else they are exact copies.
+fn build(sc: &Scenario, robot: &Robot, templates: &[Template], n: usize, spread: bool) -> Index {
+    let before = rss_bytes();
+    let mut index = Index::new(
+        sc.grid().expect("grid"),
+        sc.tiling().expect("tiling"),
+        sc.kernel().expect("kernel"),
+        sc.table_pose(),
+        robot.dof(),
+    );
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(n as u64);
+    let entries: Vec<IndexEntry> = (0..n)
+        .filter_map(|i| {
+            let t = &templates[i % templates.len()];
+            let dx: f64 = if i < templates.len() || !spread {
+                0.0
+            } else {
+                rng.random_range(-0.1..0.1)
+            };
+            let trajectories: Vec<IndexTrajectory> = t
+                .trajectories
+                .iter()
+                .map(|tr| IndexTrajectory {
+                    goal: Iso::from_parts(
+                        Translation3::from(tr.goal.translation.vector + Vector3::new(dx, 0.0, 0.0)),
+                        tr.goal.rotation,
+                    ),
+                    ..tr.clone()
+                })
+                .filter(|tr| index.tile_of(&tr.goal).is_some())
+                .collect();
+            (!trajectories.is_empty()).then(|| IndexEntry {
+                id: i as i64 + 1,
+                map: t.map.clone(),
+                trajectories,
+            })
+        })
+        .collect();
+    let t0 = std::time::Instant::now();
+    for e in entries {
+        index.insert(e).expect("insert");
+    }
+    let build = t0.elapsed();
+    let grown = rss_bytes().saturating_sub(before);
+    eprintln!(
+        "index of {} entries ({} trajectories, goals {}): inserted in {:.3} s, content {:.0} bytes per entry, RSS grew by {:.0} bytes per entry (decoded inputs included)",
+        index.len(),
+        index.trajectory_count(),
+        if spread { "spread" } else { "copied" },
+        build.as_secs_f64(),
+        index.content_bytes() as f64 / index.len() as f64,
+        grown as f64 / index.len() as f64
+    );
+    index
+}
+
 fn bench(c: &mut Criterion) {
     let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
     let robot = Arc::new(Robot::hiro().expect("robot"));
@@ -104,58 +164,8 @@ fn bench(c: &mut Criterion) {
     let verify = VerifyOptions::default();
     let mut group = c.benchmark_group("query");
     for &n in &[1_000usize, 10_000, 50_000, 100_000] {
-        let before = rss_bytes();
-        let mut index = Index::new(
-            sc.grid().expect("grid"),
-            sc.tiling().expect("tiling"),
-            sc.kernel().expect("kernel"),
-            sc.table_pose(),
-            robot.dof(),
-        );
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(n as u64);
-        let entries: Vec<IndexEntry> = (0..n)
-            .filter_map(|i| {
-                let t = &templates[i % templates.len()];
-                let dx: f64 = if i < templates.len() {
-                    0.0
-                } else {
-                    rng.random_range(-0.1..0.1)
-                };
-                let trajectories: Vec<IndexTrajectory> = t
-                    .trajectories
-                    .iter()
-                    .map(|tr| IndexTrajectory {
-                        goal: Iso::from_parts(
-                            Translation3::from(
-                                tr.goal.translation.vector + Vector3::new(dx, 0.0, 0.0),
-                            ),
-                            tr.goal.rotation,
-                        ),
-                        ..tr.clone()
-                    })
-                    .filter(|tr| index.tile_of(&tr.goal).is_some())
-                    .collect();
-                (!trajectories.is_empty()).then(|| IndexEntry {
-                    id: i as i64 + 1,
-                    map: t.map.clone(),
-                    trajectories,
-                })
-            })
-            .collect();
-        let t0 = std::time::Instant::now();
-        for e in entries {
-            index.insert(e).expect("insert");
-        }
-        let build = t0.elapsed();
-        let grown = rss_bytes().saturating_sub(before);
-        eprintln!(
-            "index of {} entries ({} trajectories): inserted in {:.3} s, content {:.0} bytes per entry, RSS grew by {:.0} bytes per entry (decoded inputs included)",
-            index.len(),
-            index.trajectory_count(),
-            build.as_secs_f64(),
-            index.content_bytes() as f64 / index.len() as f64,
-            grown as f64 / index.len() as f64
-        );
+        let spread = build(&sc, &robot, &templates, n, true);
+        let mut copied = None;
         // Requests: every planned scene's every stored goal, in turn.
         let requests: Vec<(usize, Iso)> = templates
             .iter()
@@ -163,6 +173,13 @@ fn bench(c: &mut Criterion) {
             .flat_map(|(i, t)| t.trajectories.iter().map(move |tr| (i, tr.goal)))
             .collect();
         for mode in [Mode::Paper, Mode::Swept, Mode::Verified] {
+            // `verified` checks stored paths against the scene, so a stored goal must be where
+            // its path ends: exact copies, not moved goals.
+            let index: &Index = if mode == Mode::Verified {
+                copied.get_or_insert_with(|| build(&sc, &robot, &templates, n, false))
+            } else {
+                &spread
+            };
             let opts = QueryOptions {
                 mode,
                 ..QueryOptions::default()
@@ -184,7 +201,7 @@ fn bench(c: &mut Criterion) {
                 .map(|i| {
                     let req = request(i);
                     let t0 = std::time::Instant::now();
-                    let (r, _) = engine.plan(&index, &req, &opts, &verify).expect("plan");
+                    let (r, _) = engine.plan(index, &req, &opts, &verify).expect("plan");
                     let dt = t0.elapsed().as_secs_f64() * 1e6;
                     let key = match &r {
                         Ok(p) => format!("{:?}", p.provenance).to_lowercase(),
@@ -223,7 +240,7 @@ fn bench(c: &mut Criterion) {
                     let req = request(q);
                     black_box(
                         engine
-                            .plan(&index, black_box(&req), &opts, &verify)
+                            .plan(index, black_box(&req), &opts, &verify)
                             .expect("plan"),
                     )
                 })

@@ -2,9 +2,9 @@
 //! `verified`, the exact check of the best candidates against the current scene, goal
 //! refinement, the start-state connection, repair and planning; and the timing of the result.
 //!
-//! Mode `verified`, for the ranked candidates (swept ranking — fewest swept voxels meeting the
-//! current map, then, among those, the ones stored for exactly the requested goal, then S — best
-//! first, at most [`VerifyOptions::candidates`]):
+//! Mode `verified`, for the ranked candidates (those stored for exactly the requested goal
+//! first, then the swept ranking — fewest swept voxels meeting the current map, then S — at most
+//! [`VerifyOptions::candidates`]):
 //! 1. **Split** the stored path at its pre-grasp configuration (found by FK: the last waypoint at
 //!    least the pre-grasp distance from the final hand position). Before it is the transit,
 //!    after it the straight approach.
@@ -390,9 +390,10 @@ impl Engine {
         };
         let coarse = Coarse::new(&self.robot, env, &verify.grasp)?;
         // Every candidate that passed the pose filter, in the index's order (fewest swept
-        // overlaps, then S); of those with the fewest overlaps, the ones stored for this very
-        // goal first (their stored approach is used as it is; the others need refinement); then
-        // the first `candidates`.
+        // overlaps, then S), the ones stored for this very goal first: their check is cheap and
+        // their stored approach is used as it is (the swept overlap is a conservative proxy, so
+        // an overlapping one is often free); the others need refinement. Then the first
+        // `candidates`.
         let (ranked, rd) = index.ranked(req.map, &req.goal, opts, opts.k)?;
         d.retrieval = rd;
         let mut candidates = ranked.unwrap_or_default();
@@ -401,7 +402,7 @@ impl Engine {
                 .goal
                 .to_iso("goal")
                 .is_ok_and(|g| same_goal(&g, &req.goal, verify.goal_tolerance));
-            (a.swept_overlap.unwrap_or(0), !same)
+            (!same, a.swept_overlap.unwrap_or(0))
         });
         candidates.truncate(verify.candidates);
         // Pass 1: candidates usable without re-planning stored segments; pass 2: repairs.
