@@ -11,4 +11,5 @@ mod planning;
 mod reference;
 mod retrieval;
 mod scenes;
+mod server;
 mod voxel;

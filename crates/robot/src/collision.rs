@@ -724,10 +724,10 @@ impl CollisionWorld {
                         continue;
                     }
                     let pose = s.frames[col.frame] * col.offset;
-                    if intersects(&pose, &col.shape, &o.pose, &o.check_shape) {
-                        if let Visit::Stop = f(c, oi, true) {
-                            return;
-                        }
+                    if intersects(&pose, &col.shape, &o.pose, &o.check_shape)
+                        && let Visit::Stop = f(c, oi, true)
+                    {
+                        return;
                     }
                 }
             }
@@ -803,10 +803,10 @@ impl CollisionWorld {
                         }
                         let pa = s.frames[a.frame] * a.offset;
                         let pb = s.frames[b.frame] * b.offset;
-                        if intersects(&pa, &a.shape, &pb, &b.shape) {
-                            if let Visit::Stop = f(i, j, false) {
-                                return;
-                            }
+                        if intersects(&pa, &a.shape, &pb, &b.shape)
+                            && let Visit::Stop = f(i, j, false)
+                        {
+                            return;
                         }
                     }
                 }

@@ -115,10 +115,10 @@ pub fn solve(
         }) {
             continue;
         }
-        if let (Some(w), Some(s)) = (world, scratch.as_mut()) {
-            if !w.is_valid_unchecked(&sol.joints, s) {
-                continue;
-            }
+        if let (Some(w), Some(s)) = (world, scratch.as_mut())
+            && !w.is_valid_unchecked(&sol.joints, s)
+        {
+            continue;
         }
         solutions.push(sol);
     }

@@ -1,0 +1,198 @@
+//! The thin robot client: [`Client`] talks to the planning server over REST ([`Client::http`])
+//! or gRPC ([`Client::grpc`]) with the same calls and types (`wire::rest`).
+//!
+//! **Architecture Invariant:** the client depends on `wire` only among our crates: no robot
+//! model, no parry3d, no SQLite (checked by `cargo tree` in the integration tests).
+
+use std::time::Duration;
+
+use bytes::Bytes;
+use http_body_util::{BodyExt, Full};
+use wire::rest::{ErrorBody, PlanRequest, PlanResponse};
+use wire::{ApiError, ErrorCode, pb};
+
+/// What a call can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum ClientError {
+    /// The server answered with an API error (its code, field and message).
+    #[error("{0}")]
+    Api(ApiError),
+    /// The connection or the transport failed.
+    #[error("transport: {0}")]
+    Transport(String),
+}
+
+impl ClientError {
+    /// The API error, if the server sent one.
+    pub fn api(&self) -> Option<&ApiError> {
+        match self {
+            ClientError::Api(e) => Some(e),
+            ClientError::Transport(_) => None,
+        }
+    }
+}
+
+fn transport(e: impl std::fmt::Display) -> ClientError {
+    ClientError::Transport(e.to_string())
+}
+
+/// A status from the server as an API error (the message carries the field first).
+fn from_status(s: tonic::Status) -> ClientError {
+    let code = match s.code() {
+        tonic::Code::InvalidArgument => ErrorCode::InvalidArgument,
+        tonic::Code::Unauthenticated => ErrorCode::Unauthenticated,
+        tonic::Code::PermissionDenied => ErrorCode::PermissionDenied,
+        tonic::Code::NotFound => ErrorCode::NotFound,
+        tonic::Code::ResourceExhausted | tonic::Code::OutOfRange => ErrorCode::PayloadTooLarge,
+        tonic::Code::Unavailable => ErrorCode::Unavailable,
+        tonic::Code::DeadlineExceeded => ErrorCode::DeadlineExceeded,
+        _ => ErrorCode::Internal,
+    };
+    let msg = s.message().to_string();
+    let field = msg
+        .split_once(": ")
+        .map(|(f, _)| f.to_string())
+        .filter(|f| !f.contains(' '));
+    ClientError::Api(ApiError {
+        code,
+        field,
+        message: msg,
+    })
+}
+
+type HttpClient = hyper_util::client::legacy::Client<
+    hyper_util::client::legacy::connect::HttpConnector,
+    Full<Bytes>,
+>;
+
+enum Transport {
+    Http { base: String, client: HttpClient },
+    Grpc(pb::planner_client::PlannerClient<tonic::transport::Channel>),
+}
+
+/// A connection to one server.
+pub struct Client {
+    transport: Transport,
+    timeout: Duration,
+}
+
+impl Client {
+    /// REST at `base` (`http://127.0.0.1:8080`).
+    pub fn http(base: &str) -> Self {
+        let client =
+            hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+                .build_http();
+        Client {
+            transport: Transport::Http {
+                base: base.trim_end_matches('/').to_string(),
+                client,
+            },
+            timeout: Duration::from_secs(30),
+        }
+    }
+
+    /// gRPC at `endpoint` (`http://127.0.0.1:50051`), connected lazily.
+    pub fn grpc(endpoint: &str) -> Result<Self, ClientError> {
+        let channel = tonic::transport::Endpoint::from_shared(endpoint.to_string())
+            .map_err(transport)?
+            .connect_lazy();
+        Ok(Client {
+            transport: Transport::Grpc(pb::planner_client::PlannerClient::new(channel)),
+            timeout: Duration::from_secs(30),
+        })
+    }
+
+    async fn http_call(
+        &self,
+        method: hyper::Method,
+        path: &str,
+        body: Option<Vec<u8>>,
+    ) -> Result<(u16, Vec<u8>), ClientError> {
+        let Transport::Http { base, client } = &self.transport else {
+            return Err(transport("not an http client"));
+        };
+        let req = hyper::Request::builder()
+            .method(method)
+            .uri(format!("{base}{path}"))
+            .header("content-type", "application/json")
+            .body(Full::new(Bytes::from(body.unwrap_or_default())))
+            .map_err(transport)?;
+        let res = tokio::time::timeout(self.timeout, client.request(req))
+            .await
+            .map_err(|_| transport("timed out"))?
+            .map_err(transport)?;
+        let status = res.status().as_u16();
+        let bytes = res
+            .into_body()
+            .collect()
+            .await
+            .map_err(transport)?
+            .to_bytes();
+        Ok((status, bytes.to_vec()))
+    }
+
+    /// The body of a successful REST answer, or the server's error.
+    fn decode<T: serde::de::DeserializeOwned>(
+        (status, body): (u16, Vec<u8>),
+    ) -> Result<T, ClientError> {
+        if (200..300).contains(&status) {
+            serde_json::from_slice(&body).map_err(transport)
+        } else {
+            match serde_json::from_slice::<ErrorBody>(&body) {
+                Ok(e) => Err(ClientError::Api(ApiError::from_body(&e))),
+                Err(_) => Err(transport(format!(
+                    "http {status}: {}",
+                    String::from_utf8_lossy(&body)
+                ))),
+            }
+        }
+    }
+
+    /// Asks for a trajectory.
+    pub async fn plan(&self, req: &PlanRequest) -> Result<PlanResponse, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => {
+                let body = serde_json::to_vec(req).map_err(transport)?;
+                Self::decode(
+                    self.http_call(hyper::Method::POST, "/v1/plan", Some(body))
+                        .await?,
+                )
+            }
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r =
+                    tokio::time::timeout(self.timeout, c.plan(pb::PlanRequest::from(req.clone())))
+                        .await
+                        .map_err(|_| transport("timed out"))?
+                        .map_err(from_status)?;
+                Ok(r.into_inner().into())
+            }
+        }
+    }
+
+    /// Operator statistics.
+    pub async fn stats(&self) -> Result<serde_json::Value, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => Self::decode(
+                self.http_call(hyper::Method::GET, "/v1/stats", None)
+                    .await?,
+            ),
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r = c.stats(pb::StatsRequest {}).await.map_err(from_status)?;
+                serde_json::from_str(&r.into_inner().stats_json).map_err(transport)
+            }
+        }
+    }
+
+    /// A raw REST request (for health checks and tests): status and body.
+    pub async fn raw(
+        &self,
+        method: &str,
+        path: &str,
+        body: Option<Vec<u8>>,
+    ) -> Result<(u16, Vec<u8>), ClientError> {
+        let m = hyper::Method::from_bytes(method.as_bytes()).map_err(transport)?;
+        self.http_call(m, path, body).await
+    }
+}

@@ -1,0 +1,75 @@
+//! `aad-client`: the robot's side, JSON files in and out.
+//!
+//! ```text
+//! aad-client --http http://127.0.0.1:8080 plan --request request.json > answer.json
+//! aad-client --grpc http://127.0.0.1:50051 plan --request request.json
+//! aad-client --http http://127.0.0.1:8080 stats
+//! ```
+//!
+//! A request is the body of `POST /v1/plan` (see the README). Errors print `{"error": ...}` and
+//! exit with 2; a planning failure is an answer (exit 0) whose `outcome.code` is not 1.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+
+/// The thin planning client.
+#[derive(Parser)]
+#[command(version)]
+struct Cli {
+    /// REST endpoint.
+    #[arg(long, env = "AAD_HTTP", conflicts_with = "grpc")]
+    http: Option<String>,
+    /// gRPC endpoint.
+    #[arg(long, env = "AAD_GRPC")]
+    grpc: Option<String>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Ask for a trajectory: the request file (`-` for stdin), the answer on stdout.
+    Plan {
+        /// The request (JSON).
+        #[arg(long)]
+        request: PathBuf,
+    },
+    /// Operator statistics.
+    Stats,
+}
+
+async fn run() -> Result<serde_json::Value> {
+    let cli = Cli::parse();
+    let client = match (&cli.http, &cli.grpc) {
+        (Some(h), None) => client::Client::http(h),
+        (None, Some(g)) => client::Client::grpc(g)?,
+        _ => bail!("give --http or --grpc"),
+    };
+    Ok(match cli.command {
+        Command::Plan { request } => {
+            let text = if request.as_os_str() == "-" {
+                std::io::read_to_string(std::io::stdin()).context("stdin")?
+            } else {
+                std::fs::read_to_string(&request)
+                    .with_context(|| format!("cannot read {}", request.display()))?
+            };
+            let req: wire::rest::PlanRequest = serde_json::from_str(&text)
+                .with_context(|| format!("invalid request {}", request.display()))?;
+            serde_json::to_value(client.plan(&req).await?)?
+        }
+        Command::Stats => client.stats().await?,
+    })
+}
+
+#[tokio::main]
+async fn main() {
+    match run().await {
+        Ok(v) => println!("{v:#}"),
+        Err(e) => {
+            println!("{}", serde_json::json!({ "error": format!("{e:#}") }));
+            std::process::exit(2);
+        }
+    }
+}

@@ -1,0 +1,292 @@
+//! A plan request's JSON body → the engine's inputs (validated, every error naming its field),
+//! and the engine's answer → the response body.
+//!
+//! Frames: objects and points arrive in the robot's root frame (WAIST) and are rasterized in the
+//! TABLE frame of the voxel space; voxels are TABLE-frame indices. Voxels and points become
+//! one-voxel boxes for the exact check of mode `verified`; the table is always an obstacle.
+
+use nalgebra::Point3;
+use retrieval::{Failure, Mode, Plan, PlanDiagnostics};
+use robot::{Environment, Iso, Obstacle, Pose, Robot, SolidPrimitive, SolidPrimitiveType};
+use scene::{Scenario, Solid, VoxelMap};
+use wire::rest::{self, PlanRequest, PlanResponse};
+use wire::{ApiError, outcome};
+
+/// Most objects a scene may list.
+pub const MAX_OBJECTS: usize = 1_000;
+
+/// Most points a point cloud may hold.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// A validated plan request.
+#[derive(Debug)]
+pub struct Prepared {
+    /// The arrangement map (goal object excluded).
+    pub map: VoxelMap,
+    /// The exact obstacles: table, scene, goal object.
+    pub environment: Environment,
+    /// The grasp pose.
+    pub goal: Iso,
+    /// The start state.
+    pub start: Option<Vec<f64>>,
+    /// The mode.
+    pub mode: Mode,
+    /// The seed.
+    pub seed: u64,
+    /// Points of a point cloud outside the voxel space (ignored).
+    pub points_outside: usize,
+}
+
+fn finite(field: &str, v: f64) -> Result<f64, ApiError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ApiError::invalid(field, format!("must be finite, got {v}")))
+    }
+}
+
+/// A REST pose as the robot's, validated (finite, unit quaternion within 1e-6).
+pub fn pose(p: &rest::Pose, field: &str) -> Result<Iso, ApiError> {
+    let (t, q) = (p.position, p.orientation);
+    for (name, v) in [("x", t.x), ("y", t.y), ("z", t.z)] {
+        finite(&format!("{field}.position.{name}"), v)?;
+    }
+    for (name, v) in [("x", q.x), ("y", q.y), ("z", q.z), ("w", q.w)] {
+        finite(&format!("{field}.orientation.{name}"), v)?;
+    }
+    Pose {
+        position: [t.x, t.y, t.z],
+        orientation: [q.x, q.y, q.z, q.w],
+    }
+    .to_iso(field)
+    .map_err(|e| ApiError::invalid(format!("{field}.orientation"), e.to_string()))
+}
+
+fn objects(
+    list: &[rest::SceneObject],
+    field: &str,
+    goal: bool,
+) -> Result<Vec<(Obstacle, Solid)>, ApiError> {
+    if list.len() > MAX_OBJECTS {
+        return Err(ApiError::invalid(
+            field,
+            format!("at most {MAX_OBJECTS} objects, got {}", list.len()),
+        ));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let f = format!("{field}[{i}]");
+            let (kind, n) = match o.shape.kind {
+                rest::PrimitiveType::Box => (SolidPrimitiveType::Box, 3),
+                rest::PrimitiveType::Sphere => (SolidPrimitiveType::Sphere, 1),
+                rest::PrimitiveType::Cylinder => (SolidPrimitiveType::Cylinder, 2),
+            };
+            let d = &o.shape.dimensions;
+            if d.len() != n {
+                return Err(ApiError::invalid(
+                    format!("{f}.shape.dimensions"),
+                    format!("a {:?} needs {n} dimensions, got {}", kind, d.len()).to_lowercase(),
+                ));
+            }
+            for (k, v) in d.iter().enumerate() {
+                if !(v.is_finite() && *v > 0.0) {
+                    return Err(ApiError::invalid(
+                        format!("{f}.shape.dimensions[{k}]"),
+                        format!("must be positive and finite, got {v}"),
+                    ));
+                }
+            }
+            let iso = pose(&o.pose, &format!("{f}.pose"))?;
+            let shape = SolidPrimitive {
+                kind,
+                dimensions: d.clone(),
+            };
+            let primitive = shape
+                .to_primitive(&format!("{f}.shape"))
+                .map_err(|e| ApiError::invalid(format!("{f}.shape"), e.to_string()))?;
+            let name = if o.name.is_empty() {
+                format!("object{i}")
+            } else {
+                o.name.clone()
+            };
+            Ok((
+                Obstacle {
+                    name: if goal { format!("goal/{name}") } else { name },
+                    shape,
+                    pose: Pose::from_iso(&iso),
+                },
+                Solid {
+                    primitive,
+                    pose: iso,
+                },
+            ))
+        })
+        .collect()
+}
+
+/// The obstacle of one voxel (robot root frame).
+fn voxel_box(sc: &Scenario, grid: &scene::GridSpec, index: usize) -> Obstacle {
+    let min = grid.voxel_min(grid.coords(index));
+    let h = grid.voxel / 2.0;
+    let centre = sc.table_pose() * Point3::new(min[0] + h, min[1] + h, min[2] + h);
+    Obstacle {
+        name: format!("voxel/{index}"),
+        shape: SolidPrimitive::cuboid(grid.voxel, grid.voxel, grid.voxel),
+        pose: Pose::from_iso(&Iso::from_parts(
+            centre.coords.into(),
+            sc.table_pose().rotation,
+        )),
+    }
+}
+
+/// Validates a plan request and builds the engine's inputs.
+pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
+    let grid = sc
+        .grid()
+        .map_err(|e| ApiError::new(wire::ErrorCode::Internal, e.to_string()))?;
+    let goal = pose(&r.goal, "goal")?;
+    if let Some(s) = &r.start {
+        robot
+            .validate("start", s)
+            .map_err(|e| ApiError::invalid("start", e.to_string()))?;
+    }
+    let to_map = sc.table_pose().inverse();
+    let mut environment = Environment {
+        obstacles: vec![sc.table_obstacle()],
+    };
+    let mut map = VoxelMap::new(grid);
+    let mut points_outside = 0;
+    match &r.scene {
+        rest::Scene::Objects(list) => {
+            let placed = objects(list, "scene.objects", false)?;
+            let solids: Vec<Solid> = placed
+                .iter()
+                .map(|(_, s)| Solid {
+                    primitive: s.primitive,
+                    pose: to_map * s.pose,
+                })
+                .collect();
+            scene::rasterize::rasterize_into(&mut map, &solids);
+            environment
+                .obstacles
+                .extend(placed.into_iter().map(|(o, _)| o));
+        }
+        rest::Scene::Voxels(indices) => {
+            for (i, &v) in indices.iter().enumerate() {
+                if v as usize >= grid.len() {
+                    return Err(ApiError::invalid(
+                        format!("scene.voxels[{i}]"),
+                        format!("voxel index {v} outside the {} voxels", grid.len()),
+                    ));
+                }
+                map.set(v as usize);
+            }
+        }
+        rest::Scene::Points(points) => {
+            if points.len() > MAX_POINTS {
+                return Err(ApiError::invalid(
+                    "scene.points",
+                    format!("at most {MAX_POINTS} points, got {}", points.len()),
+                ));
+            }
+            for (i, p) in points.iter().enumerate() {
+                for (name, v) in [("x", p.x), ("y", p.y), ("z", p.z)] {
+                    finite(&format!("scene.points[{i}].{name}"), v)?;
+                }
+                let q = to_map * Point3::new(p.x, p.y, p.z);
+                let cell = |a: f64, o: f64, n: u16| {
+                    let c = ((a - o) / grid.voxel).floor();
+                    (c >= 0.0 && c < f64::from(n)).then_some(c as usize)
+                };
+                match (
+                    cell(q.x, grid.origin[0], grid.dims[0]),
+                    cell(q.y, grid.origin[1], grid.dims[1]),
+                    cell(q.z, grid.origin[2], grid.dims[2]),
+                ) {
+                    (Some(a), Some(b), Some(c)) => map.set(grid.index(a, b, c)),
+                    _ => points_outside += 1,
+                }
+            }
+        }
+    }
+    if !matches!(r.scene, rest::Scene::Objects(_)) {
+        let occupied: Vec<usize> = map.occupied().collect();
+        environment
+            .obstacles
+            .extend(occupied.into_iter().map(|i| voxel_box(sc, &grid, i)));
+    }
+    if let Some(g) = &r.goal_object {
+        environment
+            .obstacles
+            .extend(objects(g, "goal_object", true)?.into_iter().map(|(o, _)| o));
+    }
+    let mode = match r.mode.unwrap_or(rest::Mode::Verified) {
+        rest::Mode::Paper => Mode::Paper,
+        rest::Mode::Swept => Mode::Swept,
+        rest::Mode::Verified => Mode::Verified,
+    };
+    Ok(Prepared {
+        map,
+        environment,
+        goal,
+        start: r.start.clone(),
+        mode,
+        seed: r.seed.unwrap_or(0),
+        points_outside,
+    })
+}
+
+/// The response body of an engine answer.
+pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanResponse {
+    let diagnostics = serde_json::to_value(d).unwrap_or(serde_json::Value::Null);
+    match result {
+        Ok(p) => PlanResponse {
+            outcome: outcome::outcome(
+                outcome::SUCCESS,
+                format!("{:?}", p.provenance).to_lowercase(),
+            ),
+            trajectory: Some(rest::JointTrajectory {
+                joint_names: p.trajectory.joint_names.clone(),
+                points: p
+                    .trajectory
+                    .points
+                    .iter()
+                    .map(|q| rest::JointTrajectoryPoint {
+                        positions: q.positions.clone(),
+                        velocities: q.velocities.clone(),
+                        accelerations: q.accelerations.clone(),
+                        time_from_start: q.time_from_start,
+                    })
+                    .collect(),
+            }),
+            provenance: Some(format!("{:?}", p.provenance).to_lowercase()),
+            entry: p.entry,
+            ordinal: p.ordinal.map(u32::from),
+            similarity: p.similarity,
+            checked: p.checked,
+            diagnostics,
+        },
+        Err(f) => {
+            let code = match &f {
+                Failure::NoUsableSample(_) => outcome::NO_USABLE_SAMPLE,
+                Failure::StartInCollision { .. } => outcome::START_STATE_IN_COLLISION,
+                Failure::NoSolution { planner, .. } => match *planner {
+                    "no_ik" => outcome::NO_IK_SOLUTION,
+                    "deadline" => outcome::TIMED_OUT,
+                    _ => outcome::PLANNING_FAILED,
+                },
+            };
+            PlanResponse {
+                outcome: outcome::outcome(code, f.to_string()),
+                trajectory: None,
+                provenance: None,
+                entry: None,
+                ordinal: None,
+                similarity: None,
+                checked: false,
+                diagnostics,
+            }
+        }
+    }
+}

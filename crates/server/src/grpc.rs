@@ -1,0 +1,64 @@
+//! The gRPC API (tonic): `aad.v1.Planner` and the standard health service. Each method converts
+//! its message to the REST body and calls the same operation (`crate::ops`).
+
+use std::sync::Arc;
+
+use tonic::{Request, Response, Status};
+use wire::pb;
+use wire::pb::planner_server::{Planner, PlannerServer};
+use wire::rest;
+
+use crate::State;
+
+/// The `aad.v1.Planner` service.
+pub struct Service {
+    state: Arc<State>,
+}
+
+#[tonic::async_trait]
+impl Planner for Service {
+    async fn plan(
+        &self,
+        request: Request<pb::PlanRequest>,
+    ) -> Result<Response<pb::PlanResponse>, Status> {
+        let req = rest::PlanRequest::try_from(request.into_inner()).map_err(|e| e.to_status())?;
+        let r = crate::ops::plan(&self.state, req)
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(r.into()))
+    }
+
+    async fn stats(
+        &self,
+        _request: Request<pb::StatsRequest>,
+    ) -> Result<Response<pb::StatsResponse>, Status> {
+        let s = crate::ops::stats(&self.state)
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(pb::StatsResponse {
+            stats_json: s.to_string(),
+        }))
+    }
+}
+
+/// Serves gRPC on `listener` until `shutdown`.
+pub async fn serve(
+    state: Arc<State>,
+    listener: tokio::net::TcpListener,
+    shutdown: impl std::future::Future<Output = ()> + Send,
+) -> Result<(), tonic::transport::Error> {
+    let (reporter, health) = tonic_health::server::health_reporter();
+    reporter.set_serving::<PlannerServer<Service>>().await;
+    let limit = state.config.max_body_bytes;
+    let planner = PlannerServer::new(Service { state })
+        .max_decoding_message_size(limit)
+        .max_encoding_message_size(limit);
+    tonic::transport::Server::builder()
+        .add_service(health)
+        .add_service(planner)
+        .serve_with_incoming_shutdown(
+            tokio_stream::wrappers::TcpListenerStream::new(listener),
+            shutdown,
+        )
+        .await
+}

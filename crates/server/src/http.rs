@@ -1,0 +1,116 @@
+//! The REST API (axum): `POST /v1/plan`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
+//! `GET /metrics`. Errors are `{"error": {"code", "field", "message"}}` with the status of
+//! `wire::ErrorCode`.
+
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+
+use axum::Router;
+use axum::body::Body;
+use axum::extract::State as AxState;
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use wire::{ApiError, ErrorCode};
+
+use crate::State;
+
+/// An API error as an HTTP response.
+pub struct HttpError(pub ApiError);
+
+impl IntoResponse for HttpError {
+    fn into_response(self) -> Response {
+        let status = StatusCode::from_u16(self.0.code.http_status())
+            .unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
+        (status, axum::Json(self.0.body())).into_response()
+    }
+}
+
+impl From<ApiError> for HttpError {
+    fn from(e: ApiError) -> Self {
+        HttpError(e)
+    }
+}
+
+/// Reads a JSON body within the size limit; a schema error names the field (its JSON path).
+pub async fn json_body<T: serde::de::DeserializeOwned>(
+    body: Body,
+    limit: usize,
+) -> Result<T, ApiError> {
+    let bytes = axum::body::to_bytes(body, limit).await.map_err(|_| {
+        ApiError::new(
+            ErrorCode::PayloadTooLarge,
+            format!("the request body is larger than {limit} bytes"),
+        )
+    })?;
+    let de = &mut serde_json::Deserializer::from_slice(&bytes);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        ApiError {
+            code: ErrorCode::BadRequest,
+            field: (path != ".").then_some(path),
+            message: inner.to_string(),
+        }
+    })
+}
+
+async fn plan(AxState(state): AxState<Arc<State>>, body: Body) -> Result<Response, HttpError> {
+    let req = json_body(body, state.config.max_body_bytes).await?;
+    let r = crate::ops::plan(&state, req).await?;
+    Ok(axum::Json(r).into_response())
+}
+
+async fn stats(AxState(state): AxState<Arc<State>>) -> Result<Response, HttpError> {
+    Ok(axum::Json(crate::ops::stats(&state).await?).into_response())
+}
+
+async fn healthz() -> &'static str {
+    "ok"
+}
+
+async fn readyz(AxState(state): AxState<Arc<State>>) -> Response {
+    if state.ready.load(Ordering::Relaxed) {
+        (StatusCode::OK, "ready").into_response()
+    } else {
+        HttpError(ApiError::new(
+            ErrorCode::Unavailable,
+            format!(
+                "seeding the database: {} of {} entries",
+                state.seeded.load(Ordering::Relaxed),
+                state.config.seed_entries
+            ),
+        ))
+        .into_response()
+    }
+}
+
+async fn metrics(AxState(state): AxState<Arc<State>>) -> Response {
+    let in_flight = state.config.max_in_flight
+        - state
+            .permits
+            .available_permits()
+            .min(state.config.max_in_flight);
+    let text = state
+        .metrics
+        .prometheus(state.index.status().entries, in_flight);
+    ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], text).into_response()
+}
+
+async fn not_found() -> HttpError {
+    HttpError(ApiError::new(ErrorCode::NotFound, "no such path"))
+}
+
+/// The REST routes.
+pub fn router(state: Arc<State>) -> Router {
+    Router::new()
+        .route("/v1/plan", post(plan))
+        .route("/v1/stats", get(stats))
+        .route("/healthz", get(healthz))
+        .route("/readyz", get(readyz))
+        .route("/metrics", get(metrics))
+        .fallback(not_found)
+        // The body limit is applied by `json_body` itself (and answered as JSON).
+        .layer(axum::extract::DefaultBodyLimit::disable())
+        .with_state(state)
+}

@@ -1,0 +1,220 @@
+//! The planning server as a library: [`run`] serves REST (axum) and gRPC (tonic) on listeners the
+//! caller has bound, over one [`State`] — the robot, the scenario, the retrieval [`Engine`] and a
+//! [`LiveIndex`] that follows the SQLite store — until `shutdown` completes, then finishes the
+//! requests in flight. Tests bind `127.0.0.1:0` and call it directly (after mini-redis's
+//! `run(listener, shutdown)`); `aad-server` parses flags and signals and calls it too.
+//!
+//! **Architecture Invariant:** blocking work — SQLite, seeding, every engine call — runs on
+//! tokio's blocking pool, never on the reactor. A plan request takes a permit of a semaphore
+//! first and is answered 503/`UNAVAILABLE` when none is free, so load never queues without bound.
+//!
+//! **Architecture Invariant:** REST and gRPC share one implementation per operation
+//! ([`ops`]): gRPC messages are converted to the REST bodies (`wire::convert`) and answered by the
+//! same code; errors go through one table (`wire::ErrorCode`).
+
+pub mod convert;
+pub mod grpc;
+pub mod http;
+pub mod metrics;
+pub mod ops;
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use ingest::index::LiveIndex;
+use retrieval::Engine;
+use robot::Robot;
+use scene::Scenario;
+
+/// Everything the server is configured with.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// Where the database lives (`<data_dir>/aad.sqlite`).
+    pub data_dir: PathBuf,
+    /// Entries to generate when the database is empty (0: none).
+    pub seed_entries: u64,
+    /// Largest request body or gRPC message, bytes.
+    pub max_body_bytes: usize,
+    /// Plan requests served at once; more are refused with 503 / `UNAVAILABLE`.
+    pub max_in_flight: usize,
+    /// Default and largest deadline of a plan request.
+    pub deadline: Duration,
+    /// How often the index looks for new entries in the store.
+    pub poll: Duration,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            data_dir: PathBuf::from("data"),
+            seed_entries: 200,
+            max_body_bytes: 8 << 20,
+            max_in_flight: 64,
+            deadline: Duration::from_secs(2),
+            poll: Duration::from_millis(200),
+        }
+    }
+}
+
+impl Config {
+    /// The database file.
+    pub fn database(&self) -> PathBuf {
+        self.data_dir.join("aad.sqlite")
+    }
+}
+
+/// What the handlers share.
+pub struct State {
+    /// The configuration.
+    pub config: Config,
+    /// The robot.
+    pub robot: Arc<Robot>,
+    /// The experiment's numbers (voxel space, table, tiles).
+    pub scenario: Scenario,
+    /// The retrieval engine.
+    pub engine: Engine,
+    /// The index, kept fresh from the store.
+    pub index: LiveIndex,
+    /// Permits for plan requests.
+    pub permits: Arc<tokio::sync::Semaphore>,
+    /// Counters and latencies.
+    pub metrics: metrics::Metrics,
+    /// Whether the starter set has been generated (or was not needed).
+    pub ready: AtomicBool,
+    /// Seeding progress: entries stored so far of the starter set.
+    pub seeded: std::sync::atomic::AtomicU64,
+}
+
+impl std::fmt::Debug for State {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("State")
+            .field("config", &self.config)
+            .field("index", &self.index)
+            .finish()
+    }
+}
+
+/// The listeners [`run`] serves.
+#[derive(Debug)]
+pub struct Listeners {
+    /// REST.
+    pub http: tokio::net::TcpListener,
+    /// gRPC.
+    pub grpc: tokio::net::TcpListener,
+}
+
+/// Why the server could not start or stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum ServerError {
+    /// The database, the robot or the scenario.
+    #[error("startup: {0}")]
+    Startup(String),
+    /// A transport failed.
+    #[error("serving: {0}")]
+    Serve(String),
+}
+
+/// Opens the database (creating it), loads the index, and builds the shared state. Blocking.
+pub fn open_state(config: Config) -> Result<State, ServerError> {
+    let err = |e: &dyn std::fmt::Display| ServerError::Startup(e.to_string());
+    std::fs::create_dir_all(&config.data_dir)
+        .map_err(|e| ServerError::Startup(format!("{}: {e}", config.data_dir.display())))?;
+    let scenario = Scenario::from_file(&Scenario::default_path()).map_err(|e| err(&e))?;
+    let robot = Arc::new(Robot::hiro().map_err(|e| err(&e))?);
+    // Creates the file and applies the migrations before the follower opens it.
+    drop(store::Store::open(&config.database()).map_err(|e| err(&e))?);
+    let index = ingest::index::new_index(&scenario, &robot).map_err(|e| err(&e))?;
+    let index = LiveIndex::start(&config.database(), index, config.poll).map_err(|e| err(&e))?;
+    let engine = Engine::new(robot.clone()).map_err(|e| err(&e))?;
+    Ok(State {
+        permits: Arc::new(tokio::sync::Semaphore::new(config.max_in_flight.max(1))),
+        config,
+        robot,
+        scenario,
+        engine,
+        index,
+        metrics: metrics::Metrics::default(),
+        ready: AtomicBool::new(false),
+        seeded: std::sync::atomic::AtomicU64::new(0),
+    })
+}
+
+/// Generates the starter set when the database is empty (visible progress on stderr), then
+/// marks the server ready. Blocking.
+pub fn seed(state: &State) -> Result<(), ServerError> {
+    let err = |e: &dyn std::fmt::Display| ServerError::Startup(e.to_string());
+    let mut st = store::Store::open(&state.config.database()).map_err(|e| err(&e))?;
+    let n = state.config.seed_entries;
+    if n > 0 && st.entry_count().map_err(|e| err(&e))? == 0 {
+        tracing::info!("empty database: generating a starter set of {n} condition-2 entries");
+        let spec = ingest::GenerateSpec {
+            condition: "2".into(),
+            count: n,
+            seed: 0,
+            batch: 16,
+        };
+        ingest::generate(
+            &mut st,
+            &state.scenario,
+            &state.robot,
+            &planner::GraspOptions::default(),
+            &spec,
+            |p| {
+                state.seeded.store(p.entries, Ordering::Relaxed);
+                eprint!(
+                    "\rseeding the database: {}/{} entries   ",
+                    p.entries, p.count
+                );
+            },
+        )
+        .map_err(|e| err(&e))?;
+        eprintln!();
+        tracing::info!("starter set stored");
+    }
+    state.ready.store(true, Ordering::Relaxed);
+    Ok(())
+}
+
+/// Serves REST on `listeners.http` and gRPC on `listeners.grpc` until `shutdown` completes, then
+/// lets the requests in flight finish. Seeds an empty database in the background first (plan
+/// requests are answered from whatever is stored meanwhile; `/readyz` says when it is done).
+pub async fn run(
+    listeners: Listeners,
+    config: Config,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> Result<(), ServerError> {
+    let state = tokio::task::spawn_blocking(move || open_state(config))
+        .await
+        .map_err(|e| ServerError::Startup(e.to_string()))??;
+    let state = Arc::new(state);
+    {
+        let state = state.clone();
+        tokio::task::spawn_blocking(move || {
+            if let Err(e) = seed(&state) {
+                tracing::error!("{e}");
+            }
+        });
+    }
+    let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
+    tokio::spawn(async move {
+        shutdown.await;
+        let _ = stop_tx.send(true);
+    });
+    let stopped = |mut rx: tokio::sync::watch::Receiver<bool>| async move {
+        let _ = rx.wait_for(|v| *v).await;
+    };
+    let addr = |l: &tokio::net::TcpListener| l.local_addr().ok();
+    let (http_addr, grpc_addr): (Option<SocketAddr>, Option<SocketAddr>) =
+        (addr(&listeners.http), addr(&listeners.grpc));
+    tracing::info!(?http_addr, ?grpc_addr, "serving");
+    let http = axum::serve(listeners.http, http::router(state.clone()))
+        .with_graceful_shutdown(stopped(stop_rx.clone()));
+    let grpc = grpc::serve(state.clone(), listeners.grpc, stopped(stop_rx));
+    let (h, g) = tokio::join!(http, grpc);
+    h.map_err(|e| ServerError::Serve(format!("http: {e}")))?;
+    g.map_err(|e| ServerError::Serve(format!("grpc: {e}")))?;
+    Ok(())
+}

@@ -1,0 +1,87 @@
+//! `aad-server`: the planning server. With no flags it keeps its database in `./data`, seeds an
+//! empty one with a starter set, and serves REST on 127.0.0.1:8080 and gRPC on 127.0.0.1:50051.
+//!
+//! ```text
+//! aad-server --data-dir data --http-addr 127.0.0.1:8080 --grpc-addr 127.0.0.1:50051 --seed-entries 200
+//! ```
+//!
+//! Until bearer tokens exist, the server refuses to bind anything but a loopback address.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::Parser;
+
+/// The planning server.
+#[derive(Parser)]
+#[command(version)]
+struct Cli {
+    /// Directory of the database (`aad.sqlite`), created if missing.
+    #[arg(long, env = "AAD_DATA_DIR", default_value = "data")]
+    data_dir: PathBuf,
+    /// REST address.
+    #[arg(long, env = "AAD_HTTP_ADDR", default_value = "127.0.0.1:8080")]
+    http_addr: SocketAddr,
+    /// gRPC address.
+    #[arg(long, env = "AAD_GRPC_ADDR", default_value = "127.0.0.1:50051")]
+    grpc_addr: SocketAddr,
+    /// Entries to generate when the database is empty (0 disables seeding).
+    #[arg(long, env = "AAD_SEED_ENTRIES", default_value_t = 200)]
+    seed_entries: u64,
+    /// Largest request body or gRPC message, bytes.
+    #[arg(long, env = "AAD_MAX_BODY_BYTES", default_value_t = 8 << 20)]
+    max_body_bytes: usize,
+    /// Plan requests served at once (more get 503 / UNAVAILABLE).
+    #[arg(long, env = "AAD_MAX_IN_FLIGHT", default_value_t = 64)]
+    max_in_flight: usize,
+    /// Default and largest plan deadline, milliseconds.
+    #[arg(long, env = "AAD_DEADLINE_MS", default_value_t = 2000)]
+    deadline_ms: u64,
+}
+
+#[tokio::main]
+async fn main() -> Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    for (flag, a) in [
+        ("--http-addr", cli.http_addr),
+        ("--grpc-addr", cli.grpc_addr),
+    ] {
+        if !a.ip().is_loopback() {
+            bail!("{flag} {a}: without bearer tokens the server only binds to loopback addresses");
+        }
+    }
+    tracing::info!("no bearer tokens configured: serving on loopback only");
+    let http = tokio::net::TcpListener::bind(cli.http_addr)
+        .await
+        .with_context(|| format!("cannot bind {}", cli.http_addr))?;
+    let grpc = tokio::net::TcpListener::bind(cli.grpc_addr)
+        .await
+        .with_context(|| format!("cannot bind {}", cli.grpc_addr))?;
+    let config = server::Config {
+        data_dir: cli.data_dir,
+        seed_entries: cli.seed_entries,
+        max_body_bytes: cli.max_body_bytes,
+        max_in_flight: cli.max_in_flight,
+        deadline: Duration::from_millis(cli.deadline_ms),
+        ..server::Config::default()
+    };
+    let shutdown = async {
+        let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())
+            .expect("install the SIGTERM handler");
+        tokio::select! {
+            _ = tokio::signal::ctrl_c() => {}
+            _ = term.recv() => {}
+        }
+        tracing::info!("shutting down: finishing the requests in flight");
+    };
+    server::run(server::Listeners { http, grpc }, config, shutdown).await?;
+    Ok(())
+}

@@ -1,0 +1,133 @@
+//! The operations, once for both transports.
+
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+use retrieval::{QueryOptions, Request, VerifyOptions};
+use wire::rest::{PlanRequest, PlanResponse};
+use wire::{ApiError, ErrorCode};
+
+use crate::State;
+
+/// Answers a plan request: validates it, takes a permit (503 when none is free), runs the engine
+/// on the blocking pool within the request's deadline.
+pub async fn plan(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, ApiError> {
+    let t0 = Instant::now();
+    let result = plan_inner(state, req).await;
+    let label = match &result {
+        Ok(r) => r.outcome.name.clone(),
+        Err(e) => e.code.name().to_uppercase(),
+    };
+    state.metrics.record_plan(&label, t0.elapsed());
+    result
+}
+
+async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, ApiError> {
+    let deadline = match req.deadline {
+        None => state.config.deadline,
+        Some(d) if d.is_finite() && d > 0.0 => {
+            Duration::from_secs_f64(d).min(state.config.deadline)
+        }
+        Some(d) => {
+            return Err(ApiError::invalid(
+                "deadline",
+                format!("must be positive and finite (seconds), got {d}"),
+            ));
+        }
+    };
+    let permit = state.permits.clone().try_acquire_owned().map_err(|_| {
+        ApiError::new(
+            ErrorCode::Unavailable,
+            format!(
+                "{} plan requests in flight: try again",
+                state.config.max_in_flight
+            ),
+        )
+    })?;
+    let st = state.clone();
+    let work = tokio::task::spawn_blocking(move || {
+        let _permit = permit;
+        let p = crate::convert::prepare(&st.scenario, &st.robot, &req)?;
+        let index = st.index.read();
+        let opts = QueryOptions {
+            mode: p.mode,
+            ..QueryOptions::default()
+        };
+        let verify = VerifyOptions {
+            seed: p.seed,
+            deadline,
+            ..VerifyOptions::default()
+        };
+        let request = Request {
+            map: &p.map,
+            environment: Some(&p.environment),
+            goal: p.goal,
+            start: p.start.as_deref(),
+        };
+        let (r, d) = st
+            .engine
+            .plan(&index, &request, &opts, &verify)
+            .map_err(|e| match e {
+                retrieval::RetrievalError::Invalid { field, message } => {
+                    ApiError::invalid(field, message)
+                }
+                retrieval::RetrievalError::Robot(e) => {
+                    ApiError::new(ErrorCode::InvalidArgument, e.to_string())
+                }
+                retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
+            })?;
+        let mut response = crate::convert::response(r, &d);
+        if p.points_outside > 0 {
+            response.diagnostics["points_outside_voxel_space"] = p.points_outside.into();
+        }
+        Ok::<_, ApiError>(response)
+    });
+    // The engine keeps to the deadline itself; this bounds the wait for a permit-holding task
+    // that does not (a bug), with some slack for the answer's conversion.
+    match tokio::time::timeout(deadline + Duration::from_millis(500), work).await {
+        Err(_) => Err(ApiError::new(
+            ErrorCode::DeadlineExceeded,
+            format!("no answer within the deadline of {deadline:?}"),
+        )),
+        Ok(Err(join)) => Err(ApiError::new(
+            ErrorCode::Internal,
+            format!("the planning task failed: {join}"),
+        )),
+        Ok(Ok(r)) => r,
+    }
+}
+
+/// Operator statistics: the index, the follower, the store, the requests, the voxel space.
+pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
+    let st = state.clone();
+    tokio::task::spawn_blocking(move || {
+        let store = store::Store::open(&st.config.database())
+            .and_then(|s| s.stats())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let (entries, trajectories) = {
+            let index = st.index.read();
+            (index.len(), index.trajectory_count())
+        };
+        let grid = st.scenario.grid().ok();
+        let db_bytes = std::fs::metadata(st.config.database())
+            .map(|m| m.len())
+            .unwrap_or(0);
+        Ok(serde_json::json!({
+            "ready": st.ready.load(Ordering::Relaxed),
+            "seeded": st.seeded.load(Ordering::Relaxed),
+            "index": {"entries": entries, "trajectories": trajectories},
+            "follower": st.index.status(),
+            "store": store,
+            "database_bytes": db_bytes,
+            "requests": st.metrics.summary(),
+            "voxel_space": grid.map(|g| serde_json::json!({
+                "dims": g.dims, "voxel": g.voxel, "origin": g.origin, "frame": "TABLE",
+                "index": "ix + nx * (iy + ny * iz)",
+            })),
+            "joint_names": st.robot.group().joint_names,
+        }))
+    })
+    .await
+    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+}

@@ -1,0 +1,258 @@
+//! gRPC messages ⇄ REST bodies. The server turns every gRPC request into its REST body and
+//! answers it with the same code; the client turns answers back. Missing required messages are
+//! errors naming the field.
+
+use crate::error::ApiError;
+use crate::pb;
+use crate::rest;
+
+fn required<T>(v: Option<T>, field: &str) -> Result<T, ApiError> {
+    v.ok_or_else(|| ApiError::invalid(field, "required"))
+}
+
+impl From<pb::Vector3> for rest::Vector3 {
+    fn from(v: pb::Vector3) -> Self {
+        rest::Vector3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+
+impl From<rest::Vector3> for pb::Vector3 {
+    fn from(v: rest::Vector3) -> Self {
+        pb::Vector3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+
+/// A pose; `field` names it in errors.
+pub fn pose(p: Option<pb::Pose>, field: &str) -> Result<rest::Pose, ApiError> {
+    let p = required(p, field)?;
+    let q = required(p.orientation, &format!("{field}.orientation"))?;
+    Ok(rest::Pose {
+        position: required(p.position, &format!("{field}.position"))?.into(),
+        orientation: rest::Quaternion {
+            x: q.x,
+            y: q.y,
+            z: q.z,
+            w: q.w,
+        },
+    })
+}
+
+impl From<rest::Pose> for pb::Pose {
+    fn from(p: rest::Pose) -> Self {
+        pb::Pose {
+            position: Some(p.position.into()),
+            orientation: Some(pb::Quaternion {
+                x: p.orientation.x,
+                y: p.orientation.y,
+                z: p.orientation.z,
+                w: p.orientation.w,
+            }),
+        }
+    }
+}
+
+fn objects(o: pb::Objects, field: &str) -> Result<Vec<rest::SceneObject>, ApiError> {
+    o.objects
+        .into_iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let f = format!("{field}[{i}]");
+            let shape = required(o.shape, &format!("{f}.shape"))?;
+            let kind = match pb::solid_primitive::Type::try_from(shape.r#type) {
+                Ok(pb::solid_primitive::Type::Box) => rest::PrimitiveType::Box,
+                Ok(pb::solid_primitive::Type::Sphere) => rest::PrimitiveType::Sphere,
+                Ok(pb::solid_primitive::Type::Cylinder) => rest::PrimitiveType::Cylinder,
+                _ => {
+                    return Err(ApiError::invalid(
+                        format!("{f}.shape.type"),
+                        "expected box, sphere or cylinder",
+                    ));
+                }
+            };
+            Ok(rest::SceneObject {
+                name: o.name,
+                shape: rest::SolidPrimitive {
+                    kind,
+                    dimensions: shape.dimensions,
+                },
+                pose: pose(o.pose, &format!("{f}.pose"))?,
+            })
+        })
+        .collect()
+}
+
+fn pb_objects(o: Vec<rest::SceneObject>) -> pb::Objects {
+    pb::Objects {
+        objects: o
+            .into_iter()
+            .map(|o| pb::SceneObject {
+                name: o.name,
+                shape: Some(pb::SolidPrimitive {
+                    r#type: match o.shape.kind {
+                        rest::PrimitiveType::Box => pb::solid_primitive::Type::Box,
+                        rest::PrimitiveType::Sphere => pb::solid_primitive::Type::Sphere,
+                        rest::PrimitiveType::Cylinder => pb::solid_primitive::Type::Cylinder,
+                    } as i32,
+                    dimensions: o.shape.dimensions,
+                }),
+                pose: Some(o.pose.into()),
+            })
+            .collect(),
+    }
+}
+
+/// A scene; `field` names it in errors.
+pub fn scene(s: Option<pb::Scene>, field: &str) -> Result<rest::Scene, ApiError> {
+    let s = required(s, field)?;
+    Ok(match required(s.kind, field)? {
+        pb::scene::Kind::Objects(o) => {
+            rest::Scene::Objects(objects(o, &format!("{field}.objects"))?)
+        }
+        pb::scene::Kind::Voxels(v) => rest::Scene::Voxels(v.indices),
+        pb::scene::Kind::Points(p) => {
+            rest::Scene::Points(p.points.into_iter().map(Into::into).collect())
+        }
+    })
+}
+
+/// The gRPC form of a scene.
+pub fn pb_scene(s: rest::Scene) -> pb::Scene {
+    pb::Scene {
+        kind: Some(match s {
+            rest::Scene::Objects(o) => pb::scene::Kind::Objects(pb_objects(o)),
+            rest::Scene::Voxels(v) => pb::scene::Kind::Voxels(pb::Voxels { indices: v }),
+            rest::Scene::Points(p) => pb::scene::Kind::Points(pb::PointCloud {
+                points: p.into_iter().map(Into::into).collect(),
+            }),
+        }),
+    }
+}
+
+impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
+    type Error = ApiError;
+    fn try_from(r: pb::PlanRequest) -> Result<Self, ApiError> {
+        let mode = match pb::Mode::try_from(r.mode) {
+            Ok(pb::Mode::Unspecified) => None,
+            Ok(pb::Mode::Paper) => Some(rest::Mode::Paper),
+            Ok(pb::Mode::Swept) => Some(rest::Mode::Swept),
+            Ok(pb::Mode::Verified) => Some(rest::Mode::Verified),
+            Err(_) => return Err(ApiError::invalid("mode", "unknown mode")),
+        };
+        Ok(rest::PlanRequest {
+            scene: scene(r.scene, "scene")?,
+            goal: pose(r.goal, "goal")?,
+            goal_object: r
+                .goal_object
+                .map(|o| objects(o, "goal_object.objects"))
+                .transpose()?,
+            mode,
+            start: (!r.start.is_empty()).then_some(r.start),
+            seed: Some(r.seed),
+            deadline: (r.deadline != 0.0).then_some(r.deadline),
+        })
+    }
+}
+
+impl From<rest::PlanRequest> for pb::PlanRequest {
+    fn from(r: rest::PlanRequest) -> Self {
+        pb::PlanRequest {
+            scene: Some(pb_scene(r.scene)),
+            goal: Some(r.goal.into()),
+            goal_object: r.goal_object.map(pb_objects),
+            mode: match r.mode {
+                None => pb::Mode::Unspecified,
+                Some(rest::Mode::Paper) => pb::Mode::Paper,
+                Some(rest::Mode::Swept) => pb::Mode::Swept,
+                Some(rest::Mode::Verified) => pb::Mode::Verified,
+            } as i32,
+            start: r.start.unwrap_or_default(),
+            seed: r.seed.unwrap_or(0),
+            deadline: r.deadline.unwrap_or(0.0),
+        }
+    }
+}
+
+impl From<rest::JointTrajectory> for pb::JointTrajectory {
+    fn from(t: rest::JointTrajectory) -> Self {
+        pb::JointTrajectory {
+            joint_names: t.joint_names,
+            points: t
+                .points
+                .into_iter()
+                .map(|p| pb::JointTrajectoryPoint {
+                    positions: p.positions,
+                    velocities: p.velocities,
+                    accelerations: p.accelerations,
+                    time_from_start: p.time_from_start,
+                })
+                .collect(),
+        }
+    }
+}
+
+impl From<pb::JointTrajectory> for rest::JointTrajectory {
+    fn from(t: pb::JointTrajectory) -> Self {
+        rest::JointTrajectory {
+            joint_names: t.joint_names,
+            points: t
+                .points
+                .into_iter()
+                .map(|p| rest::JointTrajectoryPoint {
+                    positions: p.positions,
+                    velocities: p.velocities,
+                    accelerations: p.accelerations,
+                    time_from_start: p.time_from_start,
+                })
+                .collect(),
+        }
+    }
+}
+
+impl From<rest::PlanResponse> for pb::PlanResponse {
+    fn from(r: rest::PlanResponse) -> Self {
+        pb::PlanResponse {
+            outcome: Some(pb::Outcome {
+                code: r.outcome.code,
+                name: r.outcome.name,
+                message: r.outcome.message,
+            }),
+            trajectory: r.trajectory.map(Into::into),
+            provenance: r.provenance.unwrap_or_default(),
+            entry: r.entry.unwrap_or(0),
+            ordinal: r.ordinal.unwrap_or(0),
+            similarity: r.similarity.unwrap_or(0.0),
+            checked: r.checked,
+            diagnostics_json: r.diagnostics.to_string(),
+        }
+    }
+}
+
+impl From<pb::PlanResponse> for rest::PlanResponse {
+    fn from(r: pb::PlanResponse) -> Self {
+        let o = r.outcome.unwrap_or_default();
+        let ok = r.trajectory.is_some();
+        rest::PlanResponse {
+            outcome: rest::Outcome {
+                code: o.code,
+                name: o.name,
+                message: o.message,
+            },
+            trajectory: r.trajectory.map(Into::into),
+            provenance: (!r.provenance.is_empty()).then_some(r.provenance),
+            entry: (ok && r.entry != 0).then_some(r.entry),
+            ordinal: (ok && r.entry != 0).then_some(r.ordinal),
+            similarity: (ok && r.entry != 0).then_some(r.similarity),
+            checked: r.checked,
+            diagnostics: serde_json::from_str(&r.diagnostics_json)
+                .unwrap_or(serde_json::Value::Null),
+        }
+    }
+}

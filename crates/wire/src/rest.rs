@@ -1,0 +1,226 @@
+//! The REST API's JSON bodies (`/v1/...`). Field names and meanings are those of the gRPC
+//! messages in `proto/aad/v1/planner.proto`; [`crate::convert`] maps one to the other, so the
+//! server implements each operation once.
+//!
+//! Conventions: metres, radians, seconds; poses are position + quaternion `{x, y, z, w}` in the
+//! robot's root frame (WAIST); joint vectors in the order of `joint_names`.
+
+use serde::{Deserialize, Serialize};
+
+/// A point or a vector.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vector3 {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+}
+
+/// A unit quaternion `x, y, z, w`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Quaternion {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+    /// w.
+    pub w: f64,
+}
+
+impl Default for Quaternion {
+    fn default() -> Self {
+        Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 1.0,
+        }
+    }
+}
+
+/// A pose (geometry_msgs/Pose).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pose {
+    /// Position, metres.
+    pub position: Vector3,
+    /// Orientation.
+    pub orientation: Quaternion,
+}
+
+/// The kind of a [`SolidPrimitive`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PrimitiveType {
+    /// `dimensions = [x, y, z]`, full side lengths.
+    Box,
+    /// `dimensions = [radius]`.
+    Sphere,
+    /// `dimensions = [height, radius]`, along the shape's z.
+    Cylinder,
+}
+
+/// shape_msgs/SolidPrimitive.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolidPrimitive {
+    /// The kind.
+    #[serde(rename = "type")]
+    pub kind: PrimitiveType,
+    /// Its dimensions (see [`PrimitiveType`]).
+    pub dimensions: Vec<f64>,
+}
+
+/// One object of a scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneObject {
+    /// A name for reports.
+    #[serde(default)]
+    pub name: String,
+    /// Its shape.
+    pub shape: SolidPrimitive,
+    /// The pose of the shape's centre (robot root frame).
+    pub pose: Pose,
+}
+
+/// The current scene without the goal object: exactly one of primitives, occupied voxels (flat
+/// indices `ix + nx * (iy + ny * iz)` of the server's voxel space, TABLE frame), or points (robot
+/// root frame; each marks its voxel occupied). Voxels and points are checked as boxes of one voxel
+/// in mode `verified`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Scene {
+    /// Primitives.
+    Objects(Vec<SceneObject>),
+    /// Occupied voxel indices.
+    Voxels(Vec<u32>),
+    /// A point cloud.
+    Points(Vec<Vector3>),
+}
+
+/// How the server answers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// The paper's pipeline: the most similar stored scene's trajectory, unchecked.
+    Paper,
+    /// Trajectory-aware ranking: a stored trajectory whose swept volume is free first; unchecked.
+    Swept,
+    /// The default: stored candidates checked exactly against the scene, refined, repaired or
+    /// planned.
+    Verified,
+}
+
+/// `POST /v1/plan`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRequest {
+    /// The scene.
+    pub scene: Scene,
+    /// The grasp hand pose.
+    pub goal: Pose,
+    /// The goal object, an obstacle for the approach in mode `verified` (default: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_object: Option<Vec<SceneObject>>,
+    /// Default `verified`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode: Option<Mode>,
+    /// The robot's current joint state (default `home`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<Vec<f64>>,
+    /// Seed of IK restarts and RRT sampling.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// Deadline of the request, seconds (default: the server's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deadline: Option<f64>,
+}
+
+/// trajectory_msgs/JointTrajectoryPoint.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointTrajectoryPoint {
+    /// Radians.
+    pub positions: Vec<f64>,
+    /// Radians per second.
+    pub velocities: Vec<f64>,
+    /// Radians per second squared.
+    pub accelerations: Vec<f64>,
+    /// Seconds from the start.
+    pub time_from_start: f64,
+}
+
+/// trajectory_msgs/JointTrajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointTrajectory {
+    /// The joints, in the order of every point's vectors.
+    pub joint_names: Vec<String>,
+    /// The points.
+    pub points: Vec<JointTrajectoryPoint>,
+}
+
+/// An outcome in the style of moveit_msgs/MoveItErrorCodes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Outcome {
+    /// MoveIt's value (1 SUCCESS, -1 PLANNING_FAILED, ...; see [`crate::outcome`]).
+    pub code: i32,
+    /// The name.
+    pub name: String,
+    /// What happened.
+    pub message: String,
+}
+
+/// The answer to `POST /v1/plan`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanResponse {
+    /// SUCCESS or why not.
+    pub outcome: Outcome,
+    /// The trajectory (on success).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<JointTrajectory>,
+    /// `retrieved`, `refined`, `repaired` or `planned` (on success).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub provenance: Option<String>,
+    /// The stored entry used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entry: Option<i64>,
+    /// The trajectory's ordinal in the entry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ordinal: Option<u32>,
+    /// Its similarity S (Eq. 5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub similarity: Option<f64>,
+    /// Whether the trajectory was checked against the request's scene.
+    pub checked: bool,
+    /// The retrieval engine's diagnostics: mode, candidate counts per stage, per-stage times
+    /// (seconds), rejected candidates.
+    pub diagnostics: serde_json::Value,
+}
+
+/// The body of every error response: `{"error": {"code", "field", "message"}}`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ErrorBody {
+    /// The error.
+    pub error: ErrorDetail,
+}
+
+/// One error.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ErrorDetail {
+    /// The code's name (see [`crate::ErrorCode`]).
+    pub code: String,
+    /// The offending field (a JSON path such as `goal.orientation`), if one is to blame.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<String>,
+    /// What is wrong, lowercase.
+    pub message: String,
+}

@@ -1,0 +1,344 @@
+//! The planning server (issue 7) started in-process on 127.0.0.1:0 over a real database file,
+//! driven through the thin client over REST and gRPC.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use client::Client;
+use ingest::GenerateSpec;
+use planner::GraspOptions;
+use robot::Robot;
+use scene::{Scenario, Scene};
+use store::Store;
+use wire::ErrorCode;
+use wire::rest::{self, PlanRequest};
+
+struct Running {
+    http: String,
+    grpc: String,
+    stop: Option<tokio::sync::oneshot::Sender<()>>,
+    done: tokio::task::JoinHandle<Result<(), server::ServerError>>,
+}
+
+async fn start(dir: &std::path::Path, config: server::Config) -> Running {
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let (h, g) = (http.local_addr().unwrap(), grpc.local_addr().unwrap());
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let config = server::Config {
+        data_dir: dir.to_path_buf(),
+        ..config
+    };
+    let done = tokio::spawn(server::run(
+        server::Listeners { http, grpc },
+        config,
+        async {
+            let _ = rx.await;
+        },
+    ));
+    let r = Running {
+        http: format!("http://{h}"),
+        grpc: format!("http://{g}"),
+        stop: Some(tx),
+        done,
+    };
+    // Ready once seeding (if any) is over.
+    let c = Client::http(&r.http);
+    for _ in 0..600 {
+        if let Ok((200, _)) = c.raw("GET", "/readyz", None).await {
+            return r;
+        }
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    panic!("server not ready after 30 s");
+}
+
+/// The REST scene (objects, goal excluded) and goal object of a stored scene.
+fn request_parts(sc: &Scenario, scene: &Scene) -> (Vec<rest::SceneObject>, Vec<rest::SceneObject>) {
+    let env = scene.environment(sc).unwrap();
+    let mut objects = Vec::new();
+    let mut goal = Vec::new();
+    for o in env.obstacles.into_iter().filter(|o| o.name != "table") {
+        let kind = match o.shape.kind {
+            robot::SolidPrimitiveType::Box => rest::PrimitiveType::Box,
+            robot::SolidPrimitiveType::Sphere => rest::PrimitiveType::Sphere,
+            robot::SolidPrimitiveType::Cylinder => rest::PrimitiveType::Cylinder,
+        };
+        let [x, y, z] = o.pose.position;
+        let [qx, qy, qz, qw] = o.pose.orientation;
+        let obj = rest::SceneObject {
+            name: o.name.clone(),
+            shape: rest::SolidPrimitive {
+                kind,
+                dimensions: o.shape.dimensions,
+            },
+            pose: rest::Pose {
+                position: rest::Vector3 { x, y, z },
+                orientation: rest::Quaternion {
+                    x: qx,
+                    y: qy,
+                    z: qz,
+                    w: qw,
+                },
+            },
+        };
+        if o.name.starts_with("goal/") {
+            goal.push(obj);
+        } else {
+            objects.push(obj);
+        }
+    }
+    (objects, goal)
+}
+
+fn rest_pose(g: &store::GoalPose) -> rest::Pose {
+    let [x, y, z] = g.position;
+    let [qx, qy, qz, qw] = g.orientation;
+    rest::Pose {
+        position: rest::Vector3 { x, y, z },
+        orientation: rest::Quaternion {
+            x: qx,
+            y: qy,
+            z: qz,
+            w: qw,
+        },
+    }
+}
+
+#[test]
+fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() {
+    let dir = std::env::temp_dir().join(format!("aad-server-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let db = dir.join("aad.sqlite");
+    let mut st = Store::open(&db).unwrap();
+    let spec = GenerateSpec {
+        condition: "2".into(),
+        count: 8,
+        seed: 40,
+        batch: 4,
+    };
+    ingest::generate(
+        &mut st,
+        &sc,
+        &robot,
+        &GraspOptions::default(),
+        &spec,
+        |_| {},
+    )
+    .unwrap();
+    let entry = st.load_all_with_scenes().unwrap().remove(0);
+    let scene: Scene = serde_json::from_str(entry.scene.as_deref().unwrap()).unwrap();
+    let (objects, goal_object) = request_parts(&sc, &scene);
+    let request = PlanRequest {
+        scene: rest::Scene::Objects(objects),
+        goal: rest_pose(&entry.trajectories[0].goal),
+        goal_object: Some(goal_object),
+        mode: None,
+        start: None,
+        seed: None,
+        deadline: None,
+    };
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            max_body_bytes: 1 << 20,
+            poll: Duration::from_millis(100),
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        // The stored scene and goal: its own trajectory, checked, over both transports.
+        for (name, c) in [("rest", &http), ("grpc", &grpc)] {
+            let r = c.plan(&request).await.unwrap();
+            assert_eq!(
+                (r.outcome.code, r.outcome.name.as_str()),
+                (1, "SUCCESS"),
+                "{name}: {r:?}"
+            );
+            assert_eq!(r.provenance.as_deref(), Some("retrieved"), "{name}");
+            assert_eq!(r.entry, Some(entry.id), "{name}");
+            assert!(r.checked);
+            let t = r.trajectory.unwrap();
+            assert_eq!(t.joint_names, robot.group().joint_names);
+            assert_eq!(t.points[0].positions, entry.trajectories[0].waypoints[0]);
+            assert_eq!(r.diagnostics["mode"], "verified", "{name}");
+            // Paper mode: unchecked.
+            let p = c
+                .plan(&PlanRequest {
+                    mode: Some(rest::Mode::Paper),
+                    ..request.clone()
+                })
+                .await
+                .unwrap();
+            assert_eq!((p.entry, p.checked), (Some(entry.id), false), "{name}");
+            // A goal off the table: a planning outcome, not a transport error.
+            let mut off = request.clone();
+            off.goal.position.x += 2.0;
+            off.mode = Some(rest::Mode::Paper);
+            let f = c.plan(&off).await.unwrap();
+            assert_eq!(
+                (f.outcome.code, f.outcome.name.as_str()),
+                (-1, "NO_USABLE_SAMPLE"),
+                "{name}"
+            );
+            assert!(f.trajectory.is_none());
+            off.mode = None;
+            let f = c.plan(&off).await.unwrap();
+            assert!(f.outcome.code < 0, "{name}: {f:?}");
+        }
+        // Bad input names the field, over both transports; never a 500.
+        let bad = |f: &dyn Fn(&mut PlanRequest)| {
+            let mut r = request.clone();
+            f(&mut r);
+            r
+        };
+        let cases: Vec<(PlanRequest, &str)> = vec![
+            (bad(&|r| r.goal.orientation.w += 0.3), "goal.orientation"),
+            (bad(&|r| r.start = Some(vec![0.0; 6])), "start"),
+            (bad(&|r| r.start = Some(vec![9.0; 7])), "start"),
+            (bad(&|r| r.deadline = Some(-1.0)), "deadline"),
+            (
+                bad(&|r| {
+                    if let rest::Scene::Objects(o) = &mut r.scene {
+                        o[0].shape.dimensions = vec![0.1];
+                    }
+                }),
+                "scene.objects[0].shape.dimensions",
+            ),
+            (
+                bad(&|r| {
+                    if let rest::Scene::Objects(o) = &mut r.scene {
+                        o[1].pose.position.y = f64::INFINITY;
+                    }
+                }),
+                "scene.objects[1].pose.position.y",
+            ),
+            (
+                bad(&|r| r.scene = rest::Scene::Voxels(vec![10_000_000])),
+                "scene.voxels[0]",
+            ),
+        ];
+        for (req, field) in &cases {
+            for (name, c) in [("rest", &http), ("grpc", &grpc)] {
+                let e = c.plan(req).await.expect_err(field);
+                let e = e.api().unwrap_or_else(|| panic!("{name} {field}: {e}"));
+                // (JSON has no infinity: serde_json sends null, a schema error, 400 not 422.)
+                assert!(
+                    matches!(e.code, ErrorCode::InvalidArgument | ErrorCode::BadRequest),
+                    "{name} {field}: {e}"
+                );
+                assert!(e.to_string().contains(field), "{name} {field}: {e}");
+            }
+        }
+        // REST-only shapes of bad input: not JSON, a missing field, a body over the limit.
+        let (status, body) = http
+            .raw("POST", "/v1/plan", Some(b"{".to_vec()))
+            .await
+            .unwrap();
+        assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
+        let mut v = serde_json::to_value(&request).unwrap();
+        v.as_object_mut().unwrap().remove("goal");
+        let (status, body) = http
+            .raw("POST", "/v1/plan", Some(v.to_string().into_bytes()))
+            .await
+            .unwrap();
+        assert_eq!(status, 400);
+        assert!(String::from_utf8_lossy(&body).contains("goal"));
+        let big = rest::Scene::Voxels(vec![0; 700_000]);
+        let (status, _) = http
+            .raw(
+                "POST",
+                "/v1/plan",
+                Some(
+                    serde_json::to_vec(&PlanRequest {
+                        scene: big,
+                        ..request.clone()
+                    })
+                    .unwrap(),
+                ),
+            )
+            .await
+            .unwrap();
+        assert_eq!(status, 413);
+        // Over gRPC the message-size limit answers RESOURCE_EXHAUSTED.
+        let e = grpc
+            .plan(&PlanRequest {
+                // (Five bytes each on the wire.)
+                scene: rest::Scene::Voxels(vec![u32::MAX; 300_000]),
+                ..request.clone()
+            })
+            .await
+            .unwrap_err();
+        assert_eq!(
+            e.api().map(|e| e.code),
+            Some(ErrorCode::PayloadTooLarge),
+            "{}",
+            e.to_string().chars().take(300).collect::<String>()
+        );
+        let (status, _) = http.raw("GET", "/nowhere", None).await.unwrap();
+        assert_eq!(status, 404);
+        // Health, readiness, metrics, stats.
+        assert_eq!(http.raw("GET", "/healthz", None).await.unwrap().0, 200);
+        let (status, metrics) = http.raw("GET", "/metrics", None).await.unwrap();
+        let metrics = String::from_utf8(metrics).unwrap();
+        assert_eq!(status, 200);
+        assert!(
+            metrics.contains("aad_plan_requests_total{outcome=\"SUCCESS\"}"),
+            "{metrics}"
+        );
+        assert!(metrics.contains("aad_index_entries 8"), "{metrics}");
+        for c in [&http, &grpc] {
+            let stats = c.stats().await.unwrap();
+            assert_eq!(stats["index"]["entries"], 8, "{stats}");
+            assert!(stats["requests"]["plan"]["count"].as_u64().unwrap() >= 4);
+        }
+        // An entry stored while the server runs is served within a second.
+        let spec = GenerateSpec {
+            condition: "2".into(),
+            count: 2,
+            seed: 700,
+            batch: 1,
+        };
+        let mut st = Store::open(&db).unwrap();
+        ingest::generate(
+            &mut st,
+            &sc,
+            &robot,
+            &GraspOptions::default(),
+            &spec,
+            |_| {},
+        )
+        .unwrap();
+        let newest = st.load_all_with_scenes().unwrap().pop().unwrap();
+        let scene: Scene = serde_json::from_str(newest.scene.as_deref().unwrap()).unwrap();
+        let (objects, goal_object) = request_parts(&sc, &scene);
+        let fresh = PlanRequest {
+            scene: rest::Scene::Objects(objects),
+            goal: rest_pose(&newest.trajectories[0].goal),
+            goal_object: Some(goal_object),
+            mode: Some(rest::Mode::Paper),
+            ..request.clone()
+        };
+        let t0 = std::time::Instant::now();
+        loop {
+            let r = http.plan(&fresh).await.unwrap();
+            if r.entry == Some(newest.id) {
+                break;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(1), "not served: {r:?}");
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        // Shutdown: run returns.
+        s.stop.take().unwrap().send(()).unwrap();
+        tokio::time::timeout(Duration::from_secs(10), &mut s.done)
+            .await
+            .unwrap()
+            .unwrap()
+            .unwrap();
+    });
+}
