@@ -342,3 +342,53 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             .unwrap();
     });
 }
+
+#[test]
+fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
+    // The README's example request (`examples/plan-request.json`) is the first scene of the
+    // starter set the server generates into an empty database. AAD_WRITE_EXAMPLES=1 rewrites it.
+    let dir = std::env::temp_dir().join(format!("aad-server-seed-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let example =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plan-request.json");
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 3,
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let http = Client::http(&s.http);
+        let stats = http.stats().await.unwrap();
+        assert_eq!(stats["index"]["entries"], 3, "{stats}");
+        assert_eq!(stats["ready"], true);
+        if std::env::var_os("AAD_WRITE_EXAMPLES").is_some() {
+            let first = Store::open(&dir.join("aad.sqlite"))
+                .unwrap()
+                .load_all_with_scenes()
+                .unwrap()
+                .remove(0);
+            let scene: Scene = serde_json::from_str(first.scene.as_deref().unwrap()).unwrap();
+            let (objects, goal_object) = request_parts(&sc, &scene);
+            let req = PlanRequest {
+                scene: rest::Scene::Objects(objects),
+                goal: rest_pose(&first.trajectories[0].goal),
+                goal_object: Some(goal_object),
+                mode: Some(rest::Mode::Verified),
+                start: None,
+                seed: None,
+                deadline: None,
+            };
+            std::fs::write(&example, serde_json::to_string_pretty(&req).unwrap() + "\n").unwrap();
+        }
+        let req: PlanRequest =
+            serde_json::from_str(&std::fs::read_to_string(&example).unwrap()).unwrap();
+        let r = http.plan(&req).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{r:?}");
+        assert_eq!(r.provenance.as_deref(), Some("retrieved"));
+        s.stop.take().unwrap().send(()).unwrap();
+        (&mut s.done).await.unwrap().unwrap();
+    });
+}

@@ -78,7 +78,9 @@ pub struct FollowStatus {
     pub last_id: i64,
     /// Catch-ups that found something.
     pub refreshes: u64,
-    /// The longest the write lock was held (insertion of one chunk; waiting for it excluded).
+    /// The longest the write lock was held (insertion of one chunk; waiting for it excluded),
+    /// seconds on the wire.
+    #[serde(serialize_with = "retrieval::seconds")]
     pub max_write_hold: std::time::Duration,
     /// The last error (the store unreadable, an entry that does not decode); the follower
     /// retries at every poll and stays at the entry before it.

@@ -174,6 +174,11 @@ pub fn seed(state: &State) -> Result<(), ServerError> {
         eprintln!();
         tracing::info!("starter set stored");
     }
+    // Ready when the index holds everything stored now (the follower polls).
+    let stored = st.entry_count().map_err(|e| err(&e))? as usize;
+    while state.index.read().len() < stored {
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
     state.ready.store(true, Ordering::Relaxed);
     Ok(())
 }
