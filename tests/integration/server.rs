@@ -392,3 +392,129 @@ fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
         (&mut s.done).await.unwrap().unwrap();
     });
 }
+
+#[test]
+fn the_thin_client_depends_on_neither_parry3d_nor_sqlite() {
+    // The dependency closure of `client` in Cargo.lock (all targets and features resolved).
+    let lock: toml::Value = toml::from_str(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../Cargo.lock")).unwrap(),
+    )
+    .unwrap();
+    let packages = lock["package"].as_array().unwrap();
+    let deps = |name: &str| -> Vec<String> {
+        packages
+            .iter()
+            .filter(|p| p["name"].as_str() == Some(name))
+            .flat_map(|p| {
+                p.get("dependencies")
+                    .and_then(|d| d.as_array())
+                    .cloned()
+                    .unwrap_or_default()
+            })
+            .filter_map(|d| {
+                d.as_str()
+                    .map(|s| s.split(' ').next().unwrap_or(s).to_string())
+            })
+            .collect()
+    };
+    let mut seen = std::collections::BTreeSet::new();
+    let mut todo = vec!["client".to_string()];
+    while let Some(p) = todo.pop() {
+        if seen.insert(p.clone()) {
+            todo.extend(deps(&p));
+        }
+    }
+    assert!(seen.contains("wire") && seen.contains("tonic"), "{seen:?}");
+    for banned in [
+        "parry3d",
+        "rusqlite",
+        "libsqlite3-sys",
+        "nalgebra",
+        "robot",
+        "store",
+    ] {
+        assert!(!seen.contains(banned), "client pulls in {banned}");
+    }
+}
+
+#[test]
+fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
+    use server::auth::{Role, Tokens};
+    let dir = std::env::temp_dir().join(format!("aad-server-auth-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let req: PlanRequest = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../examples/plan-request.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let (robot_t, fleet_t, op_t) = (
+        "robot-0123456789abcdef",
+        "fleet-0123456789abcdef",
+        "operator-0123456789abcdef",
+    );
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 1,
+            tokens: Tokens::new(&[
+                (robot_t, Role::Robot),
+                (fleet_t, Role::Fleet),
+                (op_t, Role::Operator),
+            ]),
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        for grpc in [false, true] {
+            let c = |t: Option<&str>| {
+                let c = if grpc {
+                    Client::grpc(&s.grpc).unwrap()
+                } else {
+                    Client::http(&s.http)
+                };
+                match t {
+                    Some(t) => c.with_token(t),
+                    None => c,
+                }
+            };
+            fn code<T>(r: Result<T, client::ClientError>) -> Option<ErrorCode> {
+                r.err().and_then(|e| e.api().map(|a| a.code))
+            }
+            assert_eq!(
+                code(c(None).plan(&req).await),
+                Some(ErrorCode::Unauthenticated),
+                "grpc {grpc}"
+            );
+            assert_eq!(
+                code(c(Some("not-a-token-at-all-000")).plan(&req).await),
+                Some(ErrorCode::Unauthenticated)
+            );
+            assert_eq!(
+                code(c(Some(fleet_t)).plan(&req).await),
+                Some(ErrorCode::PermissionDenied)
+            );
+            assert_eq!(
+                code(c(Some(robot_t)).stats().await),
+                Some(ErrorCode::PermissionDenied)
+            );
+            let r = c(Some(robot_t)).plan(&req).await.unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS");
+            assert_eq!(c(Some(op_t)).stats().await.unwrap()["index"]["entries"], 1);
+        }
+        // Health and readiness need no token; metrics are the operator's.
+        let http = Client::http(&s.http);
+        assert_eq!(http.raw("GET", "/healthz", None).await.unwrap().0, 200);
+        assert_eq!(http.raw("GET", "/metrics", None).await.unwrap().0, 401);
+        let (status, _) = Client::http(&s.http)
+            .with_token(op_t)
+            .raw("GET", "/metrics", None)
+            .await
+            .unwrap();
+        assert_eq!(status, 200);
+        s.stop.take().unwrap().send(()).unwrap();
+        (&mut s.done).await.unwrap().unwrap();
+    });
+}

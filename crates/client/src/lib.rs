@@ -74,6 +74,7 @@ enum Transport {
 pub struct Client {
     transport: Transport,
     timeout: Duration,
+    token: Option<String>,
 }
 
 impl Client {
@@ -88,7 +89,27 @@ impl Client {
                 client,
             },
             timeout: Duration::from_secs(30),
+            token: None,
         }
+    }
+
+    /// Sends `token` as `Authorization: Bearer <token>` with every call.
+    pub fn with_token(mut self, token: impl Into<String>) -> Self {
+        self.token = Some(token.into());
+        self
+    }
+
+    /// A gRPC request carrying the token.
+    fn grpc_request<T>(&self, msg: T) -> Result<tonic::Request<T>, ClientError> {
+        let mut r = tonic::Request::new(msg);
+        if let Some(t) = &self.token {
+            r.metadata_mut().insert(
+                "authorization",
+                format!("Bearer {t}").parse().map_err(transport)?,
+            );
+        }
+        r.set_timeout(self.timeout);
+        Ok(r)
     }
 
     /// gRPC at `endpoint` (`http://127.0.0.1:50051`), connected lazily.
@@ -99,6 +120,7 @@ impl Client {
         Ok(Client {
             transport: Transport::Grpc(pb::planner_client::PlannerClient::new(channel)),
             timeout: Duration::from_secs(30),
+            token: None,
         })
     }
 
@@ -111,10 +133,14 @@ impl Client {
         let Transport::Http { base, client } = &self.transport else {
             return Err(transport("not an http client"));
         };
-        let req = hyper::Request::builder()
+        let mut req = hyper::Request::builder()
             .method(method)
             .uri(format!("{base}{path}"))
-            .header("content-type", "application/json")
+            .header("content-type", "application/json");
+        if let Some(t) = &self.token {
+            req = req.header("authorization", format!("Bearer {t}"));
+        }
+        let req = req
             .body(Full::new(Bytes::from(body.unwrap_or_default())))
             .map_err(transport)?;
         let res = tokio::time::timeout(self.timeout, client.request(req))
@@ -160,11 +186,13 @@ impl Client {
             }
             Transport::Grpc(c) => {
                 let mut c = c.clone();
-                let r =
-                    tokio::time::timeout(self.timeout, c.plan(pb::PlanRequest::from(req.clone())))
-                        .await
-                        .map_err(|_| transport("timed out"))?
-                        .map_err(from_status)?;
+                let r = tokio::time::timeout(
+                    self.timeout,
+                    c.plan(self.grpc_request(pb::PlanRequest::from(req.clone()))?),
+                )
+                .await
+                .map_err(|_| transport("timed out"))?
+                .map_err(from_status)?;
                 Ok(r.into_inner().into())
             }
         }
@@ -179,7 +207,10 @@ impl Client {
             ),
             Transport::Grpc(c) => {
                 let mut c = c.clone();
-                let r = c.stats(pb::StatsRequest {}).await.map_err(from_status)?;
+                let r = c
+                    .stats(self.grpc_request(pb::StatsRequest {})?)
+                    .await
+                    .map_err(from_status)?;
                 serde_json::from_str(&r.into_inner().stats_json).map_err(transport)
             }
         }

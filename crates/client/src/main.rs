@@ -24,6 +24,9 @@ struct Cli {
     /// gRPC endpoint.
     #[arg(long, env = "AAD_GRPC")]
     grpc: Option<String>,
+    /// Bearer token (sent as `Authorization: Bearer ...`).
+    #[arg(long, env = "AAD_TOKEN", hide_env_values = true)]
+    token: Option<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -46,6 +49,10 @@ async fn run() -> Result<serde_json::Value> {
         (Some(h), None) => client::Client::http(h),
         (None, Some(g)) => client::Client::grpc(g)?,
         _ => bail!("give --http or --grpc"),
+    };
+    let client = match cli.token {
+        Some(t) => client.with_token(t),
+        None => client,
     };
     Ok(match cli.command {
         Command::Plan { request } => {

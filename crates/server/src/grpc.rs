@@ -9,6 +9,19 @@ use wire::pb::planner_server::{Planner, PlannerServer};
 use wire::rest;
 
 use crate::State;
+use crate::auth::Role;
+
+fn authorize<T>(state: &State, r: &Request<T>, need: Role) -> Result<(), Status> {
+    let h = r
+        .metadata()
+        .get("authorization")
+        .and_then(|v| v.to_str().ok());
+    state
+        .config
+        .tokens
+        .authorize(h, need)
+        .map_err(|e| e.to_status())
+}
 
 /// The `aad.v1.Planner` service.
 pub struct Service {
@@ -21,6 +34,7 @@ impl Planner for Service {
         &self,
         request: Request<pb::PlanRequest>,
     ) -> Result<Response<pb::PlanResponse>, Status> {
+        authorize(&self.state, &request, Role::Robot)?;
         let req = rest::PlanRequest::try_from(request.into_inner()).map_err(|e| e.to_status())?;
         let r = crate::ops::plan(&self.state, req)
             .await
@@ -30,8 +44,9 @@ impl Planner for Service {
 
     async fn stats(
         &self,
-        _request: Request<pb::StatsRequest>,
+        request: Request<pb::StatsRequest>,
     ) -> Result<Response<pb::StatsResponse>, Status> {
+        authorize(&self.state, &request, Role::Operator)?;
         let s = crate::ops::stats(&self.state)
             .await
             .map_err(|e| e.to_status())?;

@@ -8,12 +8,20 @@ use std::sync::atomic::Ordering;
 use axum::Router;
 use axum::body::Body;
 use axum::extract::State as AxState;
-use axum::http::{StatusCode, header};
+use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use wire::{ApiError, ErrorCode};
 
 use crate::State;
+use crate::auth::Role;
+
+fn authorize(state: &State, headers: &HeaderMap, need: Role) -> Result<(), ApiError> {
+    let h = headers
+        .get(header::AUTHORIZATION)
+        .and_then(|v| v.to_str().ok());
+    state.config.tokens.authorize(h, need)
+}
 
 /// An API error as an HTTP response.
 pub struct HttpError(pub ApiError);
@@ -55,13 +63,22 @@ pub async fn json_body<T: serde::de::DeserializeOwned>(
     })
 }
 
-async fn plan(AxState(state): AxState<Arc<State>>, body: Body) -> Result<Response, HttpError> {
+async fn plan(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Robot)?;
     let req = json_body(body, state.config.max_body_bytes).await?;
     let r = crate::ops::plan(&state, req).await?;
     Ok(axum::Json(r).into_response())
 }
 
-async fn stats(AxState(state): AxState<Arc<State>>) -> Result<Response, HttpError> {
+async fn stats(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Operator)?;
     Ok(axum::Json(crate::ops::stats(&state).await?).into_response())
 }
 
@@ -85,7 +102,10 @@ async fn readyz(AxState(state): AxState<Arc<State>>) -> Response {
     }
 }
 
-async fn metrics(AxState(state): AxState<Arc<State>>) -> Response {
+async fn metrics(AxState(state): AxState<Arc<State>>, headers: HeaderMap) -> Response {
+    if let Err(e) = authorize(&state, &headers, Role::Operator) {
+        return HttpError(e).into_response();
+    }
     let in_flight = state.config.max_in_flight
         - state
             .permits

@@ -12,6 +12,7 @@
 //! ([`ops`]): gRPC messages are converted to the REST bodies (`wire::convert`) and answered by the
 //! same code; errors go through one table (`wire::ErrorCode`).
 
+pub mod auth;
 pub mod convert;
 pub mod grpc;
 pub mod http;
@@ -44,6 +45,8 @@ pub struct Config {
     pub deadline: Duration,
     /// How often the index looks for new entries in the store.
     pub poll: Duration,
+    /// Bearer tokens and their roles (none: every caller may do everything; loopback only).
+    pub tokens: auth::Tokens,
 }
 
 impl Default for Config {
@@ -55,6 +58,7 @@ impl Default for Config {
             max_in_flight: 64,
             deadline: Duration::from_secs(2),
             poll: Duration::from_millis(200),
+            tokens: auth::Tokens::default(),
         }
     }
 }

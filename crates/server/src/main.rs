@@ -5,7 +5,7 @@
 //! aad-server --data-dir data --http-addr 127.0.0.1:8080 --grpc-addr 127.0.0.1:50051 --seed-entries 200
 //! ```
 //!
-//! Until bearer tokens exist, the server refuses to bind anything but a loopback address.
+//! Without `--tokens-file` the server refuses to bind anything but a loopback address.
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -36,6 +36,10 @@ struct Cli {
     /// Plan requests served at once (more get 503 / UNAVAILABLE).
     #[arg(long, env = "AAD_MAX_IN_FLIGHT", default_value_t = 64)]
     max_in_flight: usize,
+    /// Bearer tokens: a TOML file `robot = ["..."]`, `fleet = [...]`, `operator = [...]`.
+    /// Without it the server only binds loopback addresses.
+    #[arg(long, env = "AAD_TOKENS_FILE")]
+    tokens_file: Option<PathBuf>,
     /// Default and largest plan deadline, milliseconds.
     #[arg(long, env = "AAD_DEADLINE_MS", default_value_t = 2000)]
     deadline_ms: u64,
@@ -50,15 +54,27 @@ async fn main() -> Result<()> {
         .with_writer(std::io::stderr)
         .init();
     let cli = Cli::parse();
-    for (flag, a) in [
-        ("--http-addr", cli.http_addr),
-        ("--grpc-addr", cli.grpc_addr),
-    ] {
-        if !a.ip().is_loopback() {
-            bail!("{flag} {a}: without bearer tokens the server only binds to loopback addresses");
+    let tokens = match &cli.tokens_file {
+        Some(p) => server::auth::Tokens::from_file(p).map_err(anyhow::Error::msg)?,
+        None => server::auth::Tokens::default(),
+    };
+    if tokens.enabled() {
+        tracing::info!("bearer tokens configured: {tokens:?}");
+    } else {
+        for (flag, a) in [
+            ("--http-addr", cli.http_addr),
+            ("--grpc-addr", cli.grpc_addr),
+        ] {
+            if !a.ip().is_loopback() {
+                bail!(
+                    "{flag} {a}: without bearer tokens (--tokens-file) the server only binds to loopback addresses"
+                );
+            }
         }
+        tracing::info!(
+            "no bearer tokens configured: serving on loopback only, every caller allowed"
+        );
     }
-    tracing::info!("no bearer tokens configured: serving on loopback only");
     let http = tokio::net::TcpListener::bind(cli.http_addr)
         .await
         .with_context(|| format!("cannot bind {}", cli.http_addr))?;
@@ -71,6 +87,7 @@ async fn main() -> Result<()> {
         max_body_bytes: cli.max_body_bytes,
         max_in_flight: cli.max_in_flight,
         deadline: Duration::from_millis(cli.deadline_ms),
+        tokens,
         ..server::Config::default()
     };
     let shutdown = async {
