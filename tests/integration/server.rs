@@ -503,6 +503,20 @@ fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
             let r = c(Some(robot_t)).plan(&req).await.unwrap();
             assert_eq!(r.outcome.name, "SUCCESS");
             assert_eq!(c(Some(op_t)).stats().await.unwrap()["index"]["entries"], 1);
+            // Uploads are the fleet's: a robot's token may not (the empty upload would be a 422
+            // for the fleet; the role is checked first).
+            let empty = rest::UploadRequest {
+                entries: vec![],
+                idempotency_key: None,
+            };
+            assert_eq!(
+                code(c(Some(robot_t)).upload(&empty).await),
+                Some(ErrorCode::PermissionDenied)
+            );
+            assert_eq!(
+                code(c(Some(fleet_t)).upload(&empty).await),
+                Some(ErrorCode::InvalidArgument)
+            );
         }
         // Health and readiness need no token; metrics are the operator's.
         let http = Client::http(&s.http);
@@ -514,6 +528,239 @@ fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
             .await
             .unwrap();
         assert_eq!(status, 200);
+        s.stop.take().unwrap().send(()).unwrap();
+        (&mut s.done).await.unwrap().unwrap();
+    });
+}
+
+fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
+    rest::JointTrajectory {
+        joint_names: t.joint_names.clone(),
+        points: t
+            .points
+            .iter()
+            .map(|p| rest::JointTrajectoryPoint {
+                positions: p.positions.clone(),
+                velocities: p.velocities.clone(),
+                accelerations: p.accelerations.clone(),
+                time_from_start: p.time_from_start,
+            })
+            .collect(),
+    }
+}
+
+#[test]
+fn uploads_are_validated_idempotent_and_served() {
+    let dir = std::env::temp_dir().join(format!("aad-server-upload-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let home = robot.named_pose("home").unwrap().to_vec();
+    // Planned trajectories of scenes the server has not seen (a robot's own planning).
+    let mut uploads = Vec::new();
+    for seed in 5000.. {
+        let scene = scene::random_scene(&sc, &robot, "2", seed).unwrap();
+        let p =
+            ingest::plan_scene(&sc, &robot, &scene, &home, &GraspOptions::default(), seed).unwrap();
+        let Some(g) = p.grasps.iter().find(|g| g.attempt.result.is_ok()) else {
+            continue;
+        };
+        let plan = g.attempt.result.as_ref().unwrap();
+        let (objects, goal_object) = request_parts(&sc, &scene);
+        let goal = robot::Pose::from_iso(&g.candidate.pose);
+        let goal = rest_pose(&store::GoalPose {
+            position: goal.position,
+            orientation: goal.orientation,
+        });
+        uploads.push((
+            objects,
+            goal_object,
+            goal,
+            rest_trajectory(&plan.trajectory),
+        ));
+        if uploads.len() == 3 {
+            break;
+        }
+    }
+    let entry = |k: usize| rest::EntryUpload {
+        scene: rest::Scene::Objects(uploads[k].0.clone()),
+        trajectories: vec![rest::TrajectoryUpload {
+            goal: uploads[k].2,
+            trajectory: uploads[k].3.clone(),
+        }],
+    };
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            poll: Duration::from_millis(100),
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        let one = rest::UploadRequest {
+            entries: vec![entry(0)],
+            idempotency_key: None,
+        };
+        let r = http.upload(&one).await.unwrap();
+        assert_eq!(
+            (r.new_entries, r.duplicates, r.replayed),
+            (1, 0, false),
+            "{r:?}"
+        );
+        let id = r.ids[0];
+        // The same content again (over gRPC): stored once.
+        let again = grpc.upload(&one).await.unwrap();
+        assert_eq!(
+            (again.ids.clone(), again.new_entries, again.duplicates),
+            (vec![id], 0, 1)
+        );
+        // An idempotency key: the second call replays the first result.
+        let keyed = rest::UploadRequest {
+            entries: vec![entry(1)],
+            idempotency_key: Some("robot-7/upload-1".into()),
+        };
+        let first = http.upload(&keyed).await.unwrap();
+        let second = grpc.upload(&keyed).await.unwrap();
+        assert_eq!(second.ids, first.ids);
+        assert!(second.replayed && second.new_entries == 0);
+        // A stream of batches.
+        let streamed = grpc
+            .upload_stream(vec![
+                rest::UploadRequest {
+                    entries: vec![entry(2)],
+                    idempotency_key: None,
+                },
+                rest::UploadRequest {
+                    entries: vec![entry(0)],
+                    idempotency_key: None,
+                },
+            ])
+            .await
+            .unwrap();
+        assert_eq!((streamed.new_entries, streamed.duplicates), (1, 1));
+        let stats = http.stats().await.unwrap();
+        assert_eq!(stats["store"]["entries"], 3, "{stats}");
+        // The uploaded entry is served.
+        let req = PlanRequest {
+            scene: rest::Scene::Objects(uploads[0].0.clone()),
+            goal: uploads[0].2,
+            goal_object: Some(uploads[0].1.clone()),
+            mode: None,
+            start: None,
+            seed: None,
+            deadline: None,
+        };
+        let t0 = std::time::Instant::now();
+        loop {
+            let r = http.plan(&req).await.unwrap();
+            if r.entry == Some(id) {
+                assert_eq!(r.provenance.as_deref(), Some("retrieved"), "{r:?}");
+                break;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(1), "{r:?}");
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        // Bad uploads name the field and store nothing.
+        let bad = |f: &dyn Fn(&mut rest::EntryUpload)| {
+            let mut e = entry(0);
+            f(&mut e);
+            rest::UploadRequest {
+                entries: vec![entry(1), e],
+                idempotency_key: Some("bad".into()),
+            }
+        };
+        let last = uploads[0].3.points.len() - 1;
+        let cases: Vec<(rest::UploadRequest, String)> = vec![
+            (
+                bad(&|e| e.trajectories[0].trajectory.joint_names.swap(0, 1)),
+                "entries[1].trajectories[0].trajectory.joint_names".into(),
+            ),
+            (
+                bad(&|e| {
+                    e.trajectories[0].trajectory.points[1]
+                        .positions
+                        .pop()
+                        .map(|_| ())
+                        .unwrap()
+                }),
+                "entries[1].trajectories[0].trajectory.points[1]".into(),
+            ),
+            (
+                bad(&|e| e.trajectories[0].trajectory.points[1].positions[3] = 9.0),
+                "entries[1].trajectories[0].trajectory.points[1]".into(),
+            ),
+            (
+                bad(&|e| e.trajectories[0].trajectory.points[2].time_from_start = 0.0),
+                "entries[1].trajectories[0].trajectory.points[2]".into(),
+            ),
+            (
+                bad(&|e| e.trajectories[0].goal.position.x += 0.01),
+                format!("entries[1].trajectories[0].trajectory.points[{last}]"),
+            ),
+            (
+                bad(&|e| e.trajectories[0].goal.orientation.w += 0.3),
+                "entries[1].trajectories[0].goal.orientation".into(),
+            ),
+            (
+                bad(&|e| e.trajectories.clear()),
+                "entries[1].trajectories".into(),
+            ),
+            (
+                bad(&|e| {
+                    // A box around the whole arm's path: the trajectory collides with its scene.
+                    if let rest::Scene::Objects(o) = &mut e.scene {
+                        o.push(rest::SceneObject {
+                            name: "wall".into(),
+                            shape: rest::SolidPrimitive {
+                                kind: rest::PrimitiveType::Box,
+                                dimensions: vec![0.3, 0.6, 0.02],
+                            },
+                            pose: rest::Pose {
+                                position: rest::Vector3 {
+                                    x: 0.35,
+                                    y: 0.2,
+                                    z: 0.1,
+                                },
+                                orientation: rest::Quaternion::default(),
+                            },
+                        });
+                    }
+                }),
+                "entries[1].trajectories[0].trajectory".into(),
+            ),
+        ];
+        for (req, field) in &cases {
+            for (name, c) in [("rest", &http), ("grpc", &grpc)] {
+                let e = c.upload(req).await.expect_err(field);
+                let e = e.api().unwrap_or_else(|| panic!("{name} {field}: {e}"));
+                assert_eq!(e.code, ErrorCode::InvalidArgument, "{name} {field}: {e}");
+                assert!(
+                    e.to_string().contains(field.as_str()),
+                    "{name} {field}: {e}"
+                );
+            }
+        }
+        let stats = http.stats().await.unwrap();
+        assert_eq!(stats["store"]["entries"], 3, "nothing half-written");
+        // Fleet uploads are not a robot's business when tokens are on (see the auth test); and a
+        // wrong body shape is a 400 naming the field.
+        let (status, body) = http
+            .raw(
+                "POST",
+                "/v1/action-data",
+                Some(br#"{"entries": [{"scene": {"objects": []}}]}"#.to_vec()),
+            )
+            .await
+            .unwrap();
+        assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
+        assert!(
+            String::from_utf8_lossy(&body).contains("entries[0]"),
+            "{}",
+            String::from_utf8_lossy(&body)
+        );
         s.stop.take().unwrap().send(()).unwrap();
         (&mut s.done).await.unwrap().unwrap();
     });

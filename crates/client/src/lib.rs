@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use bytes::Bytes;
 use http_body_util::{BodyExt, Full};
-use wire::rest::{ErrorBody, PlanRequest, PlanResponse};
+use wire::rest::{ErrorBody, PlanRequest, PlanResponse, UploadRequest, UploadResponse};
 use wire::{ApiError, ErrorCode, pb};
 
 /// What a call can fail with.
@@ -196,6 +196,44 @@ impl Client {
                 Ok(r.into_inner().into())
             }
         }
+    }
+
+    /// Uploads finished entries (fleet role); answered after the commit.
+    pub async fn upload(&self, req: &UploadRequest) -> Result<UploadResponse, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => {
+                let body = serde_json::to_vec(req).map_err(transport)?;
+                Self::decode(
+                    self.http_call(hyper::Method::POST, "/v1/action-data", Some(body))
+                        .await?,
+                )
+            }
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r = c
+                    .upload_action_data(self.grpc_request(pb::UploadRequest::from(req.clone()))?)
+                    .await
+                    .map_err(from_status)?;
+                Ok(r.into_inner().into())
+            }
+        }
+    }
+
+    /// Uploads batches over one gRPC stream (each committed as it arrives); the sums.
+    pub async fn upload_stream(
+        &self,
+        batches: Vec<UploadRequest>,
+    ) -> Result<UploadResponse, ClientError> {
+        let Transport::Grpc(c) = &self.transport else {
+            return Err(transport("streaming uploads need gRPC"));
+        };
+        let mut c = c.clone();
+        let msgs: Vec<pb::UploadRequest> = batches.into_iter().map(Into::into).collect();
+        let r = c
+            .upload_action_data_stream(self.grpc_request(tokio_stream::iter(msgs))?)
+            .await
+            .map_err(from_status)?;
+        Ok(r.into_inner().into())
     }
 
     /// Operator statistics.

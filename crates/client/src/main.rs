@@ -3,6 +3,7 @@
 //! ```text
 //! aad-client --http http://127.0.0.1:8080 plan --request request.json > answer.json
 //! aad-client --grpc http://127.0.0.1:50051 plan --request request.json
+//! aad-client --http http://127.0.0.1:8080 upload --file entries.json
 //! aad-client --http http://127.0.0.1:8080 stats
 //! ```
 //!
@@ -39,6 +40,12 @@ enum Command {
         #[arg(long)]
         request: PathBuf,
     },
+    /// Upload finished entries: the body of `POST /v1/action-data` (JSON file, `-` for stdin).
+    Upload {
+        /// The upload (JSON).
+        #[arg(long)]
+        file: PathBuf,
+    },
     /// Operator statistics.
     Stats,
 }
@@ -65,6 +72,17 @@ async fn run() -> Result<serde_json::Value> {
             let req: wire::rest::PlanRequest = serde_json::from_str(&text)
                 .with_context(|| format!("invalid request {}", request.display()))?;
             serde_json::to_value(client.plan(&req).await?)?
+        }
+        Command::Upload { file } => {
+            let text = if file.as_os_str() == "-" {
+                std::io::read_to_string(std::io::stdin()).context("stdin")?
+            } else {
+                std::fs::read_to_string(&file)
+                    .with_context(|| format!("cannot read {}", file.display()))?
+            };
+            let req: wire::rest::UploadRequest = serde_json::from_str(&text)
+                .with_context(|| format!("invalid upload {}", file.display()))?;
+            serde_json::to_value(client.upload(&req).await?)?
         }
         Command::Stats => client.stats().await?,
     })

@@ -140,26 +140,25 @@ fn voxel_box(sc: &Scenario, grid: &scene::GridSpec, index: usize) -> Obstacle {
     }
 }
 
-/// Validates a plan request and builds the engine's inputs.
-pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
+/// The arrangement map and the exact obstacles (the table included) of a scene; `field` names it
+/// in errors. Also the number of points outside the voxel space (ignored).
+pub fn scene_inputs(
+    sc: &Scenario,
+    scene: &rest::Scene,
+    field: &str,
+) -> Result<(VoxelMap, Environment, usize), ApiError> {
     let grid = sc
         .grid()
         .map_err(|e| ApiError::new(wire::ErrorCode::Internal, e.to_string()))?;
-    let goal = pose(&r.goal, "goal")?;
-    if let Some(s) = &r.start {
-        robot
-            .validate("start", s)
-            .map_err(|e| ApiError::invalid("start", e.to_string()))?;
-    }
     let to_map = sc.table_pose().inverse();
     let mut environment = Environment {
         obstacles: vec![sc.table_obstacle()],
     };
     let mut map = VoxelMap::new(grid);
     let mut points_outside = 0;
-    match &r.scene {
+    match scene {
         rest::Scene::Objects(list) => {
-            let placed = objects(list, "scene.objects", false)?;
+            let placed = objects(list, &format!("{field}.objects"), false)?;
             let solids: Vec<Solid> = placed
                 .iter()
                 .map(|(_, s)| Solid {
@@ -176,7 +175,7 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
             for (i, &v) in indices.iter().enumerate() {
                 if v as usize >= grid.len() {
                     return Err(ApiError::invalid(
-                        format!("scene.voxels[{i}]"),
+                        format!("{field}.voxels[{i}]"),
                         format!("voxel index {v} outside the {} voxels", grid.len()),
                     ));
                 }
@@ -186,13 +185,13 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         rest::Scene::Points(points) => {
             if points.len() > MAX_POINTS {
                 return Err(ApiError::invalid(
-                    "scene.points",
+                    format!("{field}.points"),
                     format!("at most {MAX_POINTS} points, got {}", points.len()),
                 ));
             }
             for (i, p) in points.iter().enumerate() {
                 for (name, v) in [("x", p.x), ("y", p.y), ("z", p.z)] {
-                    finite(&format!("scene.points[{i}].{name}"), v)?;
+                    finite(&format!("{field}.points[{i}].{name}"), v)?;
                 }
                 let q = to_map * Point3::new(p.x, p.y, p.z);
                 let cell = |a: f64, o: f64, n: u16| {
@@ -210,12 +209,24 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
             }
         }
     }
-    if !matches!(r.scene, rest::Scene::Objects(_)) {
+    if !matches!(scene, rest::Scene::Objects(_)) {
         let occupied: Vec<usize> = map.occupied().collect();
         environment
             .obstacles
             .extend(occupied.into_iter().map(|i| voxel_box(sc, &grid, i)));
     }
+    Ok((map, environment, points_outside))
+}
+
+/// Validates a plan request and builds the engine's inputs.
+pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
+    let goal = pose(&r.goal, "goal")?;
+    if let Some(s) = &r.start {
+        robot
+            .validate("start", s)
+            .map_err(|e| ApiError::invalid("start", e.to_string()))?;
+    }
+    let (map, mut environment, points_outside) = scene_inputs(sc, &r.scene, "scene")?;
     if let Some(g) = &r.goal_object {
         environment
             .obstacles
@@ -289,4 +300,156 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
             }
         }
     }
+}
+
+/// Most entries one upload may carry.
+pub const MAX_UPLOAD_ENTRIES: usize = 1_000;
+
+/// The store form of an upload, every entry and trajectory validated: the trajectory against the
+/// robot (joint names and order, counts, finite numbers, position/velocity/acceleration limits,
+/// strictly increasing time), ending on its goal pose (1 mm, 0.5°), and free of its own scene —
+/// checked at 2 mm against the exact obstacles, self-collision included (the store keeps only
+/// self-collision-checked paths: see `retrieval::verify`).
+pub fn upload_entries(
+    sc: &Scenario,
+    robot: &std::sync::Arc<Robot>,
+    req: &rest::UploadRequest,
+    by: &str,
+) -> Result<Vec<store::NewEntry>, ApiError> {
+    if req.entries.is_empty() || req.entries.len() > MAX_UPLOAD_ENTRIES {
+        return Err(ApiError::invalid(
+            "entries",
+            format!(
+                "expected 1 to {MAX_UPLOAD_ENTRIES} entries, got {}",
+                req.entries.len()
+            ),
+        ));
+    }
+    let tiling = sc
+        .tiling()
+        .map_err(|e| ApiError::new(wire::ErrorCode::Internal, e.to_string()))?;
+    let to_map = sc.table_pose().inverse();
+    let group = robot.group();
+    req.entries
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let f = format!("entries[{i}]");
+            let (map, env, _) = scene_inputs(sc, &e.scene, &format!("{f}.scene"))?;
+            if e.trajectories.is_empty() {
+                return Err(ApiError::invalid(
+                    format!("{f}.trajectories"),
+                    "at least one trajectory",
+                ));
+            }
+            let world = robot::CollisionWorld::new(robot.clone(), &env)
+                .map_err(|err| ApiError::invalid(format!("{f}.scene"), err.to_string()))?;
+            let mut trajectories = Vec::new();
+            let mut tile = None;
+            for (k, t) in e.trajectories.iter().enumerate() {
+                let g = format!("{f}.trajectories[{k}]");
+                let goal = pose(&t.goal, &format!("{g}.goal"))?;
+                let traj = robot::Trajectory {
+                    joint_names: t.trajectory.joint_names.clone(),
+                    points: t
+                        .trajectory
+                        .points
+                        .iter()
+                        .map(|p| robot::TrajectoryPoint {
+                            positions: p.positions.clone(),
+                            velocities: p.velocities.clone(),
+                            accelerations: p.accelerations.clone(),
+                            time_from_start: p.time_from_start,
+                        })
+                        .collect(),
+                };
+                robot
+                    .validate_trajectory(&format!("{g}.trajectory"), &traj)
+                    .map_err(|err| {
+                        ApiError::new(wire::ErrorCode::InvalidArgument, err.to_string())
+                    })?;
+                if traj.joint_names != group.joint_names {
+                    return Err(ApiError::invalid(
+                        format!("{g}.trajectory.joint_names"),
+                        format!("expected {:?}", group.joint_names),
+                    ));
+                }
+                let last = traj.points.len() - 1;
+                let end = robot.grasp_pose_unchecked(&traj.points[last].positions);
+                let (dp, da) = (
+                    (end.translation.vector - goal.translation.vector).norm(),
+                    end.rotation.angle_to(&goal.rotation),
+                );
+                if dp > 1e-3 || da > 0.5f64.to_radians() {
+                    return Err(ApiError::invalid(
+                        format!("{g}.trajectory.points[{last}]"),
+                        format!(
+                            "the trajectory ends {:.1} mm and {:.2}° from its goal pose",
+                            dp * 1e3,
+                            da.to_degrees()
+                        ),
+                    ));
+                }
+                let mut waypoints: Vec<Vec<f64>> = Vec::new();
+                for p in &traj.points {
+                    if waypoints.last() != Some(&p.positions) {
+                        waypoints.push(p.positions.clone());
+                    }
+                }
+                if waypoints.len() < 2 {
+                    return Err(ApiError::invalid(
+                        format!("{g}.trajectory.points"),
+                        "the trajectory does not move",
+                    ));
+                }
+                for (j, w) in waypoints.windows(2).enumerate() {
+                    let m = world
+                        .check_motion_with(&w[0], &w[1], 0.002)
+                        .map_err(|err| {
+                            ApiError::invalid(format!("{g}.trajectory"), err.to_string())
+                        })?;
+                    if !m.valid {
+                        return Err(ApiError::invalid(
+                            format!("{g}.trajectory"),
+                            format!("collides with its scene (or itself) after waypoint {j}"),
+                        ));
+                    }
+                }
+                let p = to_map * nalgebra::Point3::from(goal.translation.vector);
+                let Some((tid, _)) = tiling.classify([p.x, p.y]) else {
+                    return Err(ApiError::invalid(
+                        format!("{g}.goal.position"),
+                        "outside the tiled table area",
+                    ));
+                };
+                tile.get_or_insert([tid.ix, tid.iy]);
+                let swept = scene::swept_map(sc, robot, &waypoints, ingest::entry::SWEPT_STEP)
+                    .map_err(|err| ApiError::new(wire::ErrorCode::Internal, err.to_string()))?;
+                let gp = Pose::from_iso(&goal);
+                trajectories.push(store::TrajectoryRecord {
+                    goal: store::GoalPose {
+                        position: gp.position,
+                        orientation: gp.orientation,
+                    },
+                    joint_names: traj.joint_names.clone(),
+                    waypoints,
+                    swept: scene::codec::encode(&swept),
+                    duration_s: traj.duration(),
+                });
+            }
+            Ok(store::NewEntry {
+                tile: tile.unwrap_or([0, 0]),
+                map: scene::codec::encode(&map),
+                source: store::Source {
+                    kind: store::SourceKind::Robot,
+                    id: by.to_string(),
+                    condition: None,
+                    seed: None,
+                },
+                // (The stored scene column holds `scene::Scene` JSON of generated scenes.)
+                scene: None,
+                trajectories,
+            })
+        })
+        .collect()
 }

@@ -42,6 +42,42 @@ impl Planner for Service {
         Ok(Response::new(r.into()))
     }
 
+    async fn upload_action_data(
+        &self,
+        request: Request<pb::UploadRequest>,
+    ) -> Result<Response<pb::UploadResponse>, Status> {
+        authorize(&self.state, &request, Role::Fleet)?;
+        let req = rest::UploadRequest::try_from(request.into_inner()).map_err(|e| e.to_status())?;
+        let r = crate::ops::upload(&self.state, req, "grpc")
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(r.into()))
+    }
+
+    async fn upload_action_data_stream(
+        &self,
+        request: Request<tonic::Streaming<pb::UploadRequest>>,
+    ) -> Result<Response<pb::UploadResponse>, Status> {
+        authorize(&self.state, &request, Role::Fleet)?;
+        let mut stream = request.into_inner();
+        let mut total = rest::UploadResponse::default();
+        let mut batch = 0usize;
+        while let Some(msg) = stream.message().await? {
+            // Each message is committed as it arrives; an error names the batch.
+            let req = rest::UploadRequest::try_from(msg)
+                .map_err(|e| e.under(&format!("batch[{batch}]")).to_status())?;
+            let r = crate::ops::upload(&self.state, req, "grpc-stream")
+                .await
+                .map_err(|e| e.under(&format!("batch[{batch}]")).to_status())?;
+            total.ids.extend(r.ids);
+            total.new_entries += r.new_entries;
+            total.duplicates += r.duplicates;
+            total.replayed |= r.replayed;
+            batch += 1;
+        }
+        Ok(Response::new(total.into()))
+    }
+
     async fn stats(
         &self,
         request: Request<pb::StatsRequest>,

@@ -1,4 +1,4 @@
-//! The REST API (axum): `POST /v1/plan`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
+//! The REST API (axum): `POST /v1/plan`, `POST /v1/action-data`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
 //! `GET /metrics`. Errors are `{"error": {"code", "field", "message"}}` with the status of
 //! `wire::ErrorCode`.
 
@@ -74,6 +74,16 @@ async fn plan(
     Ok(axum::Json(r).into_response())
 }
 
+async fn upload(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Fleet)?;
+    let req = json_body(body, state.config.max_body_bytes).await?;
+    Ok(axum::Json(crate::ops::upload(&state, req, "rest").await?).into_response())
+}
+
 async fn stats(
     AxState(state): AxState<Arc<State>>,
     headers: HeaderMap,
@@ -125,6 +135,7 @@ async fn not_found() -> HttpError {
 pub fn router(state: Arc<State>) -> Router {
     Router::new()
         .route("/v1/plan", post(plan))
+        .route("/v1/action-data", post(upload))
         .route("/v1/stats", get(stats))
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))

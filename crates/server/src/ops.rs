@@ -5,7 +5,7 @@ use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 use retrieval::{QueryOptions, Request, VerifyOptions};
-use wire::rest::{PlanRequest, PlanResponse};
+use wire::rest::{PlanRequest, PlanResponse, UploadRequest, UploadResponse};
 use wire::{ApiError, ErrorCode};
 
 use crate::State;
@@ -127,6 +127,50 @@ pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
             })),
             "joint_names": st.robot.group().joint_names,
         }))
+    })
+    .await
+    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+}
+
+/// Stores an upload: validates every entry (on the blocking pool), then commits them in one
+/// transaction; answers after the commit. The same idempotency key again returns the first
+/// result.
+pub async fn upload(
+    state: &Arc<State>,
+    req: UploadRequest,
+    by: &str,
+) -> Result<UploadResponse, ApiError> {
+    if let Some(k) = &req.idempotency_key
+        && (k.is_empty() || k.len() > 200)
+    {
+        return Err(ApiError::invalid(
+            "idempotency_key",
+            "must be 1 to 200 characters",
+        ));
+    }
+    let st = state.clone();
+    let by = by.to_string();
+    tokio::task::spawn_blocking(move || {
+        let entries = crate::convert::upload_entries(&st.scenario, &st.robot, &req, &by)?;
+        let mut store = store::Store::open(&st.config.database())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let (inserted, replayed) = store
+            .insert_upload(req.idempotency_key.as_deref(), &by, &entries)
+            .map_err(|e| match e {
+                store::StoreError::Invalid { field, message } => ApiError::invalid(field, message),
+                e => ApiError::new(ErrorCode::Internal, format!("database: {e}")),
+            })?;
+        let duplicates = inserted.iter().filter(|i| i.duplicate).count() as u32;
+        Ok(UploadResponse {
+            ids: inserted.iter().map(|i| i.id).collect(),
+            new_entries: if replayed {
+                0
+            } else {
+                inserted.len() as u32 - duplicates
+            },
+            duplicates,
+            replayed,
+        })
     })
     .await
     .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?

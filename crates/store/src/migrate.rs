@@ -6,11 +6,18 @@ use rusqlite::{Connection, TransactionBehavior};
 use crate::error::{Result, StoreError};
 
 /// Every migration, in order: (number, file name, SQL). Never edit an entry; append.
-pub const MIGRATIONS: &[(u32, &str, &str)] = &[(
-    1,
-    "0001_initial.sql",
-    include_str!("../../../migrations/0001_initial.sql"),
-)];
+pub const MIGRATIONS: &[(u32, &str, &str)] = &[
+    (
+        1,
+        "0001_initial.sql",
+        include_str!("../../../migrations/0001_initial.sql"),
+    ),
+    (
+        2,
+        "0002_uploads.sql",
+        include_str!("../../../migrations/0002_uploads.sql"),
+    ),
+];
 
 /// The schema version this build writes.
 pub fn latest() -> u32 {

@@ -116,6 +116,66 @@ impl Store {
         Ok(out)
     }
 
+    /// Stores an upload of finished entries in one transaction (validated first, duplicates by
+    /// content stored once). With an idempotency key already used, stores nothing and returns
+    /// the first upload's result; the flag says whether this was such a replay.
+    pub fn insert_upload(
+        &mut self,
+        idempotency_key: Option<&str>,
+        submitted_by: &str,
+        entries: &[NewEntry],
+    ) -> Result<(Vec<Inserted>, bool)> {
+        for (i, e) in entries.iter().enumerate() {
+            e.validate(&format!("entries[{i}]"))?;
+        }
+        let tx = self
+            .conn
+            .transaction_with_behavior(TransactionBehavior::Immediate)?;
+        if let Some(key) = idempotency_key {
+            let found: Option<(String, String)> = tx
+                .query_row(
+                    "SELECT ids, duplicates FROM uploads WHERE idempotency_key = ?1",
+                    params![key],
+                    |r| Ok((r.get(0)?, r.get(1)?)),
+                )
+                .optional()?;
+            if let Some((ids, dups)) = found {
+                let ids: Vec<i64> = serde_json::from_str(&ids)
+                    .map_err(|e| StoreError::Damaged(format!("upload {key}: {e}")))?;
+                let dups: Vec<bool> = serde_json::from_str(&dups)
+                    .map_err(|e| StoreError::Damaged(format!("upload {key}: {e}")))?;
+                return Ok((
+                    ids.into_iter()
+                        .zip(dups)
+                        .map(|(id, duplicate)| Inserted { id, duplicate })
+                        .collect(),
+                    true,
+                ));
+            }
+        }
+        let mut out = Vec::with_capacity(entries.len());
+        for e in entries {
+            out.push(insert_entry(&tx, e)?);
+        }
+        if let Some(key) = idempotency_key {
+            let ids: Vec<i64> = out.iter().map(|i| i.id).collect();
+            let dups: Vec<bool> = out.iter().map(|i| i.duplicate).collect();
+            tx.execute(
+                "INSERT INTO uploads (idempotency_key, submitted_by, ids, duplicates, created_at_ms) \
+                 VALUES (?1, ?2, ?3, ?4, ?5)",
+                params![
+                    key,
+                    submitted_by,
+                    serde_json::to_string(&ids).unwrap_or_default(),
+                    serde_json::to_string(&dups).unwrap_or_default(),
+                    now_ms()
+                ],
+            )?;
+        }
+        tx.commit()?;
+        Ok((out, false))
+    }
+
     /// Records the outcome of a `generate` run's scenes in one transaction: for each `(seed,
     /// entry)`, the entry (if the scene gave one) and the fact that the seed was tried, so a
     /// restarted run skips it. Validation as in [`Store::insert_batch`].

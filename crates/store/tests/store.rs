@@ -372,3 +372,33 @@ fn export_import_and_backup_carry_the_data() {
     b.integrity_check().unwrap();
     assert_eq!(hashes(&b), a);
 }
+
+#[test]
+fn an_upload_with_a_used_idempotency_key_stores_nothing_and_gets_the_first_result() {
+    let d = dir("upload");
+    let mut s = Store::open(&d.join("a.sqlite")).unwrap();
+    let (first, replay) = s
+        .insert_upload(Some("k1"), "fleet-a", &[entry(1), entry(2)])
+        .unwrap();
+    assert!(!replay);
+    assert_eq!(first.iter().filter(|i| i.duplicate).count(), 0);
+    // Same key, even with other content: the first result, nothing stored.
+    let (again, replay) = s.insert_upload(Some("k1"), "fleet-a", &[entry(3)]).unwrap();
+    assert!(replay);
+    assert_eq!(again, first);
+    assert_eq!(s.entry_count().unwrap(), 2);
+    // Another key with the same content: stored once, reported as duplicates.
+    let (dup, replay) = s.insert_upload(Some("k2"), "fleet-b", &[entry(2)]).unwrap();
+    assert!(!replay && dup[0].duplicate && dup[0].id == first[1].id);
+    // Without a key: content dedup only.
+    let (none, _) = s.insert_upload(None, "fleet-b", &[entry(3)]).unwrap();
+    assert!(!none[0].duplicate);
+    assert_eq!(s.entry_count().unwrap(), 3);
+    // A bad entry: nothing written, the key not used up.
+    let mut bad = entry(4);
+    bad.trajectories[0].waypoints[0][0] = f64::NAN;
+    assert!(s.insert_upload(Some("k3"), "x", &[entry(5), bad]).is_err());
+    assert_eq!(s.entry_count().unwrap(), 3);
+    let (ok, replay) = s.insert_upload(Some("k3"), "x", &[entry(5)]).unwrap();
+    assert!(!replay && !ok[0].duplicate);
+}

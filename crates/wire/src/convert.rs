@@ -256,3 +256,82 @@ impl From<pb::PlanResponse> for rest::PlanResponse {
         }
     }
 }
+
+impl TryFrom<pb::UploadRequest> for rest::UploadRequest {
+    type Error = ApiError;
+    fn try_from(r: pb::UploadRequest) -> Result<Self, ApiError> {
+        let entries = r
+            .entries
+            .into_iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let f = format!("entries[{i}]");
+                Ok(rest::EntryUpload {
+                    scene: scene(e.scene, &format!("{f}.scene"))?,
+                    trajectories: e
+                        .trajectories
+                        .into_iter()
+                        .enumerate()
+                        .map(|(k, t)| {
+                            let g = format!("{f}.trajectories[{k}]");
+                            Ok(rest::TrajectoryUpload {
+                                goal: pose(t.goal, &format!("{g}.goal"))?,
+                                trajectory: required(t.trajectory, &format!("{g}.trajectory"))?
+                                    .into(),
+                            })
+                        })
+                        .collect::<Result<_, ApiError>>()?,
+                })
+            })
+            .collect::<Result<_, ApiError>>()?;
+        Ok(rest::UploadRequest {
+            entries,
+            idempotency_key: (!r.idempotency_key.is_empty()).then_some(r.idempotency_key),
+        })
+    }
+}
+
+impl From<rest::UploadRequest> for pb::UploadRequest {
+    fn from(r: rest::UploadRequest) -> Self {
+        pb::UploadRequest {
+            entries: r
+                .entries
+                .into_iter()
+                .map(|e| pb::EntryUpload {
+                    scene: Some(pb_scene(e.scene)),
+                    trajectories: e
+                        .trajectories
+                        .into_iter()
+                        .map(|t| pb::TrajectoryUpload {
+                            goal: Some(t.goal.into()),
+                            trajectory: Some(t.trajectory.into()),
+                        })
+                        .collect(),
+                })
+                .collect(),
+            idempotency_key: r.idempotency_key.unwrap_or_default(),
+        }
+    }
+}
+
+impl From<rest::UploadResponse> for pb::UploadResponse {
+    fn from(r: rest::UploadResponse) -> Self {
+        pb::UploadResponse {
+            ids: r.ids,
+            new_entries: r.new_entries,
+            duplicates: r.duplicates,
+            replayed: r.replayed,
+        }
+    }
+}
+
+impl From<pb::UploadResponse> for rest::UploadResponse {
+    fn from(r: pb::UploadResponse) -> Self {
+        rest::UploadResponse {
+            ids: r.ids,
+            new_entries: r.new_entries,
+            duplicates: r.duplicates,
+            replayed: r.replayed,
+        }
+    }
+}

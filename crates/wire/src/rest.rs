@@ -206,6 +206,50 @@ pub struct PlanResponse {
     pub diagnostics: serde_json::Value,
 }
 
+/// One trajectory of an uploaded entry.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectoryUpload {
+    /// The goal hand pose it ends on.
+    pub goal: Pose,
+    /// The timed trajectory.
+    pub trajectory: JointTrajectory,
+}
+
+/// One uploaded entry: its scene (the goal object excluded) and its trajectories.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EntryUpload {
+    /// The arrangement.
+    pub scene: Scene,
+    /// At least one trajectory.
+    pub trajectories: Vec<TrajectoryUpload>,
+}
+
+/// `POST /v1/action-data`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UploadRequest {
+    /// The entries.
+    pub entries: Vec<EntryUpload>,
+    /// The same key again returns the first result and stores nothing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub idempotency_key: Option<String>,
+}
+
+/// The answer to an upload, sent after the commit.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct UploadResponse {
+    /// Store sequence numbers, one per entry (a duplicate gets the existing one).
+    pub ids: Vec<i64>,
+    /// Entries stored now.
+    pub new_entries: u32,
+    /// Entries whose content was already stored.
+    pub duplicates: u32,
+    /// The idempotency key had been used: nothing was stored; this is the first result.
+    pub replayed: bool,
+}
+
 /// The body of every error response: `{"error": {"code", "field", "message"}}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ErrorBody {
