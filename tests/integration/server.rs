@@ -765,3 +765,99 @@ fn uploads_are_validated_idempotent_and_served() {
         (&mut s.done).await.unwrap().unwrap();
     });
 }
+
+#[test]
+fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
+    let dir = std::env::temp_dir().join(format!("aad-server-jobs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let robot = Arc::new(Robot::hiro().unwrap());
+    // A scene with at least one plannable grasp.
+    let scene = (6000..)
+        .map(|s| scene::random_scene(&sc, &robot, "2", s).unwrap())
+        .find(|s| scene::scene::reachable(&sc, &robot, s, 0).unwrap())
+        .unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            poll: Duration::from_millis(100),
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        let req = rest::SubmitSceneRequest {
+            scene: serde_json::to_value(&scene).unwrap(),
+            idempotency_key: Some("robot-7/scene-1".into()),
+        };
+        let job = http.submit_scene(&req).await.unwrap();
+        assert_eq!(job.state, "queued");
+        // The same key over gRPC: the same job.
+        assert_eq!(grpc.submit_scene(&req).await.unwrap().id, job.id);
+        // The ingest worker (a separate service on the same database) plans it.
+        let db = dir.join("aad.sqlite");
+        let (sc2, robot2) = (sc.clone(), robot.clone());
+        std::thread::spawn(move || {
+            let mut st = Store::open(&db).unwrap();
+            let w = ingest::worker::WorkerOptions {
+                name: "test-worker".into(),
+                until_empty: true,
+                poll: Duration::from_millis(50),
+            };
+            let stop = std::sync::atomic::AtomicBool::new(false);
+            ingest::worker::work(&mut st, &sc2, &robot2, &GraspOptions::default(), &w, &stop)
+                .unwrap();
+        })
+        .join()
+        .unwrap();
+        let done = grpc.job(job.id).await.unwrap();
+        assert_eq!(done.state, "done", "{done:?}");
+        let entry = done.entry.unwrap();
+        assert_eq!(http.job(job.id).await.unwrap(), done);
+        // Its entry is served.
+        let stored = Store::open(&dir.join("aad.sqlite"))
+            .unwrap()
+            .load_all_with_scenes()
+            .unwrap();
+        let e = stored.iter().find(|e| e.id == entry).unwrap();
+        let (objects, goal_object) = request_parts(&sc, &scene);
+        let plan = PlanRequest {
+            scene: rest::Scene::Objects(objects),
+            goal: rest_pose(&e.trajectories[0].goal),
+            goal_object: Some(goal_object),
+            mode: None,
+            start: None,
+            seed: None,
+            deadline: None,
+        };
+        let t0 = std::time::Instant::now();
+        loop {
+            let r = http.plan(&plan).await.unwrap();
+            if r.entry == Some(entry) {
+                break;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(1), "{r:?}");
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        // Bad scenes and unknown jobs.
+        for c in [&http, &grpc] {
+            let e = c
+                .submit_scene(&rest::SubmitSceneRequest {
+                    scene: serde_json::json!({"goal": "mug"}),
+                    idempotency_key: None,
+                })
+                .await
+                .unwrap_err();
+            let e = e.api().unwrap();
+            assert_eq!(e.code, ErrorCode::InvalidArgument, "{e}");
+            assert!(e.to_string().contains("scene"), "{e}");
+            let e = c.job(987_654).await.unwrap_err();
+            assert_eq!(e.api().map(|e| e.code), Some(ErrorCode::NotFound), "{e}");
+        }
+        assert_eq!(http.raw("GET", "/v1/jobs/abc", None).await.unwrap().0, 422);
+        s.stop.take().unwrap().send(()).unwrap();
+        (&mut s.done).await.unwrap().unwrap();
+    });
+}

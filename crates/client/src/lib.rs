@@ -8,7 +8,9 @@ use std::time::Duration;
 
 use bytes::Bytes;
 use http_body_util::{BodyExt, Full};
-use wire::rest::{ErrorBody, PlanRequest, PlanResponse, UploadRequest, UploadResponse};
+use wire::rest::{
+    ErrorBody, Job, PlanRequest, PlanResponse, SubmitSceneRequest, UploadRequest, UploadResponse,
+};
 use wire::{ApiError, ErrorCode, pb};
 
 /// What a call can fail with.
@@ -234,6 +236,45 @@ impl Client {
             .await
             .map_err(from_status)?;
         Ok(r.into_inner().into())
+    }
+
+    /// Queues a scene for the ingest service to plan (fleet role).
+    pub async fn submit_scene(&self, req: &SubmitSceneRequest) -> Result<Job, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => {
+                let body = serde_json::to_vec(req).map_err(transport)?;
+                Self::decode(
+                    self.http_call(hyper::Method::POST, "/v1/scenes", Some(body))
+                        .await?,
+                )
+            }
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r = c
+                    .submit_scene(self.grpc_request(pb::SubmitSceneRequest::from(req.clone()))?)
+                    .await
+                    .map_err(from_status)?;
+                Ok(r.into_inner().into())
+            }
+        }
+    }
+
+    /// A job's state.
+    pub async fn job(&self, id: i64) -> Result<Job, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => Self::decode(
+                self.http_call(hyper::Method::GET, &format!("/v1/jobs/{id}"), None)
+                    .await?,
+            ),
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r = c
+                    .get_job(self.grpc_request(pb::GetJobRequest { id })?)
+                    .await
+                    .map_err(from_status)?;
+                Ok(r.into_inner().into())
+            }
+        }
     }
 
     /// Operator statistics.

@@ -4,6 +4,8 @@
 //! aad-client --http http://127.0.0.1:8080 plan --request request.json > answer.json
 //! aad-client --grpc http://127.0.0.1:50051 plan --request request.json
 //! aad-client --http http://127.0.0.1:8080 upload --file entries.json
+//! aad-client --http http://127.0.0.1:8080 submit-scene --scene scene.json --key robot-7/42
+//! aad-client --http http://127.0.0.1:8080 job --id 1
 //! aad-client --http http://127.0.0.1:8080 stats
 //! ```
 //!
@@ -46,6 +48,21 @@ enum Command {
         #[arg(long)]
         file: PathBuf,
     },
+    /// Queue a scene (as `aad-scene random` writes it) for the ingest service to plan.
+    SubmitScene {
+        /// The scene (JSON).
+        #[arg(long)]
+        scene: PathBuf,
+        /// Idempotency key: the same key queues the scene once.
+        #[arg(long)]
+        key: Option<String>,
+    },
+    /// A job's state.
+    Job {
+        /// The job id.
+        #[arg(long)]
+        id: i64,
+    },
     /// Operator statistics.
     Stats,
 }
@@ -84,6 +101,18 @@ async fn run() -> Result<serde_json::Value> {
                 .with_context(|| format!("invalid upload {}", file.display()))?;
             serde_json::to_value(client.upload(&req).await?)?
         }
+        Command::SubmitScene { scene, key } => {
+            let text = std::fs::read_to_string(&scene)
+                .with_context(|| format!("cannot read {}", scene.display()))?;
+            let scene: serde_json::Value = serde_json::from_str(&text)
+                .with_context(|| format!("invalid scene {}", scene.display()))?;
+            let req = wire::rest::SubmitSceneRequest {
+                scene,
+                idempotency_key: key,
+            };
+            serde_json::to_value(client.submit_scene(&req).await?)?
+        }
+        Command::Job { id } => serde_json::to_value(client.job(id).await?)?,
         Command::Stats => client.stats().await?,
     })
 }

@@ -78,6 +78,30 @@ impl Planner for Service {
         Ok(Response::new(total.into()))
     }
 
+    async fn submit_scene(
+        &self,
+        request: Request<pb::SubmitSceneRequest>,
+    ) -> Result<Response<pb::Job>, Status> {
+        authorize(&self.state, &request, Role::Fleet)?;
+        let req =
+            rest::SubmitSceneRequest::try_from(request.into_inner()).map_err(|e| e.to_status())?;
+        let j = crate::ops::submit_scene(&self.state, req, "grpc")
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(j.into()))
+    }
+
+    async fn get_job(
+        &self,
+        request: Request<pb::GetJobRequest>,
+    ) -> Result<Response<pb::Job>, Status> {
+        authorize(&self.state, &request, Role::Fleet)?;
+        let j = crate::ops::job(&self.state, request.into_inner().id)
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(j.into()))
+    }
+
     async fn stats(
         &self,
         request: Request<pb::StatsRequest>,

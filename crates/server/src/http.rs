@@ -1,4 +1,5 @@
-//! The REST API (axum): `POST /v1/plan`, `POST /v1/action-data`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
+//! The REST API (axum): `POST /v1/plan`, `POST /v1/action-data`, `POST /v1/scenes`,
+//! `GET /v1/jobs/{id}`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
 //! `GET /metrics`. Errors are `{"error": {"code", "field", "message"}}` with the status of
 //! `wire::ErrorCode`.
 
@@ -84,6 +85,29 @@ async fn upload(
     Ok(axum::Json(crate::ops::upload(&state, req, "rest").await?).into_response())
 }
 
+async fn submit_scene(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Fleet)?;
+    let req = json_body(body, state.config.max_body_bytes).await?;
+    let job = crate::ops::submit_scene(&state, req, "rest").await?;
+    Ok((StatusCode::ACCEPTED, axum::Json(job)).into_response())
+}
+
+async fn job(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+    axum::extract::Path(id): axum::extract::Path<String>,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Fleet)?;
+    let id: i64 = id
+        .parse()
+        .map_err(|_| ApiError::invalid("id", format!("`{id}` is not a job id")))?;
+    Ok(axum::Json(crate::ops::job(&state, id).await?).into_response())
+}
+
 async fn stats(
     AxState(state): AxState<Arc<State>>,
     headers: HeaderMap,
@@ -136,6 +160,8 @@ pub fn router(state: Arc<State>) -> Router {
     Router::new()
         .route("/v1/plan", post(plan))
         .route("/v1/action-data", post(upload))
+        .route("/v1/scenes", post(submit_scene))
+        .route("/v1/jobs/{id}", get(job))
         .route("/v1/stats", get(stats))
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))

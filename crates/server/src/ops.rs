@@ -5,7 +5,9 @@ use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 use retrieval::{QueryOptions, Request, VerifyOptions};
-use wire::rest::{PlanRequest, PlanResponse, UploadRequest, UploadResponse};
+use wire::rest::{
+    Job, PlanRequest, PlanResponse, SubmitSceneRequest, UploadRequest, UploadResponse,
+};
 use wire::{ApiError, ErrorCode};
 
 use crate::State;
@@ -171,6 +173,62 @@ pub async fn upload(
             duplicates,
             replayed,
         })
+    })
+    .await
+    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+}
+
+fn job_body(j: store::Job) -> Job {
+    Job {
+        id: j.id,
+        state: serde_json::to_value(j.state)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default(),
+        entry: j.entry_id,
+        error: j.reason,
+    }
+}
+
+/// Queues a scene for the ingest worker after checking it against the scenario (objects of the
+/// catalog, placements on the table).
+pub async fn submit_scene(
+    state: &Arc<State>,
+    req: SubmitSceneRequest,
+    by: &str,
+) -> Result<Job, ApiError> {
+    let st = state.clone();
+    let by = by.to_string();
+    tokio::task::spawn_blocking(move || {
+        let scene: scene::Scene = serde_json::from_value(req.scene.clone())
+            .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
+        scene
+            .validate(&st.scenario)
+            .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
+        let mut store = store::Store::open(&st.config.database())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let text = serde_json::to_string(&scene)
+            .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?;
+        let (job, _) = store
+            .submit_job(&text, &by, req.idempotency_key.as_deref())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        Ok(job_body(job))
+    })
+    .await
+    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+}
+
+/// A job's state.
+pub async fn job(state: &Arc<State>, id: i64) -> Result<Job, ApiError> {
+    let st = state.clone();
+    tokio::task::spawn_blocking(move || {
+        let store = store::Store::open(&st.config.database())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        store
+            .job(id)
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?
+            .map(job_body)
+            .ok_or_else(|| ApiError::new(ErrorCode::NotFound, format!("no job {id}")))
     })
     .await
     .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?

@@ -335,3 +335,45 @@ impl From<pb::UploadResponse> for rest::UploadResponse {
         }
     }
 }
+
+impl From<rest::Job> for pb::Job {
+    fn from(j: rest::Job) -> Self {
+        pb::Job {
+            id: j.id,
+            state: j.state,
+            entry: j.entry.unwrap_or(0),
+            error: j.error.unwrap_or_default(),
+        }
+    }
+}
+
+impl From<pb::Job> for rest::Job {
+    fn from(j: pb::Job) -> Self {
+        rest::Job {
+            id: j.id,
+            state: j.state,
+            entry: (j.entry != 0).then_some(j.entry),
+            error: (!j.error.is_empty()).then_some(j.error),
+        }
+    }
+}
+
+impl TryFrom<pb::SubmitSceneRequest> for rest::SubmitSceneRequest {
+    type Error = ApiError;
+    fn try_from(r: pb::SubmitSceneRequest) -> Result<Self, ApiError> {
+        Ok(rest::SubmitSceneRequest {
+            scene: serde_json::from_str(&r.scene_json)
+                .map_err(|e| ApiError::invalid("scene_json", format!("not json: {e}")))?,
+            idempotency_key: (!r.idempotency_key.is_empty()).then_some(r.idempotency_key),
+        })
+    }
+}
+
+impl From<rest::SubmitSceneRequest> for pb::SubmitSceneRequest {
+    fn from(r: rest::SubmitSceneRequest) -> Self {
+        pb::SubmitSceneRequest {
+            scene_json: r.scene.to_string(),
+            idempotency_key: r.idempotency_key.unwrap_or_default(),
+        }
+    }
+}

@@ -250,6 +250,32 @@ pub struct UploadResponse {
     pub replayed: bool,
 }
 
+/// `POST /v1/scenes`: a scene for the ingest service to plan.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubmitSceneRequest {
+    /// The scene as the scenario describes it (what `aad-scene random` writes).
+    pub scene: serde_json::Value,
+    /// The same key again returns the first job.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub idempotency_key: Option<String>,
+}
+
+/// A planning job (`POST /v1/scenes`, `GET /v1/jobs/{id}`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    /// Its id.
+    pub id: i64,
+    /// `queued`, `running`, `done` or `failed`.
+    pub state: String,
+    /// The entry it produced.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entry: Option<i64>,
+    /// Why it failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
 /// The body of every error response: `{"error": {"code", "field", "message"}}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ErrorBody {
