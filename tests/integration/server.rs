@@ -333,6 +333,49 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             assert!(t0.elapsed() < Duration::from_secs(1), "not served: {r:?}");
             tokio::time::sleep(Duration::from_millis(10)).await;
         }
+        // Feedback: a trajectory that keeps failing stops being served.
+        let report = |outcome: &str| rest::FeedbackRequest {
+            entry: entry.id,
+            ordinal: 0,
+            outcome: outcome.into(),
+            message: Some("test".into()),
+        };
+        let f = http.feedback(&report("success")).await.unwrap();
+        assert_eq!((f.successes, f.failures, f.served), (1, 0, true));
+        grpc.feedback(&report("collision")).await.unwrap();
+        let f = http.feedback(&report("collision")).await.unwrap();
+        assert!(f.served, "two failures against one success: still served");
+        let f = grpc.feedback(&report("aborted")).await.unwrap();
+        assert_eq!((f.successes, f.failures, f.served), (1, 3, false));
+        let r = http
+            .plan(&PlanRequest {
+                mode: Some(rest::Mode::Paper),
+                ..request.clone()
+            })
+            .await
+            .unwrap();
+        assert_ne!(
+            r.entry,
+            Some(entry.id),
+            "a withdrawn trajectory is not served: {r:?}"
+        );
+        for c in [&http, &grpc] {
+            let e = c.feedback(&report("exploded")).await.unwrap_err();
+            assert!(e.to_string().contains("outcome"), "{e}");
+            let e = c
+                .feedback(&rest::FeedbackRequest {
+                    entry: 999_999,
+                    ..report("success")
+                })
+                .await
+                .unwrap_err();
+            assert_eq!(
+                e.api().map(|a| a.code),
+                Some(ErrorCode::InvalidArgument),
+                "{e}"
+            );
+            assert!(e.to_string().contains("entry"), "{e}");
+        }
         // Shutdown: run returns.
         s.stop.take().unwrap().send(()).unwrap();
         tokio::time::timeout(Duration::from_secs(10), &mut s.done)
@@ -340,6 +383,22 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             .unwrap()
             .unwrap()
             .unwrap();
+        // After a restart on the same database the withdrawal holds.
+        let config = server::Config {
+            seed_entries: 0,
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let r = Client::http(&s.http)
+            .plan(&PlanRequest {
+                mode: Some(rest::Mode::Paper),
+                ..request.clone()
+            })
+            .await
+            .unwrap();
+        assert_ne!(r.entry, Some(entry.id), "{r:?}");
+        s.stop.take().unwrap().send(()).unwrap();
+        (&mut s.done).await.unwrap().unwrap();
     });
 }
 

@@ -9,7 +9,8 @@ use std::time::Duration;
 use bytes::Bytes;
 use http_body_util::{BodyExt, Full};
 use wire::rest::{
-    ErrorBody, Job, PlanRequest, PlanResponse, SubmitSceneRequest, UploadRequest, UploadResponse,
+    ErrorBody, FeedbackRequest, FeedbackResponse, Job, PlanRequest, PlanResponse,
+    SubmitSceneRequest, UploadRequest, UploadResponse,
 };
 use wire::{ApiError, ErrorCode, pb};
 
@@ -270,6 +271,27 @@ impl Client {
                 let mut c = c.clone();
                 let r = c
                     .get_job(self.grpc_request(pb::GetJobRequest { id })?)
+                    .await
+                    .map_err(from_status)?;
+                Ok(r.into_inner().into())
+            }
+        }
+    }
+
+    /// Reports how executing a returned trajectory went (robot role).
+    pub async fn feedback(&self, req: &FeedbackRequest) -> Result<FeedbackResponse, ClientError> {
+        match &self.transport {
+            Transport::Http { .. } => {
+                let body = serde_json::to_vec(req).map_err(transport)?;
+                Self::decode(
+                    self.http_call(hyper::Method::POST, "/v1/feedback", Some(body))
+                        .await?,
+                )
+            }
+            Transport::Grpc(c) => {
+                let mut c = c.clone();
+                let r = c
+                    .feedback(self.grpc_request(pb::FeedbackRequest::from(req.clone()))?)
                     .await
                     .map_err(from_status)?;
                 Ok(r.into_inner().into())

@@ -6,6 +6,7 @@
 //! aad-client --http http://127.0.0.1:8080 upload --file entries.json
 //! aad-client --http http://127.0.0.1:8080 submit-scene --scene scene.json --key robot-7/42
 //! aad-client --http http://127.0.0.1:8080 job --id 1
+//! aad-client --http http://127.0.0.1:8080 feedback --entry 12 --ordinal 0 --outcome collision
 //! aad-client --http http://127.0.0.1:8080 stats
 //! ```
 //!
@@ -63,6 +64,21 @@ enum Command {
         #[arg(long)]
         id: i64,
     },
+    /// Report how executing a returned trajectory went.
+    Feedback {
+        /// The answer's entry.
+        #[arg(long)]
+        entry: i64,
+        /// The answer's ordinal.
+        #[arg(long, default_value_t = 0)]
+        ordinal: u32,
+        /// success, collision, grasp_failed or aborted.
+        #[arg(long)]
+        outcome: String,
+        /// Free text.
+        #[arg(long)]
+        message: Option<String>,
+    },
     /// Operator statistics.
     Stats,
 }
@@ -113,6 +129,21 @@ async fn run() -> Result<serde_json::Value> {
             serde_json::to_value(client.submit_scene(&req).await?)?
         }
         Command::Job { id } => serde_json::to_value(client.job(id).await?)?,
+        Command::Feedback {
+            entry,
+            ordinal,
+            outcome,
+            message,
+        } => serde_json::to_value(
+            client
+                .feedback(&wire::rest::FeedbackRequest {
+                    entry,
+                    ordinal,
+                    outcome,
+                    message,
+                })
+                .await?,
+        )?,
         Command::Stats => client.stats().await?,
     })
 }

@@ -65,6 +65,10 @@ pub fn catch_up(index: &mut retrieval::Index, store: &store::Store) -> Result<us
     Ok(n)
 }
 
+/// A trajectory with at least this many failure reports, and more failures than successes, is
+/// withdrawn from serving.
+pub const WITHDRAW_AFTER_FAILURES: u64 = 3;
+
 /// At most this many entries are inserted per hold of the write lock, so a large catch-up (a
 /// bulk upload) delays queries by one chunk at a time, not by the whole batch.
 pub const CHUNK: usize = 64;
@@ -118,6 +122,12 @@ impl LiveIndex {
     ) -> Result<LiveIndex, String> {
         let store = store::Store::open(db).map_err(|e| format!("{}: {e}", db.display()))?;
         catch_up(&mut index, &store)?;
+        for (id, ordinal) in store
+            .failing(WITHDRAW_AFTER_FAILURES)
+            .map_err(|e| e.to_string())?
+        {
+            index.withdraw(id, ordinal as u16);
+        }
         let status = FollowStatus {
             entries: index.len(),
             last_id: index.last_id(),
@@ -148,6 +158,14 @@ impl LiveIndex {
         self.index
             .read()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// Stops serving a trajectory (see [`WITHDRAW_AFTER_FAILURES`]); whether it is indexed.
+    pub fn withdraw(&self, id: i64, ordinal: u16) -> bool {
+        self.index
+            .write()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .withdraw(id, ordinal)
     }
 
     /// The follower's counters.

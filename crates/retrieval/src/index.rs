@@ -177,7 +177,8 @@ pub struct Diagnostics {
     pub in_tile: usize,
     /// Trajectories after k-NN.
     pub after_knn: usize,
-    /// Trajectories after the pose filter (the paper's Reconstructed Action Data).
+    /// Trajectories after the pose filter (the paper's Reconstructed Action Data); withdrawn
+    /// trajectories are not counted.
     pub after_pose_filter: usize,
     /// Smoothing the current map (Eq. 1).
     #[serde(serialize_with = "crate::seconds")]
@@ -233,6 +234,8 @@ pub struct Index {
     tiles: HashMap<TileId, Tile>,
     trajectories: usize,
     last_id: i64,
+    /// Trajectories withdrawn from serving (feedback says they keep failing): `(entry, ordinal)`.
+    withdrawn: std::collections::HashSet<(u32, u16)>,
 }
 
 impl std::fmt::Debug for Index {
@@ -270,7 +273,28 @@ impl Index {
             tiles: HashMap::new(),
             trajectories: 0,
             last_id: 0,
+            withdrawn: std::collections::HashSet::new(),
         }
+    }
+
+    /// Stops serving trajectory `ordinal` of entry `id` (robots report that it keeps failing).
+    /// Returns whether it is indexed.
+    pub fn withdraw(&mut self, id: i64, ordinal: u16) -> bool {
+        let Ok(e) = self.entries.binary_search_by_key(&id, |s| s.id) else {
+            return false;
+        };
+        if usize::from(ordinal) >= self.entries[e].trajectories.len() {
+            return false;
+        }
+        self.withdrawn.insert((e as u32, ordinal));
+        true
+    }
+
+    /// Whether trajectory `ordinal` of entry `id` is withdrawn.
+    pub fn is_withdrawn(&self, id: i64, ordinal: u16) -> bool {
+        self.entries
+            .binary_search_by_key(&id, |s| s.id)
+            .is_ok_and(|e| self.withdrawn.contains(&(e as u32, ordinal)))
     }
 
     /// Entries indexed.
@@ -515,6 +539,7 @@ impl Index {
         d.after_knn = knn.len();
         let candidates: Vec<(u32, u16)> = knn
             .into_iter()
+            .filter(|t| !self.withdrawn.contains(t))
             .filter(|&(e, k)| {
                 let stored = &self.entries[e as usize].trajectories[k as usize].goal;
                 pose_filter_accepts(&opts.pose, goal, stored)

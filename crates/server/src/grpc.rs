@@ -102,6 +102,17 @@ impl Planner for Service {
         Ok(Response::new(j.into()))
     }
 
+    async fn feedback(
+        &self,
+        request: Request<pb::FeedbackRequest>,
+    ) -> Result<Response<pb::FeedbackResponse>, Status> {
+        authorize(&self.state, &request, Role::Robot)?;
+        let r = crate::ops::feedback(&self.state, request.into_inner().into(), "grpc")
+            .await
+            .map_err(|e| e.to_status())?;
+        Ok(Response::new(r.into()))
+    }
+
     async fn stats(
         &self,
         request: Request<pb::StatsRequest>,

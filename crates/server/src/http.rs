@@ -1,5 +1,5 @@
 //! The REST API (axum): `POST /v1/plan`, `POST /v1/action-data`, `POST /v1/scenes`,
-//! `GET /v1/jobs/{id}`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
+//! `GET /v1/jobs/{id}`, `POST /v1/feedback`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
 //! `GET /metrics`. Errors are `{"error": {"code", "field", "message"}}` with the status of
 //! `wire::ErrorCode`.
 
@@ -108,6 +108,16 @@ async fn job(
     Ok(axum::Json(crate::ops::job(&state, id).await?).into_response())
 }
 
+async fn feedback(
+    AxState(state): AxState<Arc<State>>,
+    headers: HeaderMap,
+    body: Body,
+) -> Result<Response, HttpError> {
+    authorize(&state, &headers, Role::Robot)?;
+    let req = json_body(body, state.config.max_body_bytes).await?;
+    Ok(axum::Json(crate::ops::feedback(&state, req, "rest").await?).into_response())
+}
+
 async fn stats(
     AxState(state): AxState<Arc<State>>,
     headers: HeaderMap,
@@ -162,6 +172,7 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/v1/action-data", post(upload))
         .route("/v1/scenes", post(submit_scene))
         .route("/v1/jobs/{id}", get(job))
+        .route("/v1/feedback", post(feedback))
         .route("/v1/stats", get(stats))
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))

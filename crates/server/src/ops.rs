@@ -6,7 +6,8 @@ use std::time::{Duration, Instant};
 
 use retrieval::{QueryOptions, Request, VerifyOptions};
 use wire::rest::{
-    Job, PlanRequest, PlanResponse, SubmitSceneRequest, UploadRequest, UploadResponse,
+    FeedbackRequest, FeedbackResponse, Job, PlanRequest, PlanResponse, SubmitSceneRequest,
+    UploadRequest, UploadResponse,
 };
 use wire::{ApiError, ErrorCode};
 
@@ -229,6 +230,55 @@ pub async fn job(state: &Arc<State>, id: i64) -> Result<Job, ApiError> {
             .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?
             .map(job_body)
             .ok_or_else(|| ApiError::new(ErrorCode::NotFound, format!("no job {id}")))
+    })
+    .await
+    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+}
+
+/// Records a robot's report; withdraws the trajectory from serving when it keeps failing
+/// (`ingest::index::WITHDRAW_AFTER_FAILURES`).
+pub async fn feedback(
+    state: &Arc<State>,
+    req: FeedbackRequest,
+    by: &str,
+) -> Result<FeedbackResponse, ApiError> {
+    let outcome: store::Outcome =
+        serde_json::from_value(serde_json::Value::String(req.outcome.clone())).map_err(|_| {
+            ApiError::invalid(
+                "outcome",
+                format!(
+                    "`{}` is not one of success, collision, grasp_failed, aborted",
+                    req.outcome
+                ),
+            )
+        })?;
+    let ordinal =
+        u16::try_from(req.ordinal).map_err(|_| ApiError::invalid("ordinal", "out of range"))?;
+    if req.message.as_ref().is_some_and(|m| m.len() > 4096) {
+        return Err(ApiError::invalid("message", "at most 4096 bytes"));
+    }
+    let st = state.clone();
+    let by = by.to_string();
+    tokio::task::spawn_blocking(move || {
+        let mut store = store::Store::open(&st.config.database())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        store
+            .add_feedback(req.entry, req.ordinal, &by, outcome, req.message.as_deref())
+            .map_err(|e| match e {
+                store::StoreError::Invalid { message, .. } => ApiError::invalid("entry", message),
+                e => ApiError::new(ErrorCode::Internal, format!("database: {e}")),
+            })?;
+        let (successes, failures) = store
+            .feedback_counts(req.entry, req.ordinal)
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        if failures >= ingest::index::WITHDRAW_AFTER_FAILURES && failures > successes {
+            st.index.withdraw(req.entry, ordinal);
+        }
+        Ok(FeedbackResponse {
+            successes,
+            failures,
+            served: !st.index.read().is_withdrawn(req.entry, ordinal),
+        })
     })
     .await
     .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?

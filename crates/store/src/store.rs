@@ -541,6 +541,23 @@ impl Store {
         )?)
     }
 
+    /// The trajectories that keep failing: at least `min_failures` reports other than success,
+    /// and more of those than successes. `(entry_id, ordinal)`.
+    pub fn failing(&self, min_failures: u64) -> Result<Vec<(i64, u32)>> {
+        let mut stmt = self.conn.prepare(
+            "SELECT entry_id, ordinal FROM feedback GROUP BY entry_id, ordinal \
+             HAVING sum(outcome != 'success') >= ?1 \
+                AND sum(outcome != 'success') > sum(outcome = 'success') \
+             ORDER BY entry_id, ordinal",
+        )?;
+        let rows = stmt
+            .query_map(params![min_failures as i64], |r| {
+                Ok((r.get::<_, i64>(0)?, r.get::<_, i64>(1)? as u32))
+            })?
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        Ok(rows)
+    }
+
     /// A consistent copy of the whole database in a new file (`VACUUM INTO`), safe while other
     /// connections read and write.
     pub fn backup(&self, to: &Path) -> Result<()> {

@@ -377,3 +377,45 @@ impl From<rest::SubmitSceneRequest> for pb::SubmitSceneRequest {
         }
     }
 }
+
+impl From<pb::FeedbackRequest> for rest::FeedbackRequest {
+    fn from(r: pb::FeedbackRequest) -> Self {
+        rest::FeedbackRequest {
+            entry: r.entry,
+            ordinal: r.ordinal,
+            outcome: r.outcome,
+            message: (!r.message.is_empty()).then_some(r.message),
+        }
+    }
+}
+
+impl From<rest::FeedbackRequest> for pb::FeedbackRequest {
+    fn from(r: rest::FeedbackRequest) -> Self {
+        pb::FeedbackRequest {
+            entry: r.entry,
+            ordinal: r.ordinal,
+            outcome: r.outcome,
+            message: r.message.unwrap_or_default(),
+        }
+    }
+}
+
+impl From<rest::FeedbackResponse> for pb::FeedbackResponse {
+    fn from(r: rest::FeedbackResponse) -> Self {
+        pb::FeedbackResponse {
+            successes: r.successes,
+            failures: r.failures,
+            served: r.served,
+        }
+    }
+}
+
+impl From<pb::FeedbackResponse> for rest::FeedbackResponse {
+    fn from(r: pb::FeedbackResponse) -> Self {
+        rest::FeedbackResponse {
+            successes: r.successes,
+            failures: r.failures,
+            served: r.served,
+        }
+    }
+}

@@ -276,6 +276,32 @@ pub struct Job {
     pub error: Option<String>,
 }
 
+/// `POST /v1/feedback`: how executing a returned trajectory went.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeedbackRequest {
+    /// The entry of the answer.
+    pub entry: i64,
+    /// The trajectory's ordinal in it.
+    pub ordinal: u32,
+    /// `success`, `collision`, `grasp_failed` or `aborted`.
+    pub outcome: String,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+}
+
+/// The trajectory's record after the report.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FeedbackResponse {
+    /// Success reports.
+    pub successes: u64,
+    /// Other reports.
+    pub failures: u64,
+    /// Whether it is still served.
+    pub served: bool,
+}
+
 /// The body of every error response: `{"error": {"code", "field", "message"}}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ErrorBody {
