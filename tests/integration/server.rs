@@ -282,6 +282,94 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
         );
         let (status, _) = http.raw("GET", "/nowhere", None).await.unwrap();
         assert_eq!(status, 404);
+        // The OpenAPI document lists every REST path, and each one answers (not 404).
+        let (status, doc) = http.raw("GET", "/openapi.json", None).await.unwrap();
+        assert_eq!(status, 200);
+        let doc: serde_json::Value = serde_json::from_slice(&doc).unwrap();
+        let mut paths: Vec<&str> = doc["paths"]
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
+        paths.sort();
+        assert_eq!(
+            paths,
+            [
+                "/healthz",
+                "/metrics",
+                "/openapi.json",
+                "/readyz",
+                "/v1/action-data",
+                "/v1/feedback",
+                "/v1/jobs/{id}",
+                "/v1/plan",
+                "/v1/scenes",
+                "/v1/stats"
+            ]
+        );
+        for (path, method) in doc["paths"].as_object().unwrap().iter().flat_map(|(p, m)| {
+            m.as_object()
+                .unwrap()
+                .keys()
+                .map(move |k| (p.replace("{id}", "1"), k.to_uppercase()))
+        }) {
+            // (A route that exists may still answer 404 for a missing job, but not "no such path".)
+            let (status, body) = http
+                .raw(&method, &path, Some(b"{}".to_vec()))
+                .await
+                .unwrap();
+            assert!(
+                !String::from_utf8_lossy(&body).contains("no such path"),
+                "{method} {path}"
+            );
+            assert_ne!(status, 405, "{method} {path}");
+        }
+        // gRPC health and reflection.
+        let channel = tonic::transport::Endpoint::from_shared(s.grpc.clone())
+            .unwrap()
+            .connect()
+            .await
+            .unwrap();
+        let mut health = tonic_health::pb::health_client::HealthClient::new(channel.clone());
+        let h = health
+            .check(tonic_health::pb::HealthCheckRequest {
+                service: "aad.v1.Planner".into(),
+            })
+            .await
+            .unwrap()
+            .into_inner();
+        assert_eq!(
+            h.status,
+            tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+        );
+        {
+            use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
+            use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
+            let mut refl =
+                tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient::new(
+                    channel,
+                );
+            let req = tonic_reflection::pb::v1::ServerReflectionRequest {
+                host: String::new(),
+                message_request: Some(MessageRequest::ListServices(String::new())),
+            };
+            let mut stream = refl
+                .server_reflection_info(tokio_stream::iter([req]))
+                .await
+                .unwrap()
+                .into_inner();
+            let msg = stream.message().await.unwrap().unwrap();
+            let Some(MessageResponse::ListServicesResponse(list)) = msg.message_response else {
+                panic!("{msg:?}");
+            };
+            let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
+            assert!(names.contains(&"aad.v1.Planner".to_string()), "{names:?}");
+            assert!(
+                names.contains(&"grpc.health.v1.Health".to_string()),
+                "{names:?}"
+            );
+        }
         // Health, readiness, metrics, stats.
         assert_eq!(http.raw("GET", "/healthz", None).await.unwrap().0, 200);
         let (status, metrics) = http.raw("GET", "/metrics", None).await.unwrap();

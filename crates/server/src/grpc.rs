@@ -1,4 +1,4 @@
-//! The gRPC API (tonic): `aad.v1.Planner` and the standard health service. Each method converts
+//! The gRPC API (tonic): `aad.v1.Planner`, the standard health service and server reflection. Each method converts
 //! its message to the REST body and calls the same operation (`crate::ops`).
 
 use std::sync::Arc;
@@ -135,12 +135,19 @@ pub async fn serve(
 ) -> Result<(), tonic::transport::Error> {
     let (reporter, health) = tonic_health::server::health_reporter();
     reporter.set_serving::<PlannerServer<Service>>().await;
+    // Reflection (grpcurl, Postman): our service and the health service.
+    let reflection = tonic_reflection::server::Builder::configure()
+        .register_encoded_file_descriptor_set(wire::FILE_DESCRIPTOR_SET)
+        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        .build_v1()
+        .expect("the compiled descriptor sets are valid");
     let limit = state.config.max_body_bytes;
     let planner = PlannerServer::new(Service { state })
         .max_decoding_message_size(limit)
         .max_encoding_message_size(limit);
     tonic::transport::Server::builder()
         .add_service(health)
+        .add_service(reflection)
         .add_service(planner)
         .serve_with_incoming_shutdown(
             tokio_stream::wrappers::TcpListenerStream::new(listener),

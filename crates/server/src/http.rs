@@ -1,6 +1,6 @@
 //! The REST API (axum): `POST /v1/plan`, `POST /v1/action-data`, `POST /v1/scenes`,
 //! `GET /v1/jobs/{id}`, `POST /v1/feedback`, `GET /v1/stats`, `GET /healthz`, `GET /readyz`,
-//! `GET /metrics`. Errors are `{"error": {"code", "field", "message"}}` with the status of
+//! `GET /metrics`, `GET /openapi.json`. Errors are `{"error": {"code", "field", "message"}}` with the status of
 //! `wire::ErrorCode`.
 
 use std::sync::Arc;
@@ -161,6 +161,13 @@ async fn metrics(AxState(state): AxState<Arc<State>>, headers: HeaderMap) -> Res
     ([(header::CONTENT_TYPE, "text/plain; version=0.0.4")], text).into_response()
 }
 
+/// The OpenAPI document of this API (`crates/server/openapi.json`).
+pub const OPENAPI: &str = include_str!("../openapi.json");
+
+async fn openapi() -> Response {
+    ([(header::CONTENT_TYPE, "application/json")], OPENAPI).into_response()
+}
+
 async fn not_found() -> HttpError {
     HttpError(ApiError::new(ErrorCode::NotFound, "no such path"))
 }
@@ -177,6 +184,7 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/healthz", get(healthz))
         .route("/readyz", get(readyz))
         .route("/metrics", get(metrics))
+        .route("/openapi.json", get(openapi))
         .fallback(not_found)
         // The body limit is applied by `json_body` itself (and answered as JSON).
         .layer(axum::extract::DefaultBodyLimit::disable())
