@@ -55,40 +55,11 @@ async fn start(dir: &std::path::Path, config: server::Config) -> Running {
 
 /// The REST scene (objects, goal excluded) and goal object of a stored scene.
 fn request_parts(sc: &Scenario, scene: &Scene) -> (Vec<rest::SceneObject>, Vec<rest::SceneObject>) {
-    let env = scene.environment(sc).unwrap();
-    let mut objects = Vec::new();
-    let mut goal = Vec::new();
-    for o in env.obstacles.into_iter().filter(|o| o.name != "table") {
-        let kind = match o.shape.kind {
-            robot::SolidPrimitiveType::Box => rest::PrimitiveType::Box,
-            robot::SolidPrimitiveType::Sphere => rest::PrimitiveType::Sphere,
-            robot::SolidPrimitiveType::Cylinder => rest::PrimitiveType::Cylinder,
-        };
-        let [x, y, z] = o.pose.position;
-        let [qx, qy, qz, qw] = o.pose.orientation;
-        let obj = rest::SceneObject {
-            name: o.name.clone(),
-            shape: rest::SolidPrimitive {
-                kind,
-                dimensions: o.shape.dimensions,
-            },
-            pose: rest::Pose {
-                position: rest::Vector3 { x, y, z },
-                orientation: rest::Quaternion {
-                    x: qx,
-                    y: qy,
-                    z: qz,
-                    w: qw,
-                },
-            },
-        };
-        if o.name.starts_with("goal/") {
-            goal.push(obj);
-        } else {
-            objects.push(obj);
-        }
-    }
-    (objects, goal)
+    let r = server::convert::plan_request(sc, scene, &robot::Iso::identity()).unwrap();
+    let rest::Scene::Objects(objects) = r.scene else {
+        unreachable!("plan_request gives objects")
+    };
+    (objects, r.goal_object.unwrap_or_default())
 }
 
 fn rest_pose(g: &store::GoalPose) -> rest::Pose {
@@ -1006,5 +977,88 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
         assert_eq!(http.raw("GET", "/v1/jobs/abc", None).await.unwrap().0, 422);
         s.stop.take().unwrap().send(()).unwrap();
         (&mut s.done).await.unwrap().unwrap();
+    });
+}
+
+#[test]
+fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
+    let dir = std::env::temp_dir().join(format!("aad-server-shutdown-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let robot = Arc::new(Robot::hiro().unwrap());
+    let home = robot.named_pose("home").unwrap().to_vec();
+    // A batch large enough to be in flight when the shutdown comes (validation checks every
+    // trajectory at 2 mm).
+    let mut entries = Vec::new();
+    for seed in 7000.. {
+        let scene = scene::random_scene(&sc, &robot, "2", seed).unwrap();
+        let p =
+            ingest::plan_scene(&sc, &robot, &scene, &home, &GraspOptions::default(), seed).unwrap();
+        let trajectories: Vec<rest::TrajectoryUpload> = p
+            .grasps
+            .iter()
+            .filter_map(|g| {
+                let plan = g.attempt.result.as_ref().ok()?;
+                let goal = robot::Pose::from_iso(&g.candidate.pose);
+                Some(rest::TrajectoryUpload {
+                    goal: rest_pose(&store::GoalPose {
+                        position: goal.position,
+                        orientation: goal.orientation,
+                    }),
+                    trajectory: rest_trajectory(&plan.trajectory),
+                })
+            })
+            .collect();
+        if trajectories.is_empty() {
+            continue;
+        }
+        entries.push(rest::EntryUpload {
+            scene: rest::Scene::Objects(request_parts(&sc, &scene).0),
+            trajectories,
+        });
+        if entries.len() == 40 {
+            break;
+        }
+    }
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            ..server::Config::default()
+        };
+        let mut s = start(&dir, config).await;
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        let req = rest::UploadRequest {
+            entries,
+            idempotency_key: Some("bulk-1".into()),
+        };
+        let t0 = std::time::Instant::now();
+        let upload = tokio::spawn(async move { grpc.upload(&req).await });
+        // Shut down while the upload is being validated.
+        tokio::time::sleep(Duration::from_millis(20)).await;
+        assert!(
+            !upload.is_finished(),
+            "the upload finished before the shutdown: make it larger"
+        );
+        s.stop.take().unwrap().send(()).unwrap();
+        let r = upload
+            .await
+            .unwrap()
+            .expect("an in-flight upload is answered");
+        println!(
+            "the upload was answered {:?} after it was sent",
+            t0.elapsed()
+        );
+        assert_eq!(r.new_entries, 40, "{r:?}");
+        tokio::time::timeout(Duration::from_secs(30), &mut s.done)
+            .await
+            .unwrap()
+            .unwrap()
+            .unwrap();
+        // Everything acknowledged is in the database.
+        let st = Store::open(&dir.join("aad.sqlite")).unwrap();
+        assert_eq!(st.entry_count().unwrap(), 40);
+        st.integrity_check().unwrap();
     });
 }

@@ -8,6 +8,7 @@
 //! aad-client --http http://127.0.0.1:8080 job --id 1
 //! aad-client --http http://127.0.0.1:8080 feedback --entry 12 --ordinal 0 --outcome collision
 //! aad-client --http http://127.0.0.1:8080 stats
+//! aad-client --grpc http://127.0.0.1:50051 load --requests requests.json --count 20000 --concurrency 8
 //! ```
 //!
 //! A request is the body of `POST /v1/plan` (see the README). Errors print `{"error": ...}` and
@@ -81,6 +82,104 @@ enum Command {
     },
     /// Operator statistics.
     Stats,
+    /// A bounded load test: `--count` plan requests from a file (one request or a JSON array,
+    /// used in turn) with `--concurrency` in flight, stopping early after `--max-seconds`;
+    /// prints requests per second, latency percentiles and every error or failed outcome.
+    Load {
+        /// The requests (JSON: one request or an array).
+        #[arg(long)]
+        requests: PathBuf,
+        /// Requests to send.
+        #[arg(long, default_value_t = 10_000)]
+        count: usize,
+        /// Requests in flight at once.
+        #[arg(long, default_value_t = 8)]
+        concurrency: usize,
+        /// Stop sending after this long.
+        #[arg(long, default_value_t = 60.0)]
+        max_seconds: f64,
+    },
+}
+
+/// `aad-client load`.
+async fn load(
+    client: client::Client,
+    requests: PathBuf,
+    count: usize,
+    concurrency: usize,
+    max_seconds: f64,
+) -> Result<serde_json::Value> {
+    let text = std::fs::read_to_string(&requests)
+        .with_context(|| format!("cannot read {}", requests.display()))?;
+    let list: Vec<wire::rest::PlanRequest> = match serde_json::from_str::<serde_json::Value>(&text)?
+    {
+        serde_json::Value::Array(a) => a
+            .into_iter()
+            .map(serde_json::from_value)
+            .collect::<Result<_, _>>()?,
+        v => vec![serde_json::from_value(v)?],
+    };
+    if list.is_empty() {
+        bail!("{}: no requests", requests.display());
+    }
+    let client = std::sync::Arc::new(client);
+    let list = std::sync::Arc::new(list);
+    let next = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    let t0 = std::time::Instant::now();
+    let limit = std::time::Duration::from_secs_f64(max_seconds);
+    let tasks: Vec<_> = (0..concurrency.max(1))
+        .map(|_| {
+            let (client, list, next) = (client.clone(), list.clone(), next.clone());
+            tokio::spawn(async move {
+                let mut lat = Vec::new();
+                let mut errors: std::collections::BTreeMap<String, usize> = Default::default();
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if i >= count || t0.elapsed() > limit {
+                        break;
+                    }
+                    let t = std::time::Instant::now();
+                    match client.plan(&list[i % list.len()]).await {
+                        Ok(r) if r.outcome.code == 1 => {}
+                        Ok(r) => {
+                            *errors
+                                .entry(format!("outcome {}", r.outcome.name))
+                                .or_default() += 1
+                        }
+                        Err(e) => *errors.entry(e.to_string()).or_default() += 1,
+                    }
+                    lat.push(t.elapsed().as_secs_f64());
+                }
+                (lat, errors)
+            })
+        })
+        .collect();
+    let mut lat = Vec::new();
+    let mut errors: std::collections::BTreeMap<String, usize> = Default::default();
+    for t in tasks {
+        let (l, e) = t.await?;
+        lat.extend(l);
+        for (k, n) in e {
+            *errors.entry(k).or_default() += n;
+        }
+    }
+    let secs = t0.elapsed().as_secs_f64();
+    lat.sort_by(f64::total_cmp);
+    let pct = |p: f64| {
+        (!lat.is_empty())
+            .then(|| lat[((p / 100.0 * lat.len() as f64).ceil() as usize).clamp(1, lat.len()) - 1])
+    };
+    Ok(serde_json::json!({
+        "requests": lat.len(),
+        "concurrency": concurrency,
+        "seconds": secs,
+        "requests_per_second": lat.len() as f64 / secs,
+        "latency_p50_s": pct(50.0),
+        "latency_p99_s": pct(99.0),
+        "latency_max_s": lat.last(),
+        "errors": errors.values().sum::<usize>(),
+        "error_kinds": errors,
+    }))
 }
 
 async fn run() -> Result<serde_json::Value> {
@@ -145,6 +244,12 @@ async fn run() -> Result<serde_json::Value> {
                 .await?,
         )?,
         Command::Stats => client.stats().await?,
+        Command::Load {
+            requests,
+            count,
+            concurrency,
+            max_seconds,
+        } => load(client, requests, count, concurrency, max_seconds).await?,
     })
 }
 

@@ -93,9 +93,13 @@ pub struct Robot {
     collision: CollisionModel,
 }
 
-/// Directory of the assets shipped with the source tree (`<workspace>/assets`).
+/// Directory of the assets: `AAD_ASSETS_DIR` if set (an installed binary), else the source
+/// tree's `<workspace>/assets`.
 pub fn assets_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets")
+    // An installed binary (a container image) points at its copy; a source tree uses its own.
+    std::env::var_os("AAD_ASSETS_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets"))
 }
 
 impl Robot {

@@ -453,3 +453,58 @@ pub fn upload_entries(
         })
         .collect()
 }
+
+/// A plan request for a scenario scene (`scene::Scene`) and one of its grasp poses: the scene's
+/// obstacles as objects, its goal object, the pose — what a robot that sees this scene sends.
+pub fn plan_request(
+    sc: &Scenario,
+    scene: &scene::Scene,
+    goal: &Iso,
+) -> Result<PlanRequest, ApiError> {
+    let env = scene
+        .environment(sc)
+        .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
+    let rest_pose = |p: &Pose| {
+        let [x, y, z] = p.position;
+        let [qx, qy, qz, qw] = p.orientation;
+        rest::Pose {
+            position: rest::Vector3 { x, y, z },
+            orientation: rest::Quaternion {
+                x: qx,
+                y: qy,
+                z: qz,
+                w: qw,
+            },
+        }
+    };
+    let (mut objects, mut goal_object) = (Vec::new(), Vec::new());
+    for o in env.obstacles.into_iter().filter(|o| o.name != "table") {
+        let kind = match o.shape.kind {
+            SolidPrimitiveType::Box => rest::PrimitiveType::Box,
+            SolidPrimitiveType::Sphere => rest::PrimitiveType::Sphere,
+            SolidPrimitiveType::Cylinder => rest::PrimitiveType::Cylinder,
+        };
+        let obj = rest::SceneObject {
+            shape: rest::SolidPrimitive {
+                kind,
+                dimensions: o.shape.dimensions.clone(),
+            },
+            pose: rest_pose(&o.pose),
+            name: o.name.clone(),
+        };
+        if o.name.starts_with("goal/") {
+            goal_object.push(obj);
+        } else {
+            objects.push(obj);
+        }
+    }
+    Ok(PlanRequest {
+        scene: rest::Scene::Objects(objects),
+        goal: rest_pose(&Pose::from_iso(goal)),
+        goal_object: Some(goal_object),
+        mode: None,
+        start: None,
+        seed: None,
+        deadline: None,
+    })
+}

@@ -3,6 +3,7 @@
 //!
 //! ```text
 //! aad-server --data-dir data --http-addr 127.0.0.1:8080 --grpc-addr 127.0.0.1:50051 --seed-entries 200
+//! aad-server --data-dir data requests --count 500 --mode paper > requests.json   # for load tests
 //! ```
 //!
 //! Without `--tokens-file` the server refuses to bind anything but a loopback address.
@@ -12,7 +13,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
-use clap::Parser;
+use clap::{Parser, Subcommand};
 
 /// The planning server.
 #[derive(Parser)]
@@ -43,6 +44,53 @@ struct Cli {
     /// Default and largest plan deadline, milliseconds.
     #[arg(long, env = "AAD_DEADLINE_MS", default_value_t = 2000)]
     deadline_ms: u64,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print plan requests (a JSON array) for the scenes stored in the database — each the
+    /// first grasp of an evenly spaced entry — for load tests and examples; does not serve.
+    Requests {
+        /// How many.
+        #[arg(long, default_value_t = 500)]
+        count: usize,
+        /// paper, swept or verified.
+        #[arg(long, default_value = "paper")]
+        mode: String,
+    },
+}
+
+/// `aad-server requests`.
+fn requests(cli: &Cli, count: usize, mode: &str) -> Result<()> {
+    let mode: wire::rest::Mode = serde_json::from_value(serde_json::Value::String(mode.into()))
+        .with_context(|| format!("--mode: `{mode}` is not paper, swept or verified"))?;
+    let sc = scene::Scenario::from_file(&scene::Scenario::default_path())?;
+    let db = cli.data_dir.join("aad.sqlite");
+    let entries = store::Store::open(&db)
+        .with_context(|| format!("cannot open {}", db.display()))?
+        .load_all_with_scenes()?;
+    let with_scene: Vec<_> = entries.iter().filter(|e| e.scene.is_some()).collect();
+    if with_scene.is_empty() {
+        bail!("{} holds no generated scene", db.display());
+    }
+    let step = (with_scene.len() / count.max(1)).max(1);
+    let mut out = Vec::new();
+    for e in with_scene.iter().step_by(step).take(count) {
+        let scene: scene::Scene = serde_json::from_str(e.scene.as_deref().unwrap_or_default())?;
+        let g = &e.trajectories[0].goal;
+        let goal = robot::Pose {
+            position: g.position,
+            orientation: g.orientation,
+        }
+        .to_iso("goal")?;
+        let mut r = server::convert::plan_request(&sc, &scene, &goal)?;
+        r.mode = Some(mode);
+        out.push(r);
+    }
+    println!("{}", serde_json::to_string(&out)?);
+    Ok(())
 }
 
 #[tokio::main]
@@ -54,6 +102,9 @@ async fn main() -> Result<()> {
         .with_writer(std::io::stderr)
         .init();
     let cli = Cli::parse();
+    if let Some(Command::Requests { count, mode }) = &cli.command {
+        return requests(&cli, *count, mode);
+    }
     let tokens = match &cli.tokens_file {
         Some(p) => server::auth::Tokens::from_file(p).map_err(anyhow::Error::msg)?,
         None => server::auth::Tokens::default(),
