@@ -1062,3 +1062,65 @@ fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
         st.integrity_check().unwrap();
     });
 }
+
+#[test]
+fn plan_requests_beyond_the_concurrency_limit_get_unavailable() {
+    let dir = std::env::temp_dir().join(format!("aad-server-busy-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let req: PlanRequest = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../examples/plan-request.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            data_dir: dir.clone(),
+            seed_entries: 1,
+            max_in_flight: 2,
+            ..server::Config::default()
+        };
+        let state = Arc::new(
+            tokio::task::spawn_blocking(move || server::open_state(config))
+                .await
+                .unwrap()
+                .unwrap(),
+        );
+        let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let (h, g) = (http.local_addr().unwrap(), grpc.local_addr().unwrap());
+        let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+        let done = tokio::spawn(server::serve(
+            server::Listeners { http, grpc },
+            state.clone(),
+            async {
+                let _ = rx.await;
+            },
+        ));
+        let http = Client::http(&format!("http://{h}"));
+        let grpc = Client::grpc(&format!("http://{g}")).unwrap();
+        while http.raw("GET", "/readyz", None).await.unwrap().0 != 200 {
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        assert_eq!(http.plan(&req).await.unwrap().outcome.name, "SUCCESS");
+        // Both permits held (as by two long plans): the next request is refused at once.
+        let held = state.permits.clone().acquire_many_owned(2).await.unwrap();
+        for c in [&http, &grpc] {
+            let e = c.plan(&req).await.unwrap_err();
+            assert_eq!(e.api().map(|a| a.code), Some(ErrorCode::Unavailable), "{e}");
+        }
+        let (status, _) = http
+            .raw("POST", "/v1/plan", Some(serde_json::to_vec(&req).unwrap()))
+            .await
+            .unwrap();
+        assert_eq!(status, 503);
+        drop(held);
+        assert_eq!(http.plan(&req).await.unwrap().outcome.name, "SUCCESS");
+        tx.send(()).unwrap();
+        done.await.unwrap().unwrap();
+    });
+}

@@ -198,7 +198,15 @@ pub async fn run(
     let state = tokio::task::spawn_blocking(move || open_state(config))
         .await
         .map_err(|e| ServerError::Startup(e.to_string()))??;
-    let state = Arc::new(state);
+    serve(listeners, Arc::new(state), shutdown).await
+}
+
+/// [`run`] on a state built by the caller with [`open_state`] (tests that look inside it).
+pub async fn serve(
+    listeners: Listeners,
+    state: Arc<State>,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> Result<(), ServerError> {
     {
         let state = state.clone();
         tokio::task::spawn_blocking(move || {
@@ -219,6 +227,10 @@ pub async fn run(
     let (http_addr, grpc_addr): (Option<SocketAddr>, Option<SocketAddr>) =
         (addr(&listeners.http), addr(&listeners.grpc));
     tracing::info!(?http_addr, ?grpc_addr, "serving");
+    // One line for scripts and tests that bind port 0 (stable format).
+    if let (Some(h), Some(g)) = (http_addr, grpc_addr) {
+        eprintln!("aad-server listening: http={h} grpc={g}");
+    }
     let http = axum::serve(listeners.http, http::router(state.clone()))
         .with_graceful_shutdown(stopped(stop_rx.clone()));
     let grpc = grpc::serve(state.clone(), listeners.grpc, stopped(stop_rx));
