@@ -101,12 +101,18 @@ async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse
     }
 }
 
-/// Operator statistics: the index, the follower, the store, the requests, the voxel space.
+/// Operator statistics: the index, the follower, the store (entries per tile, jobs, feedback),
+/// the trajectories withdrawn by feedback, the requests, the voxel space.
 pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
     let st = state.clone();
     tokio::task::spawn_blocking(move || {
-        let store = store::Store::open(&st.config.database())
-            .and_then(|s| s.stats())
+        let db = store::Store::open(&st.config.database())
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let store = db
+            .stats()
+            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let withdrawn = db
+            .failing(ingest::index::WITHDRAW_AFTER_FAILURES)
             .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
         let (entries, trajectories) = {
             let index = st.index.read();
@@ -122,6 +128,7 @@ pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
             "index": {"entries": entries, "trajectories": trajectories},
             "follower": st.index.status(),
             "store": store,
+            "withdrawn_trajectories": withdrawn,
             "database_bytes": db_bytes,
             "requests": st.metrics.summary(),
             "voxel_space": grid.map(|g| serde_json::json!({
