@@ -13,6 +13,20 @@ use store::Store;
 use wire::ErrorCode;
 use wire::rest::{self, PlanRequest};
 
+/// An empty directory for one test's database.
+fn fresh_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("aad-server-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The README's example request.
+fn example_request() -> PlanRequest {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/plan-request.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
 struct Running {
     http: String,
     grpc: String,
@@ -63,24 +77,15 @@ fn request_parts(sc: &Scenario, scene: &Scene) -> (Vec<rest::SceneObject>, Vec<r
 }
 
 fn rest_pose(g: &store::GoalPose) -> rest::Pose {
-    let [x, y, z] = g.position;
-    let [qx, qy, qz, qw] = g.orientation;
-    rest::Pose {
-        position: rest::Vector3 { x, y, z },
-        orientation: rest::Quaternion {
-            x: qx,
-            y: qy,
-            z: qz,
-            w: qw,
-        },
-    }
+    server::convert::rest_pose(&robot::Pose {
+        position: g.position,
+        orientation: g.orientation,
+    })
 }
 
 #[test]
 fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() {
-    let dir = std::env::temp_dir().join(format!("aad-server-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = fresh_dir("main");
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
     let db = dir.join("aad.sqlite");
@@ -465,9 +470,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
 fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
     // The README's example request (`examples/plan-request.json`) is the first scene of the
     // starter set the server generates into an empty database. AAD_WRITE_EXAMPLES=1 rewrites it.
-    let dir = std::env::temp_dir().join(format!("aad-server-seed-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = fresh_dir("seed");
     let example =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plan-request.json");
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
@@ -558,17 +561,8 @@ fn the_thin_client_depends_on_neither_parry3d_nor_sqlite() {
 #[test]
 fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
     use server::auth::{Role, Tokens};
-    let dir = std::env::temp_dir().join(format!("aad-server-auth-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let req: PlanRequest = serde_json::from_str(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../examples/plan-request.json"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
+    let dir = fresh_dir("auth");
+    let req = example_request();
     let (robot_t, fleet_t, op_t) = (
         "robot-0123456789abcdef",
         "fleet-0123456789abcdef",
@@ -651,6 +645,50 @@ fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
     });
 }
 
+/// `n` uploads of seeded condition-2 scenes from `first_seed` on (those with a planned grasp),
+/// every planned grasp a trajectory — what a robot that planned them itself would send — with
+/// each scene's goal object.
+fn planned_uploads(
+    sc: &Scenario,
+    robot: &Arc<Robot>,
+    first_seed: u64,
+    n: usize,
+) -> Vec<(rest::EntryUpload, Vec<rest::SceneObject>)> {
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let mut out = Vec::new();
+    for seed in first_seed.. {
+        let scene = scene::random_scene(sc, robot, "2", seed).unwrap();
+        let p =
+            ingest::plan_scene(sc, robot, &scene, &home, &GraspOptions::default(), seed).unwrap();
+        let trajectories: Vec<rest::TrajectoryUpload> = p
+            .grasps
+            .iter()
+            .filter_map(|g| {
+                let plan = g.attempt.result.as_ref().ok()?;
+                Some(rest::TrajectoryUpload {
+                    goal: server::convert::rest_pose(&robot::Pose::from_iso(&g.candidate.pose)),
+                    trajectory: rest_trajectory(&plan.trajectory),
+                })
+            })
+            .collect();
+        if trajectories.is_empty() {
+            continue;
+        }
+        let (objects, goal_object) = request_parts(sc, &scene);
+        out.push((
+            rest::EntryUpload {
+                scene: rest::Scene::Objects(objects),
+                trajectories,
+            },
+            goal_object,
+        ));
+        if out.len() == n {
+            return out;
+        }
+    }
+    unreachable!()
+}
+
 fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
     rest::JointTrajectory {
         joint_names: t.joint_names.clone(),
@@ -669,38 +707,20 @@ fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
 
 #[test]
 fn uploads_are_validated_idempotent_and_served() {
-    let dir = std::env::temp_dir().join(format!("aad-server-upload-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = fresh_dir("upload");
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
-    let home = robot.named_pose("home").unwrap().to_vec();
     // Planned trajectories of scenes the server has not seen (a robot's own planning).
-    let mut uploads = Vec::new();
-    for seed in 5000.. {
-        let scene = scene::random_scene(&sc, &robot, "2", seed).unwrap();
-        let p =
-            ingest::plan_scene(&sc, &robot, &scene, &home, &GraspOptions::default(), seed).unwrap();
-        let Some(g) = p.grasps.iter().find(|g| g.attempt.result.is_ok()) else {
-            continue;
-        };
-        let plan = g.attempt.result.as_ref().unwrap();
-        let (objects, goal_object) = request_parts(&sc, &scene);
-        let goal = robot::Pose::from_iso(&g.candidate.pose);
-        let goal = rest_pose(&store::GoalPose {
-            position: goal.position,
-            orientation: goal.orientation,
-        });
-        uploads.push((
-            objects,
-            goal_object,
-            goal,
-            rest_trajectory(&plan.trajectory),
-        ));
-        if uploads.len() == 3 {
-            break;
-        }
-    }
+    let uploads: Vec<_> = planned_uploads(&sc, &robot, 5000, 3)
+        .into_iter()
+        .map(|(e, goal_object)| {
+            let rest::Scene::Objects(objects) = e.scene else {
+                unreachable!()
+            };
+            let t = e.trajectories.into_iter().next().unwrap();
+            (objects, goal_object, t.goal, t.trajectory)
+        })
+        .collect();
     let entry = |k: usize| rest::EntryUpload {
         scene: rest::Scene::Objects(uploads[k].0.clone()),
         trajectories: vec![rest::TrajectoryUpload {
@@ -886,9 +906,7 @@ fn uploads_are_validated_idempotent_and_served() {
 
 #[test]
 fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
-    let dir = std::env::temp_dir().join(format!("aad-server-jobs-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = fresh_dir("jobs");
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
     // A scene with at least one plannable grasp.
@@ -982,45 +1000,15 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
 
 #[test]
 fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
-    let dir = std::env::temp_dir().join(format!("aad-server-shutdown-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = fresh_dir("shutdown");
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = Arc::new(Robot::hiro().unwrap());
-    let home = robot.named_pose("home").unwrap().to_vec();
     // A batch large enough to be in flight when the shutdown comes (validation checks every
     // trajectory at 2 mm).
-    let mut entries = Vec::new();
-    for seed in 7000.. {
-        let scene = scene::random_scene(&sc, &robot, "2", seed).unwrap();
-        let p =
-            ingest::plan_scene(&sc, &robot, &scene, &home, &GraspOptions::default(), seed).unwrap();
-        let trajectories: Vec<rest::TrajectoryUpload> = p
-            .grasps
-            .iter()
-            .filter_map(|g| {
-                let plan = g.attempt.result.as_ref().ok()?;
-                let goal = robot::Pose::from_iso(&g.candidate.pose);
-                Some(rest::TrajectoryUpload {
-                    goal: rest_pose(&store::GoalPose {
-                        position: goal.position,
-                        orientation: goal.orientation,
-                    }),
-                    trajectory: rest_trajectory(&plan.trajectory),
-                })
-            })
-            .collect();
-        if trajectories.is_empty() {
-            continue;
-        }
-        entries.push(rest::EntryUpload {
-            scene: rest::Scene::Objects(request_parts(&sc, &scene).0),
-            trajectories,
-        });
-        if entries.len() == 40 {
-            break;
-        }
-    }
+    let entries: Vec<rest::EntryUpload> = planned_uploads(&sc, &robot, 7000, 40)
+        .into_iter()
+        .map(|(e, _)| e)
+        .collect();
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let config = server::Config {
@@ -1065,17 +1053,8 @@ fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
 
 #[test]
 fn plan_requests_beyond_the_concurrency_limit_get_unavailable() {
-    let dir = std::env::temp_dir().join(format!("aad-server-busy-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let req: PlanRequest = serde_json::from_str(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../examples/plan-request.json"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
+    let dir = fresh_dir("busy");
+    let req = example_request();
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let config = server::Config {

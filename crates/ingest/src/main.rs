@@ -262,6 +262,26 @@ fn start_configuration(robot: &Robot, spec: &str) -> Result<Vec<f64>> {
     Ok(q)
 }
 
+/// A scene file, or the seeded random scene of a condition.
+fn load_scene(
+    sc: &Scenario,
+    robot: &Arc<Robot>,
+    scene: Option<&std::path::Path>,
+    condition: Option<&str>,
+    seed: u64,
+) -> Result<Scene> {
+    Ok(match (scene, condition) {
+        (Some(path), _) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?;
+            serde_json::from_str(&text)
+                .with_context(|| format!("invalid scene {}", path.display()))?
+        }
+        (None, Some(c)) => random_scene(sc, robot, c, seed)?,
+        (None, None) => bail!("give --scene or --condition"),
+    })
+}
+
 fn open(db: &std::path::Path) -> Result<store::Store> {
     if let Some(dir) = db.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
@@ -424,16 +444,7 @@ fn run() -> Result<()> {
             seed,
             plan,
         } => {
-            let s: Scene = match (&scene, &condition) {
-                (Some(path), _) => {
-                    let text = std::fs::read_to_string(path)
-                        .with_context(|| format!("cannot read {}", path.display()))?;
-                    serde_json::from_str(&text)
-                        .with_context(|| format!("invalid scene {}", path.display()))?
-                }
-                (None, Some(c)) => random_scene(&sc, &robot, c, seed)?,
-                (None, None) => bail!("give --scene or --condition"),
-            };
+            let s = load_scene(&sc, &robot, scene.as_deref(), condition.as_deref(), seed)?;
             let start = start_configuration(&robot, &plan.start)?;
             let p = plan_scene(&sc, &robot, &s, &start, &options(&plan), seed)?;
             json!({
@@ -458,16 +469,7 @@ fn run() -> Result<()> {
             k,
             deadline_ms,
         } => {
-            let s: Scene = match (&scene, &condition) {
-                (Some(path), _) => {
-                    let text = std::fs::read_to_string(path)
-                        .with_context(|| format!("cannot read {}", path.display()))?;
-                    serde_json::from_str(&text)
-                        .with_context(|| format!("invalid scene {}", path.display()))?
-                }
-                (None, Some(c)) => random_scene(&sc, &robot, c, seed)?,
-                (None, None) => bail!("give --scene or --condition"),
-            };
+            let s = load_scene(&sc, &robot, scene.as_deref(), condition.as_deref(), seed)?;
             let st = open(&db)?;
             let t0 = std::time::Instant::now();
             let mut index = ingest::index::new_index(&sc, &robot)?;

@@ -360,6 +360,18 @@ impl Engine {
         })
     }
 
+    /// [`Engine::finish`] for a candidate made usable by [`Engine::assemble`].
+    fn finish_checked(
+        &self,
+        a: &Answer,
+        x: Assembled,
+        start: &[f64],
+        d: &mut PlanDiagnostics,
+    ) -> Result<Plan, RetrievalError> {
+        let offset = max_difference(start, &a.waypoints[0]);
+        self.finish(a, x.provenance, x.start, offset, true, x.path, d)
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn verified(
         &self,
@@ -418,16 +430,7 @@ impl Engine {
             ) {
                 Ok(x) => {
                     d.verify_time = tv.elapsed();
-                    let offset = max_difference(start, &a.waypoints[0]);
-                    return Ok(Ok(self.finish(
-                        a,
-                        x.provenance,
-                        x.start,
-                        offset,
-                        true,
-                        x.path,
-                        d,
-                    )?));
+                    return Ok(Ok(self.finish_checked(a, x, start, d)?));
                 }
                 Err((reason, can_repair)) => {
                     if can_repair {
@@ -452,16 +455,7 @@ impl Engine {
             ) {
                 Ok(x) => {
                     d.repair_time = tr.elapsed();
-                    let offset = max_difference(start, &a.waypoints[0]);
-                    return Ok(Ok(self.finish(
-                        a,
-                        x.provenance,
-                        x.start,
-                        offset,
-                        true,
-                        x.path,
-                        d,
-                    )?));
+                    return Ok(Ok(self.finish_checked(a, x, start, d)?));
                 }
                 Err((reason, _)) => d.rejected.push(Rejection {
                     entry: a.entry,

@@ -454,6 +454,21 @@ pub fn upload_entries(
         .collect()
 }
 
+/// The REST form of a robot pose.
+pub fn rest_pose(p: &Pose) -> rest::Pose {
+    let [x, y, z] = p.position;
+    let [qx, qy, qz, qw] = p.orientation;
+    rest::Pose {
+        position: rest::Vector3 { x, y, z },
+        orientation: rest::Quaternion {
+            x: qx,
+            y: qy,
+            z: qz,
+            w: qw,
+        },
+    }
+}
+
 /// A plan request for a scenario scene (`scene::Scene`) and one of its grasp poses: the scene's
 /// obstacles as objects, its goal object, the pose — what a robot that sees this scene sends.
 pub fn plan_request(
@@ -464,19 +479,6 @@ pub fn plan_request(
     let env = scene
         .environment(sc)
         .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
-    let rest_pose = |p: &Pose| {
-        let [x, y, z] = p.position;
-        let [qx, qy, qz, qw] = p.orientation;
-        rest::Pose {
-            position: rest::Vector3 { x, y, z },
-            orientation: rest::Quaternion {
-                x: qx,
-                y: qy,
-                z: qz,
-                w: qw,
-            },
-        }
-    };
     let (mut objects, mut goal_object) = (Vec::new(), Vec::new());
     for o in env.obstacles.into_iter().filter(|o| o.name != "table") {
         let kind = match o.shape.kind {
