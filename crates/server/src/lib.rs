@@ -82,6 +82,9 @@ pub struct State {
     pub engine: Engine,
     /// The index, kept fresh from the store.
     pub index: LiveIndex,
+    /// The database connection of the handlers (opened once: opening runs a `quick_check`),
+    /// used on the blocking pool only.
+    pub store: std::sync::Mutex<store::Store>,
     /// Permits for plan requests.
     pub permits: Arc<tokio::sync::Semaphore>,
     /// Counters and latencies.
@@ -129,7 +132,7 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
     let scenario = Scenario::from_file(&Scenario::default_path()).map_err(|e| err(&e))?;
     let robot = Arc::new(Robot::hiro().map_err(|e| err(&e))?);
     // Creates the file and applies the migrations before the follower opens it.
-    drop(store::Store::open(&config.database()).map_err(|e| err(&e))?);
+    let db = store::Store::open(&config.database()).map_err(|e| err(&e))?;
     let index = ingest::index::new_index(&scenario, &robot).map_err(|e| err(&e))?;
     let index = LiveIndex::start(&config.database(), index, config.poll).map_err(|e| err(&e))?;
     let engine = Engine::new(robot.clone()).map_err(|e| err(&e))?;
@@ -140,6 +143,7 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
         scenario,
         engine,
         index,
+        store: std::sync::Mutex::new(db),
         metrics: metrics::Metrics::default(),
         ready: AtomicBool::new(false),
         seeded: std::sync::atomic::AtomicU64::new(0),

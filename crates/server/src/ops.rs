@@ -13,6 +13,16 @@ use wire::{ApiError, ErrorCode};
 
 use crate::State;
 
+impl State {
+    /// The handlers' database connection.
+    pub fn store(&self) -> std::sync::MutexGuard<'_, store::Store> {
+        // A panic while holding it cannot leave a transaction open (rusqlite rolls back on drop).
+        self.store
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+}
+
 /// Answers a plan request: validates it, takes a permit (503 when none is free), runs the engine
 /// on the blocking pool within the request's deadline.
 pub async fn plan(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, ApiError> {
@@ -106,8 +116,7 @@ async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse
 pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
     let st = state.clone();
     tokio::task::spawn_blocking(move || {
-        let db = store::Store::open(&st.config.database())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let db = st.store();
         let store = db
             .stats()
             .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
@@ -162,8 +171,7 @@ pub async fn upload(
     let by = by.to_string();
     tokio::task::spawn_blocking(move || {
         let entries = crate::convert::upload_entries(&st.scenario, &st.robot, &req, &by)?;
-        let mut store = store::Store::open(&st.config.database())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let mut store = st.store();
         let (inserted, replayed) = store
             .insert_upload(req.idempotency_key.as_deref(), &by, &entries)
             .map_err(|e| match e {
@@ -213,8 +221,7 @@ pub async fn submit_scene(
         scene
             .validate(&st.scenario)
             .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
-        let mut store = store::Store::open(&st.config.database())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let mut store = st.store();
         let text = serde_json::to_string(&scene)
             .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?;
         let (job, _) = store
@@ -230,8 +237,7 @@ pub async fn submit_scene(
 pub async fn job(state: &Arc<State>, id: i64) -> Result<Job, ApiError> {
     let st = state.clone();
     tokio::task::spawn_blocking(move || {
-        let store = store::Store::open(&st.config.database())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let store = st.store();
         store
             .job(id)
             .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?
@@ -267,8 +273,7 @@ pub async fn feedback(
     let st = state.clone();
     let by = by.to_string();
     tokio::task::spawn_blocking(move || {
-        let mut store = store::Store::open(&st.config.database())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let mut store = st.store();
         store
             .add_feedback(req.entry, req.ordinal, &by, outcome, req.message.as_deref())
             .map_err(|e| match e {
