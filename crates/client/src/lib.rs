@@ -12,7 +12,7 @@ use wire::rest::{
     ErrorBody, FeedbackRequest, FeedbackResponse, Job, PlanRequest, PlanResponse,
     SubmitSceneRequest, UploadRequest, UploadResponse,
 };
-use wire::{ApiError, ErrorCode, pb};
+use wire::{ApiError, pb};
 
 /// What a call can fail with.
 #[derive(Debug, thiserror::Error)]
@@ -39,28 +39,9 @@ fn transport(e: impl std::fmt::Display) -> ClientError {
     ClientError::Transport(e.to_string())
 }
 
-/// A status from the server as an API error (the message carries the field first).
+/// A status from the server as an API error.
 fn from_status(s: tonic::Status) -> ClientError {
-    let code = match s.code() {
-        tonic::Code::InvalidArgument => ErrorCode::InvalidArgument,
-        tonic::Code::Unauthenticated => ErrorCode::Unauthenticated,
-        tonic::Code::PermissionDenied => ErrorCode::PermissionDenied,
-        tonic::Code::NotFound => ErrorCode::NotFound,
-        tonic::Code::ResourceExhausted | tonic::Code::OutOfRange => ErrorCode::PayloadTooLarge,
-        tonic::Code::Unavailable => ErrorCode::Unavailable,
-        tonic::Code::DeadlineExceeded => ErrorCode::DeadlineExceeded,
-        _ => ErrorCode::Internal,
-    };
-    let msg = s.message().to_string();
-    let field = msg
-        .split_once(": ")
-        .map(|(f, _)| f.to_string())
-        .filter(|f| !f.contains(' '));
-    ClientError::Api(ApiError {
-        code,
-        field,
-        message: msg,
-    })
+    ClientError::Api(ApiError::from_status(&s))
 }
 
 type HttpClient = hyper_util::client::legacy::Client<

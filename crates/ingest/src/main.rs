@@ -69,19 +69,26 @@ struct PlanArgs {
     shortcut_iterations: usize,
 }
 
+/// Which scene: a file, or a seeded random scene of a condition.
+#[derive(Args, Clone)]
+struct SceneArgs {
+    /// A scene file (JSON). Without it, a random scene of `--condition` and `--seed`.
+    #[arg(long, conflicts_with = "condition")]
+    scene: Option<PathBuf>,
+    /// The paper's condition of the random scene: 1 or 2.
+    #[arg(long, required_unless_present = "scene")]
+    condition: Option<String>,
+    /// Seed of the random scene and of the planning (IK restarts, RRT).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Plan every grasp candidate of one scene and print the trajectories.
     Plan {
-        /// A scene file (JSON). Without it, a random scene of `--condition` and `--seed`.
-        #[arg(long, conflicts_with = "condition")]
-        scene: Option<PathBuf>,
-        /// The paper's condition of the random scene: 1 or 2.
-        #[arg(long, required_unless_present = "scene")]
-        condition: Option<String>,
-        /// Seed of the random scene and of the planning.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
+        #[command(flatten)]
+        scene: SceneArgs,
         #[command(flatten)]
         plan: PlanArgs,
     },
@@ -187,15 +194,8 @@ enum Command {
         /// The database file.
         #[arg(long, env = "AAD_DB")]
         db: PathBuf,
-        /// A scene file (JSON). Without it, a random scene of `--condition` and `--seed`.
-        #[arg(long, conflicts_with = "condition")]
-        scene: Option<PathBuf>,
-        /// The paper's condition of the random scene: 1 or 2.
-        #[arg(long, required_unless_present = "scene")]
-        condition: Option<String>,
-        /// Seed of the random scene and of the engine (IK restarts, RRT).
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
+        #[command(flatten)]
+        scene: SceneArgs,
         /// paper, swept or verified.
         #[arg(long, default_value = "verified")]
         mode: retrieval::Mode,
@@ -262,22 +262,16 @@ fn start_configuration(robot: &Robot, spec: &str) -> Result<Vec<f64>> {
     Ok(q)
 }
 
-/// A scene file, or the seeded random scene of a condition.
-fn load_scene(
-    sc: &Scenario,
-    robot: &Arc<Robot>,
-    scene: Option<&std::path::Path>,
-    condition: Option<&str>,
-    seed: u64,
-) -> Result<Scene> {
-    Ok(match (scene, condition) {
+/// The scene `args` name.
+fn load_scene(sc: &Scenario, robot: &Arc<Robot>, args: &SceneArgs) -> Result<Scene> {
+    Ok(match (&args.scene, &args.condition) {
         (Some(path), _) => {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("cannot read {}", path.display()))?;
             serde_json::from_str(&text)
                 .with_context(|| format!("invalid scene {}", path.display()))?
         }
-        (None, Some(c)) => random_scene(sc, robot, c, seed)?,
+        (None, Some(c)) => random_scene(sc, robot, c, args.seed)?,
         (None, None) => bail!("give --scene or --condition"),
     })
 }
@@ -438,13 +432,9 @@ fn run() -> Result<()> {
             open(&db)?.backup(&out)?;
             json!({ "backup": out })
         }
-        Command::Plan {
-            scene,
-            condition,
-            seed,
-            plan,
-        } => {
-            let s = load_scene(&sc, &robot, scene.as_deref(), condition.as_deref(), seed)?;
+        Command::Plan { scene, plan } => {
+            let s = load_scene(&sc, &robot, &scene)?;
+            let seed = scene.seed;
             let start = start_configuration(&robot, &plan.start)?;
             let p = plan_scene(&sc, &robot, &s, &start, &options(&plan), seed)?;
             json!({
@@ -461,15 +451,14 @@ fn run() -> Result<()> {
         Command::Query {
             db,
             scene,
-            condition,
-            seed,
             mode,
             candidate,
             start,
             k,
             deadline_ms,
         } => {
-            let s = load_scene(&sc, &robot, scene.as_deref(), condition.as_deref(), seed)?;
+            let s = load_scene(&sc, &robot, &scene)?;
+            let seed = scene.seed;
             let st = open(&db)?;
             let t0 = std::time::Instant::now();
             let mut index = ingest::index::new_index(&sc, &robot)?;

@@ -539,7 +539,8 @@ impl Index {
         d.after_knn = knn.len();
         let candidates: Vec<(u32, u16)> = knn
             .into_iter()
-            .filter(|t| !self.withdrawn.contains(t))
+            // (No hashing at all in the common case of nothing withdrawn.)
+            .filter(|t| self.withdrawn.is_empty() || !self.withdrawn.contains(t))
             .filter(|&(e, k)| {
                 let stored = &self.entries[e as usize].trajectories[k as usize].goal;
                 pose_filter_accepts(&opts.pose, goal, stored)

@@ -13,6 +13,27 @@ use wire::{ApiError, ErrorCode};
 
 use crate::State;
 
+/// A store error as an API error: its own field-named validation errors are bad input, the
+/// rest the server's fault.
+fn db_error(e: store::StoreError) -> ApiError {
+    match e {
+        store::StoreError::Invalid { field, message } => ApiError::invalid(field, message),
+        e => ApiError::new(ErrorCode::Internal, format!("database: {e}")),
+    }
+}
+
+/// Runs blocking work (SQLite, validation with collision checks) on tokio's blocking pool.
+async fn blocking<T: Send + 'static>(
+    f: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(f).await.map_err(|e| {
+        ApiError::new(
+            ErrorCode::Internal,
+            format!("the blocking task failed: {e}"),
+        )
+    })?
+}
+
 impl State {
     /// The handlers' database connection.
     pub fn store(&self) -> std::sync::MutexGuard<'_, store::Store> {
@@ -115,14 +136,12 @@ async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse
 /// the trajectories withdrawn by feedback, the requests, the voxel space.
 pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
     let st = state.clone();
-    tokio::task::spawn_blocking(move || {
+    blocking(move || {
         let db = st.store();
-        let store = db
-            .stats()
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+        let store = db.stats().map_err(db_error)?;
         let withdrawn = db
             .failing(ingest::index::WITHDRAW_AFTER_FAILURES)
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+            .map_err(db_error)?;
         let (entries, trajectories) = {
             let index = st.index.read();
             (index.len(), index.trajectory_count())
@@ -148,7 +167,6 @@ pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
         }))
     })
     .await
-    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
 }
 
 /// Stores an upload: validates every entry (on the blocking pool), then commits them in one
@@ -169,15 +187,12 @@ pub async fn upload(
     }
     let st = state.clone();
     let by = by.to_string();
-    tokio::task::spawn_blocking(move || {
+    blocking(move || {
         let entries = crate::convert::upload_entries(&st.scenario, &st.robot, &req, &by)?;
         let mut store = st.store();
         let (inserted, replayed) = store
             .insert_upload(req.idempotency_key.as_deref(), &by, &entries)
-            .map_err(|e| match e {
-                store::StoreError::Invalid { field, message } => ApiError::invalid(field, message),
-                e => ApiError::new(ErrorCode::Internal, format!("database: {e}")),
-            })?;
+            .map_err(db_error)?;
         let duplicates = inserted.iter().filter(|i| i.duplicate).count() as u32;
         Ok(UploadResponse {
             ids: inserted.iter().map(|i| i.id).collect(),
@@ -191,7 +206,6 @@ pub async fn upload(
         })
     })
     .await
-    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
 }
 
 fn job_body(j: store::Job) -> Job {
@@ -215,7 +229,7 @@ pub async fn submit_scene(
 ) -> Result<Job, ApiError> {
     let st = state.clone();
     let by = by.to_string();
-    tokio::task::spawn_blocking(move || {
+    blocking(move || {
         let scene: scene::Scene = serde_json::from_value(req.scene.clone())
             .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
         scene
@@ -226,26 +240,24 @@ pub async fn submit_scene(
             .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?;
         let (job, _) = store
             .submit_job(&text, &by, req.idempotency_key.as_deref())
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+            .map_err(db_error)?;
         Ok(job_body(job))
     })
     .await
-    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
 }
 
 /// A job's state.
 pub async fn job(state: &Arc<State>, id: i64) -> Result<Job, ApiError> {
     let st = state.clone();
-    tokio::task::spawn_blocking(move || {
+    blocking(move || {
         let store = st.store();
         store
             .job(id)
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?
+            .map_err(db_error)?
             .map(job_body)
             .ok_or_else(|| ApiError::new(ErrorCode::NotFound, format!("no job {id}")))
     })
     .await
-    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
 }
 
 /// Records a robot's report; withdraws the trajectory from serving when it keeps failing
@@ -272,17 +284,17 @@ pub async fn feedback(
     }
     let st = state.clone();
     let by = by.to_string();
-    tokio::task::spawn_blocking(move || {
+    blocking(move || {
         let mut store = st.store();
         store
             .add_feedback(req.entry, req.ordinal, &by, outcome, req.message.as_deref())
             .map_err(|e| match e {
                 store::StoreError::Invalid { message, .. } => ApiError::invalid("entry", message),
-                e => ApiError::new(ErrorCode::Internal, format!("database: {e}")),
+                e => db_error(e),
             })?;
         let (successes, failures) = store
             .feedback_counts(req.entry, req.ordinal)
-            .map_err(|e| ApiError::new(ErrorCode::Internal, format!("database: {e}")))?;
+            .map_err(db_error)?;
         if failures >= ingest::index::WITHDRAW_AFTER_FAILURES && failures > successes {
             st.index.withdraw(req.entry, ordinal);
         }
@@ -293,5 +305,4 @@ pub async fn feedback(
         })
     })
     .await
-    .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
 }

@@ -87,6 +87,21 @@ impl ErrorCode {
         }
     }
 
+    /// The code of a gRPC status (the inverse of [`ErrorCode::grpc_code`]; a code the server
+    /// never sends, and `RESOURCE_EXHAUSTED` from a client-side limit, map to the nearest).
+    pub fn from_grpc(code: tonic::Code) -> ErrorCode {
+        match code {
+            tonic::Code::InvalidArgument => ErrorCode::InvalidArgument,
+            tonic::Code::Unauthenticated => ErrorCode::Unauthenticated,
+            tonic::Code::PermissionDenied => ErrorCode::PermissionDenied,
+            tonic::Code::NotFound => ErrorCode::NotFound,
+            tonic::Code::ResourceExhausted | tonic::Code::OutOfRange => ErrorCode::PayloadTooLarge,
+            tonic::Code::Unavailable => ErrorCode::Unavailable,
+            tonic::Code::DeadlineExceeded => ErrorCode::DeadlineExceeded,
+            _ => ErrorCode::Internal,
+        }
+    }
+
     /// The code of a name in an error body.
     pub fn from_name(name: &str) -> Option<ErrorCode> {
         ErrorCode::ALL.into_iter().find(|c| c.name() == name)
@@ -150,6 +165,21 @@ impl ApiError {
         tonic::Status::new(self.code.grpc_code(), self.to_string())
     }
 
+    /// Back from a gRPC status (the client's side of [`ApiError::to_status`]: the field is what
+    /// precedes the first `": "` when it is one word).
+    pub fn from_status(s: &tonic::Status) -> Self {
+        let message = s.message().to_string();
+        let field = message
+            .split_once(": ")
+            .map(|(f, _)| f.to_string())
+            .filter(|f| !f.contains(' '));
+        ApiError {
+            code: ErrorCode::from_grpc(s.code()),
+            field,
+            message,
+        }
+    }
+
     /// Back from an error body (the client's side).
     pub fn from_body(b: &ErrorBody) -> Self {
         ApiError {
@@ -188,5 +218,15 @@ mod tests {
         assert_eq!(e.field.as_deref(), Some("goal.orientation.w"));
         assert_eq!(e.to_string(), "goal.orientation.w: not a unit quaternion");
         assert_eq!(e.to_status().code(), tonic::Code::InvalidArgument);
+        for c in ErrorCode::ALL {
+            let back = ErrorCode::from_grpc(c.grpc_code());
+            // BadRequest and InvalidArgument share INVALID_ARGUMENT.
+            assert!(back == c || (c, back) == (ErrorCode::BadRequest, ErrorCode::InvalidArgument));
+        }
+        let back = ApiError::from_status(&e.to_status());
+        assert_eq!(
+            (back.code, back.field.as_deref()),
+            (e.code, Some("goal.orientation.w"))
+        );
     }
 }
