@@ -5,6 +5,7 @@
 
 mod bad_input;
 mod collision;
+mod evaluation;
 mod grasping;
 mod kinematics;
 mod planning;

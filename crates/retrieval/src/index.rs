@@ -516,8 +516,13 @@ impl Index {
             return Ok((Err(NoUsableSample { stage: Stage::Tile }), d));
         };
         d.in_tile = slot.points.iter().map(Vec::len).sum();
-        // k nearest trajectories by goal position: nearest distinct points until k are covered.
-        let mut knn: Vec<(u32, u16)> = Vec::with_capacity(opts.k);
+        // k nearest trajectories by goal position: the nearest distinct points until k are
+        // covered. A point's trajectories are never split: they tie (the same goal position), and
+        // cutting among them would keep the oldest and ignore every later one — a condition-1
+        // database, where every goal is the same, would stop improving after k trajectories.
+        // `k = usize::MAX` skips the step (every trajectory of the class), as the paper does
+        // for small databases.
+        let mut knn: Vec<(u32, u16)> = Vec::with_capacity(opts.k.min(d.in_tile));
         let mut want = opts.k.min(slot.points.len());
         loop {
             knn.clear();
@@ -525,16 +530,15 @@ impl Index {
                 .tree
                 .nearest_n::<SquaredEuclidean>(&[p.x, p.y, p.z], want);
             for nb in &near {
-                for &t in &slot.points[nb.item as usize] {
-                    if knn.len() < opts.k {
-                        knn.push(t);
-                    }
+                if knn.len() >= opts.k {
+                    break;
                 }
+                knn.extend_from_slice(&slot.points[nb.item as usize]);
             }
             if knn.len() >= opts.k || want >= slot.points.len() {
                 break;
             }
-            want = (want * 2).min(slot.points.len());
+            want = want.saturating_mul(2).min(slot.points.len());
         }
         d.after_knn = knn.len();
         let candidates: Vec<(u32, u16)> = knn
@@ -572,7 +576,7 @@ impl Index {
                 .then(b.1.total_cmp(&a.1))
                 .then((a.2, a.3).cmp(&(b.2, b.3)))
         };
-        let mut best: Vec<(usize, f64, u32, u16)> = Vec::with_capacity(n + 1);
+        let mut best: Vec<(usize, f64, u32, u16)> = Vec::with_capacity(candidates.len());
         let mut free = 0;
         for (e, k) in candidates {
             let overlap = occupied.map_or(0, |w| self.swept_overlap(e, k, w));
@@ -580,14 +584,14 @@ impl Index {
             let s = self
                 .arena
                 .similarity(&smoothed, self.entries[e as usize].map);
-            let c = (overlap, s, e, k);
-            // Keep the best n, sorted (n is small: insertion into a short list).
-            let at = best.partition_point(|b| rank(b, &c).is_lt());
-            if at < n {
-                best.insert(at, c);
-                best.truncate(n);
-            }
+            best.push((overlap, s, e, k));
         }
+        // The best n, sorted: a partial selection first when n is smaller than the set.
+        if n < best.len() {
+            best.select_nth_unstable_by(n - 1, rank);
+            best.truncate(n);
+        }
+        best.sort_unstable_by(rank);
         d.score_time = t2.elapsed();
         d.swept_free = occupied.map(|_| free);
         let answers = best

@@ -51,6 +51,11 @@ use serde::Serialize;
 use crate::RetrievalError;
 use crate::index::{Answer, Diagnostics, Index, Mode, NoUsableSample, QueryOptions};
 
+/// Mode `verified` reorders at most this many of the index's best candidates (the ones stored for
+/// the very goal first) before it checks the first [`VerifyOptions::candidates`]: materialising
+/// every candidate of a large class (k-NN skipped) would cost more than checking them.
+pub const RANKED_POOL: usize = 64;
+
 /// Options of mode `verified` (and the timing of every mode).
 #[derive(Clone, Debug)]
 pub struct VerifyOptions {
@@ -401,12 +406,13 @@ impl Engine {
             }
         };
         let coarse = Coarse::new(&self.robot, env, &verify.grasp)?;
-        // Every candidate that passed the pose filter, in the index's order (fewest swept
-        // overlaps, then S), the ones stored for this very goal first: their check is cheap and
+        // The best candidates that passed the pose filter (at most `RANKED_POOL`), in the
+        // index's order (fewest swept overlaps, then S), the ones stored for this very goal first: their check is cheap and
         // their stored approach is used as it is (the swept overlap is a conservative proxy, so
         // an overlapping one is often free); the others need refinement. Then the first
         // `candidates`.
-        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, opts.k)?;
+        let pool = opts.k.min(RANKED_POOL).max(verify.candidates);
+        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, pool)?;
         d.retrieval = rd;
         let mut candidates = ranked.unwrap_or_default();
         candidates.sort_by_key(|a| {

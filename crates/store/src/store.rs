@@ -228,33 +228,46 @@ impl Store {
     /// # Performance
     /// See `docs/PERFORMANCE.md` (`load_all/100k_entries`).
     pub fn load_all(&self) -> Result<Vec<StoredEntry>> {
-        self.load(0, false)
+        self.load(0, None, false)
     }
 
     /// The entries with a sequence number above `sequence`, in order, without the scene JSON
     /// (what an index that has seen everything up to `sequence` needs to catch up).
     pub fn load_since(&self, sequence: i64) -> Result<Vec<StoredEntry>> {
-        self.load(sequence, false)
+        self.load(sequence, None, false)
+    }
+
+    /// At most `limit` entries with a sequence number above `sequence`, in order, without the
+    /// scene JSON: a large database read in pages (the evaluation grows its index to each size).
+    pub fn load_page(&self, sequence: i64, limit: usize) -> Result<Vec<StoredEntry>> {
+        self.load(sequence, Some(limit), false)
     }
 
     /// Every entry with its scene JSON (for export).
     pub fn load_all_with_scenes(&self) -> Result<Vec<StoredEntry>> {
-        self.load(0, true)
+        self.load(0, None, true)
     }
 
-    fn load(&self, sequence: i64, with_scene: bool) -> Result<Vec<StoredEntry>> {
+    fn load(
+        &self,
+        sequence: i64,
+        limit: Option<usize>,
+        with_scene: bool,
+    ) -> Result<Vec<StoredEntry>> {
         // One read transaction: entries and trajectories from the same snapshot.
         let tx = self.conn.unchecked_transaction()?;
         let mut entries: Vec<StoredEntry> = Vec::new();
         let sql = if with_scene {
             "SELECT id, content_hash, tile_ix, tile_iy, map, source_kind, source_id, condition, \
-             seed, scene, created_at_ms FROM entries WHERE id > ?1 ORDER BY id"
+             seed, scene, created_at_ms FROM entries WHERE id > ?1 ORDER BY id LIMIT ?2"
         } else {
             "SELECT id, content_hash, tile_ix, tile_iy, map, source_kind, source_id, condition, \
-             seed, NULL, created_at_ms FROM entries WHERE id > ?1 ORDER BY id"
+             seed, NULL, created_at_ms FROM entries WHERE id > ?1 ORDER BY id LIMIT ?2"
         };
+        // SQLite reads a negative LIMIT as "no limit".
+        let limit = limit.map_or(-1, |l| i64::try_from(l).unwrap_or(i64::MAX));
         let mut st = tx.prepare_cached(sql)?;
-        let mut rows = st.query([sequence])?;
+        let mut rows = st.query([sequence, limit])?;
         while let Some(r) = rows.next()? {
             let id: i64 = r.get(0)?;
             let hash: Vec<u8> = r.get(1)?;
@@ -289,10 +302,11 @@ impl Store {
         let mut names_cache: Vec<(String, Vec<String>)> = Vec::new();
         let mut st = tx.prepare_cached(
             "SELECT entry_id, ordinal, goal_x, goal_y, goal_z, goal_qx, goal_qy, goal_qz, goal_qw, \
-             joint_names, waypoints, swept, duration_s FROM trajectories WHERE entry_id > ?1 \
-             ORDER BY entry_id, ordinal",
+             joint_names, waypoints, swept, duration_s FROM trajectories \
+             WHERE entry_id > ?1 AND entry_id <= ?2 ORDER BY entry_id, ordinal",
         )?;
-        let mut rows = st.query([sequence])?;
+        let last = entries.last().map_or(sequence, |e| e.id);
+        let mut rows = st.query([sequence, last])?;
         let mut k = 0;
         while let Some(r) = rows.next()? {
             let entry: i64 = r.get(0)?;

@@ -187,6 +187,20 @@ fn entries_round_trip_duplicates_are_stored_once_and_load_since_catches_up() {
         since.iter().map(|e| e.id).collect::<Vec<_>>(),
         vec![ids[8], ids[9], ins2[1].id]
     );
+    // Pages: the same entries, trajectories included, in pieces.
+    let mut paged = Vec::new();
+    let mut after = 0;
+    loop {
+        let page = s.load_page(after, 4).unwrap();
+        if page.is_empty() {
+            break;
+        }
+        assert!(page.len() <= 4);
+        after = page.last().unwrap().id;
+        paged.extend(page);
+    }
+    assert_eq!(paged, index);
+    assert!(s.load_page(ids[9], 0).unwrap().is_empty());
     let st = s.stats().unwrap();
     assert_eq!((st.entries, st.trajectories), (11, 22));
     assert_eq!(st.entries_per_tile.iter().map(|t| t.2).sum::<u64>(), 11);

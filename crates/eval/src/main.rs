@@ -1,0 +1,268 @@
+//! `aad-eval`: the paper's evaluation (Section VI), rerunnable.
+//!
+//! ```text
+//! aad-eval sweep --condition 1                 # the paper's sweep: 100 … 7,000 entries
+//! aad-eval sweep --condition 2                 # 1,000 … 100,000 entries
+//! aad-eval sweep --condition 2 --quick         # the quick variant (CI)
+//! aad-eval sweep --condition 2 --sizes 1000,50000 --modes paper,verified
+//! aad-eval check --condition 1 --out docs/evaluation   # re-check written output
+//! ```
+//!
+//! A sweep builds (or reuses) the condition's database in `--data-dir` with the ingest pipeline,
+//! draws `--scenes` test scenes from `--test-seed`, times BiRRT from scratch on them, asks the
+//! retrieval engine in every mode at every size, executes each answer in the simulator, writes
+//! CSV, JSON, Markdown and PNG files into `--out`, checks them, and prints a JSON summary.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use eval::{SweepConfig, output, paper_sizes, parse_sizes, quick_sizes};
+use retrieval::Mode;
+use robot::Robot;
+use scene::Scenario;
+use serde_json::{Value, json};
+
+#[derive(Parser)]
+#[command(
+    name = "aad-eval",
+    version,
+    about = "Reproduces the paper's evaluation (Section VI) in every retrieval mode"
+)]
+struct Cli {
+    /// The scenario file; defaults to assets/scenario.toml of this source tree.
+    #[arg(long, env = "AAD_SCENARIO", global = true)]
+    scenario: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Which sweep: condition, sizes, modes, scenes, output.
+#[derive(Args)]
+struct Which {
+    /// The paper's condition: 1 or 2.
+    #[arg(long)]
+    condition: String,
+    /// Database sizes: numbers and first:last:step ranges, comma-separated (default: the
+    /// paper's sizes for the condition; with --quick, a few small ones).
+    #[arg(long)]
+    sizes: Option<String>,
+    /// The quick variant: small databases (CI runs it).
+    #[arg(long)]
+    quick: bool,
+    /// Retrieval modes, comma-separated.
+    #[arg(long, default_value = "paper,swept,verified", value_delimiter = ',')]
+    modes: Vec<Mode>,
+    /// Number of test scenes.
+    #[arg(long, default_value_t = 300)]
+    scenes: usize,
+    /// Output directory.
+    #[arg(long, default_value = "docs/evaluation")]
+    out: PathBuf,
+    /// File name prefix (default: `condition-N`, `quick-condition-N` with --quick).
+    #[arg(long)]
+    prefix: Option<String>,
+}
+
+impl Which {
+    fn sizes(&self) -> Result<Vec<u64>> {
+        let spec = match (&self.sizes, self.quick) {
+            (Some(s), _) => s.as_str(),
+            (None, false) => paper_sizes(&self.condition)
+                .with_context(|| format!("--condition: no condition `{}`", self.condition))?,
+            (None, true) => quick_sizes(&self.condition)
+                .with_context(|| format!("--condition: no condition `{}`", self.condition))?,
+        };
+        Ok(parse_sizes(spec)?)
+    }
+
+    fn prefix(&self) -> String {
+        self.prefix.clone().unwrap_or_else(|| {
+            if self.quick {
+                format!("quick-condition-{}", self.condition)
+            } else {
+                format!("condition-{}", self.condition)
+            }
+        })
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a sweep and write its files.
+    Sweep {
+        #[command(flatten)]
+        which: Which,
+        /// Where the databases live (built when missing, resumed when short).
+        #[arg(long, default_value = "data/eval")]
+        data_dir: PathBuf,
+        /// First seed of the database's generator run.
+        #[arg(long, default_value_t = 0)]
+        db_seed: u64,
+        /// First seed of the test scenes.
+        #[arg(long, default_value_t = 1_000_000_000)]
+        test_seed: u64,
+        /// k of the k-NN step.
+        #[arg(long, default_value_t = 64)]
+        k: usize,
+        /// Databases smaller than this skip the k-NN step (the paper's rule: 50,000).
+        #[arg(long, default_value_t = 50_000)]
+        knn_from: u64,
+        /// Deadline of one request in mode `verified` (milliseconds).
+        #[arg(long, default_value_t = 1000)]
+        verify_deadline_ms: u64,
+        /// Deadline of one BiRRT plan from scratch (milliseconds).
+        #[arg(long, default_value_t = 10_000)]
+        birrt_deadline_ms: u64,
+        /// Threads for building the database and drawing the test scenes (default: all cores;
+        /// requests and BiRRT always run one at a time, for their timing).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Check a sweep's written files (every run classified, counts adding up).
+    Check {
+        #[command(flatten)]
+        which: Which,
+    },
+}
+
+fn main() {
+    if let Err(e) = run() {
+        println!("{}", json!({ "error": format!("{e:#}") }));
+        std::process::exit(2);
+    }
+}
+
+/// Days since 1970-01-01 to a civil date (proleptic Gregorian).
+fn civil(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
+/// The machine and the build, for the record.
+fn meta() -> Value {
+    let read = |p: &str| std::fs::read_to_string(p).unwrap_or_default();
+    let cpu = read("/proc/cpuinfo")
+        .lines()
+        .find(|l| l.starts_with("model name"))
+        .and_then(|l| l.split(':').nth(1))
+        .map(|s| s.trim().to_string())
+        .unwrap_or_default();
+    let mem_kib: u64 = read("/proc/meminfo")
+        .lines()
+        .find(|l| l.starts_with("MemTotal"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    let commit = std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or_default()
+        .as_secs() as i64;
+    let (y, m, d) = civil(now.div_euclid(86_400));
+    let s = now.rem_euclid(86_400);
+    json!({
+        "command": std::env::args().collect::<Vec<_>>().join(" "),
+        "commit": commit,
+        "started_utc": format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", s / 3600, s / 60 % 60, s % 60),
+        "cpu": cpu,
+        "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        "memory_gib": (mem_kib as f64 / 1048576.0 * 10.0).round() / 10.0,
+        "os": format!("{} {}", std::env::consts::OS, read("/proc/sys/kernel/osrelease").trim()),
+        "build": if cfg!(debug_assertions) { "debug" } else { "release" },
+    })
+}
+
+fn run() -> Result<()> {
+    let cli = Cli::parse();
+    let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
+    match cli.command {
+        Command::Sweep {
+            which,
+            data_dir,
+            db_seed,
+            test_seed,
+            k,
+            knn_from,
+            verify_deadline_ms,
+            birrt_deadline_ms,
+            threads,
+        } => {
+            if !sc.conditions.contains_key(&which.condition) {
+                bail!(
+                    "--condition: the scenario has no condition `{}`",
+                    which.condition
+                );
+            }
+            if let Some(t) = threads {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build_global()
+                    .context("--threads")?;
+            }
+            let robot = Arc::new(Robot::hiro()?);
+            let mut cfg = SweepConfig::new(&which.condition, which.sizes()?, data_dir);
+            cfg.modes = which.modes.clone();
+            cfg.scenes = which.scenes;
+            cfg.db_seed = db_seed;
+            cfg.test_seed = test_seed;
+            cfg.k = k;
+            cfg.knn_from = knn_from;
+            cfg.verify_deadline = Duration::from_millis(verify_deadline_ms);
+            cfg.birrt_deadline = Duration::from_millis(birrt_deadline_ms);
+            let meta = meta();
+            let result = eval::sweep::run(&sc, &robot, &cfg, |line| eprintln!("{line}"))?;
+            let prefix = which.prefix();
+            let files = output::write_all(&which.out, &prefix, &result, &meta)?;
+            output::check(&which.out, &prefix, &cfg.sizes, &cfg.modes, cfg.scenes)?;
+            let last = |m: Mode| {
+                result
+                    .rows
+                    .iter()
+                    .rev()
+                    .find(|r| r.mode == m)
+                    .map(|r| json!({ "size": r.size, "counts": r.counts, "details": r.details, "answer_ms": r.answer_ms }))
+            };
+            let out = json!({
+                "condition": cfg.condition,
+                "files": files,
+                "checked": true,
+                "test_scenes": result.birrt.len(),
+                "skipped_test_seeds": result.skipped_test_seeds.len(),
+                "birrt_ms": result.birrt_ms,
+                "largest_size": cfg.modes.iter().map(|&m| (m.name().to_string(), json!(last(m)))).collect::<serde_json::Map<_, _>>(),
+                "elapsed_s": result.elapsed_s,
+            });
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Command::Check { which } => {
+            let sizes = which.sizes()?;
+            output::check(
+                &which.out,
+                &which.prefix(),
+                &sizes,
+                &which.modes,
+                which.scenes,
+            )?;
+            println!(
+                "{}",
+                json!({ "checked": true, "out": which.out, "prefix": which.prefix() })
+            );
+        }
+    }
+    Ok(())
+}

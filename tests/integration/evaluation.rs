@@ -1,0 +1,131 @@
+//! The evaluation's parts (issue 8): the simulator's classification, the test set, the sizes.
+//! The whole quick sweep runs through the binary in `crates/eval/tests/quick.rs`.
+
+use std::sync::Arc;
+
+use eval::simulate::execute;
+use eval::{Outcome, paper_sizes, parse_sizes, testset};
+use robot::{CollisionWorld, Robot};
+use scene::Scenario;
+
+fn robot() -> Arc<Robot> {
+    Arc::new(Robot::hiro().unwrap())
+}
+
+#[test]
+fn the_simulator_names_what_a_trajectory_touches_first() {
+    let robot = robot();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    // The waist swings the arm through an arc; a box sits on the hand's path at mid-swing.
+    let turned = |a: f64| {
+        let mut q = home.clone();
+        q[0] += a;
+        q
+    };
+    let (qa, qm, qb) = (turned(-0.8), turned(0.0), turned(0.8));
+    let hand = robot.grasp_pose(&qm).unwrap().translation.vector;
+    let at = [hand.x, hand.y, hand.z];
+    let boxed = |names: &[&str]| {
+        aad_tests::env(
+            names
+                .iter()
+                .map(|n| aad_tests::cuboid(n, [0.10, 0.10, 0.10], at))
+                .collect(),
+        )
+    };
+    let run = |names: &[&str], path: &[&[f64]]| {
+        let world = CollisionWorld::new(robot.clone(), &boxed(names)).unwrap();
+        // The ends are free: only the motion between them can touch the box.
+        assert!(world.is_valid(&qa).unwrap() && world.is_valid(&qb).unwrap());
+        execute(&world, path).unwrap()
+    };
+    let swing: [&[f64]; 2] = [&qa, &qb];
+    let e = run(&["goal/mug/0"], &swing);
+    assert_eq!(e.outcome, Outcome::BumpGoal, "{e:?}");
+    assert!(e.contacts.contains("goal/mug/0"), "{e:?}");
+    let (segment, t) = e.at.unwrap();
+    assert!(segment == 0 && t > 0.0 && t < 0.5, "{e:?}");
+    let e = run(&["bottle/0"], &swing);
+    assert_eq!(e.outcome, Outcome::BumpObstacle, "{e:?}");
+    assert!(e.contacts.contains("bottle/0"));
+    // Touching both at the first contact: an obstacle.
+    assert_eq!(
+        run(&["goal/mug/0", "bottle/0"], &swing).outcome,
+        Outcome::BumpObstacle
+    );
+    // Nothing in the way, or a path that stops short of the box: success.
+    assert_eq!(run(&[], &swing).outcome, Outcome::Success);
+    let e = run(&["bottle/0"], &[&qa, &turned(-0.7), &qa]);
+    assert_eq!(e.outcome, Outcome::Success, "{e:?}");
+    assert!(e.contacts.is_empty() && e.at.is_none());
+    // A trajectory's later segment is found too, and a one-point trajectory is a state.
+    let e = run(&["bottle/0"], &[&qa, &turned(-0.7), &qb]);
+    assert_eq!((e.outcome, e.at.unwrap().0), (Outcome::BumpObstacle, 1));
+    let one: [&[f64]; 1] = [&qm];
+    assert_eq!(run(&["bottle/0"], &one).outcome, Outcome::BumpObstacle);
+}
+
+#[test]
+fn test_scenes_are_seeded_solvable_and_ask_for_one_of_their_grasps() {
+    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let robot = robot();
+    let a = testset::draw(&sc, &robot, "2", 5_000_000, 24).unwrap();
+    let b = testset::draw(&sc, &robot, "2", 5_000_000, 24).unwrap();
+    assert_eq!(a.cases.len(), 24);
+    let seeds: Vec<u64> = a.cases.iter().map(|c| c.seed).collect();
+    assert_eq!(seeds, b.cases.iter().map(|c| c.seed).collect::<Vec<_>>());
+    assert_eq!(a.skipped, b.skipped);
+    // Seeds in order from the first, each tried once: used or skipped.
+    let mut all: Vec<u64> = seeds.iter().chain(&a.skipped).copied().collect();
+    all.sort_unstable();
+    assert_eq!(
+        all,
+        (5_000_000..5_000_000 + all.len() as u64).collect::<Vec<_>>()
+    );
+    for (x, y) in a.cases.iter().zip(&b.cases) {
+        assert_eq!(x.scene, y.scene);
+        assert_eq!(x.goal, y.goal);
+        // The goal is the chosen candidate of the scene, reachable without collision.
+        let cands = x.scene.grasp_candidates(&sc);
+        assert_eq!(cands[x.candidate].pose, x.goal);
+        let world = CollisionWorld::new(robot.clone(), &x.environment).unwrap();
+        let ik = robot::ik::IkOptions {
+            seed: x.seed,
+            attempts: 32,
+            max_solutions: 1,
+            ..Default::default()
+        };
+        assert!(
+            !robot::ik::solve(&robot, &x.goal, &ik, Some(&world))
+                .unwrap()
+                .is_empty()
+        );
+        assert_eq!(x.map, x.scene.map(&sc, false).unwrap());
+    }
+    // A skipped seed has no grasp candidate that passes.
+    for &s in a.skipped.iter().take(3) {
+        assert!(testset::case(&sc, &robot, "2", s).unwrap().is_none());
+    }
+}
+
+#[test]
+fn database_sizes_parse_as_the_paper_lists_them() {
+    let c1 = parse_sizes(paper_sizes("1").unwrap()).unwrap();
+    assert_eq!(c1.len(), 10 + 12);
+    assert_eq!((c1[0], c1[9], c1[10], c1[21]), (100, 1000, 1500, 7000));
+    let c2 = parse_sizes(paper_sizes("2").unwrap()).unwrap();
+    assert_eq!(
+        (c2[0], c2[4], c2[5], *c2.last().unwrap()),
+        (1000, 5000, 10_000, 100_000)
+    );
+    assert_eq!(c2.len(), 5 + 19);
+    assert_eq!(
+        parse_sizes("5, 7,10:30:10").unwrap(),
+        vec![5, 7, 10, 20, 30]
+    );
+    assert_eq!(parse_sizes("1_000").unwrap(), vec![1000]);
+    for bad in ["", "0", "10,5", "10,10", "5:1:1", "1:5:0", "1:2", "x"] {
+        let e = parse_sizes(bad).unwrap_err().to_string();
+        assert!(e.starts_with("sizes:"), "{bad}: {e}");
+    }
+}
