@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use eval::simulate::execute;
+use eval::testset::GraspFilter;
 use eval::{Outcome, paper_sizes, parse_sizes, testset};
 use robot::{CollisionWorld, Robot};
 use scene::Scenario;
@@ -69,8 +70,8 @@ fn the_simulator_names_what_a_trajectory_touches_first() {
 fn test_scenes_are_seeded_solvable_and_ask_for_one_of_their_grasps() {
     let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
     let robot = robot();
-    let a = testset::draw(&sc, &robot, "2", 5_000_000, 24).unwrap();
-    let b = testset::draw(&sc, &robot, "2", 5_000_000, 24).unwrap();
+    let a = testset::draw(&sc, &robot, "2", 5_000_000, 24, GraspFilter::Approach).unwrap();
+    let b = testset::draw(&sc, &robot, "2", 5_000_000, 24, GraspFilter::Approach).unwrap();
     assert_eq!(a.cases.len(), 24);
     let seeds: Vec<u64> = a.cases.iter().map(|c| c.seed).collect();
     assert_eq!(seeds, b.cases.iter().map(|c| c.seed).collect::<Vec<_>>());
@@ -104,8 +105,22 @@ fn test_scenes_are_seeded_solvable_and_ask_for_one_of_their_grasps() {
     }
     // A skipped seed has no grasp candidate that passes.
     for &s in a.skipped.iter().take(3) {
-        assert!(testset::case(&sc, &robot, "2", s).unwrap().is_none());
+        assert!(
+            testset::case(&sc, &robot, "2", s, GraspFilter::Approach)
+                .unwrap()
+                .is_none()
+        );
     }
+    // Without the approach condition fewer seeds are skipped: a seed without any collision-free
+    // grasp IK is skipped by both filters.
+    let ik = testset::draw(&sc, &robot, "2", 5_000_000, 24, GraspFilter::Ik).unwrap();
+    assert!(ik.skipped.len() <= a.skipped.len());
+    assert!(
+        ik.skipped.iter().all(|s| a.skipped.contains(s)),
+        "{:?} {:?}",
+        ik.skipped,
+        a.skipped
+    );
 }
 
 #[test]

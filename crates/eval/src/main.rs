@@ -104,6 +104,10 @@ enum Command {
         /// First seed of the test scenes.
         #[arg(long, default_value_t = 1_000_000_000)]
         test_seed: u64,
+        /// The robot's grasp choice: `approach` (collision-free IK and a free straight approach)
+        /// or `ik` (collision-free IK only).
+        #[arg(long, default_value = "approach")]
+        grasp_filter: eval::testset::GraspFilter,
         /// k of the k-NN step.
         #[arg(long, default_value_t = 64)]
         k: usize,
@@ -196,6 +200,7 @@ fn run() -> Result<()> {
             data_dir,
             db_seed,
             test_seed,
+            grasp_filter,
             k,
             knn_from,
             verify_deadline_ms,
@@ -220,6 +225,7 @@ fn run() -> Result<()> {
             cfg.scenes = which.scenes;
             cfg.db_seed = db_seed;
             cfg.test_seed = test_seed;
+            cfg.grasp_filter = grasp_filter;
             cfg.k = k;
             cfg.knn_from = knn_from;
             cfg.verify_deadline = Duration::from_millis(verify_deadline_ms);

@@ -161,7 +161,8 @@ fn times(path: &Path, result: &SweepResult) -> DrawResult {
     if !lo.is_finite() {
         (lo, hi) = (0.01, 1.0);
     }
-    let y = (lo / 3.0)..(hi * 3.0);
+    // Room above the data for the legend.
+    let y = (lo / 3.0)..(hi * 40.0);
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
@@ -183,11 +184,8 @@ fn times(path: &Path, result: &SweepResult) -> DrawResult {
         .y_desc("milliseconds (log scale)")
         .x_label_formatter(&|x| format!("{x:.0}"))
         .y_label_formatter(&|y| {
-            if *y >= 1.0 {
-                format!("{y:.0}")
-            } else {
-                format!("{y:.3}")
-            }
+            let t = format!("{y:.3}");
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
         })
         .label_style((FAMILY, 16))
         .axis_desc_style((FAMILY, 18))

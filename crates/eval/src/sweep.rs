@@ -14,7 +14,7 @@ use serde::Serialize;
 use store::Store;
 
 use crate::simulate::{Execution, Outcome, execute, no_usable_sample};
-use crate::testset::{TestCase, TestSet};
+use crate::testset::{GraspFilter, TestCase, TestSet};
 use crate::{EvalError, Stats};
 
 /// What a sweep does.
@@ -32,6 +32,8 @@ pub struct SweepConfig {
     pub db_seed: u64,
     /// First seed of the test scenes (apart from the database's seeds).
     pub test_seed: u64,
+    /// How the robot picks its grasp in a test scene.
+    pub grasp_filter: GraspFilter,
     /// Where the databases live (`c{condition}-s{db_seed}.sqlite`).
     pub data_dir: PathBuf,
     /// `k` of the k-NN step (the paper's first extraction step).
@@ -60,6 +62,7 @@ impl SweepConfig {
             scenes: 300,
             db_seed: 0,
             test_seed: 1_000_000_000,
+            grasp_filter: GraspFilter::Approach,
             data_dir,
             k: QueryOptions::default().k,
             knn_from: 50_000,
@@ -206,7 +209,7 @@ pub struct SweepResult {
     pub database_scenes_tried: u64,
     /// Seconds spent building the database in this sweep (0 when it was reused).
     pub database_build_s: f64,
-    /// Test seeds skipped (no grasp candidate with a collision-free IK solution and approach).
+    /// Test seeds skipped (no grasp candidate passes the grasp filter).
     pub skipped_test_seeds: Vec<u64>,
     /// Last test seed used.
     pub last_test_seed: u64,
@@ -275,12 +278,20 @@ pub fn run(
         database_build_s
     ));
     // 2. The test set.
-    let set = crate::testset::draw(sc, robot, &cfg.condition, cfg.test_seed, cfg.scenes)?;
+    let set = crate::testset::draw(
+        sc,
+        robot,
+        &cfg.condition,
+        cfg.test_seed,
+        cfg.scenes,
+        cfg.grasp_filter,
+    )?;
     progress(&format!(
-        "test set: {} scenes from seed {} ({} seeds skipped: no grasp candidate with a collision-free IK solution and approach)",
+        "test set: {} scenes from seed {} ({} seeds skipped: no grasp candidate passes the {:?} filter)",
         set.cases.len(),
         cfg.test_seed,
-        set.skipped.len()
+        set.skipped.len(),
+        cfg.grasp_filter
     ));
     let worlds: Vec<CollisionWorld> = set
         .cases

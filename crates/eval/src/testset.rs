@@ -8,6 +8,10 @@
 //! `grasp.pregrasp_distance` along its approach axis, checked as the grasp planner checks it). A
 //! scene where no candidate passes cannot be grasped this way by any planner; it is skipped (and
 //! counted) and the next seed is drawn, so that every test scene can be solved.
+//!
+//! [`GraspFilter::Ik`] drops the approach condition (the paper's set-up has no grasp filter): then
+//! some requests ask for a grasp whose approach is blocked, which no planner solves with this grasp
+//! method, and the outcomes show what that costs.
 
 use std::sync::Arc;
 
@@ -18,6 +22,28 @@ use robot::{CollisionWorld, Environment, Iso, Robot};
 use scene::{Scenario, Scene, VoxelMap, random_scene};
 
 use crate::EvalError;
+
+/// How the robot picks its grasp among the scene's candidates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GraspFilter {
+    /// A collision-free IK solution and a free straight approach (a pick pipeline's filter).
+    #[default]
+    Approach,
+    /// A collision-free IK solution only.
+    Ik,
+}
+
+impl std::str::FromStr for GraspFilter {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "approach" => Ok(GraspFilter::Approach),
+            "ik" => Ok(GraspFilter::Ik),
+            _ => Err(format!("`{s}`: want approach or ik")),
+        }
+    }
+}
 
 /// One test scene and its request.
 #[derive(Clone, Debug)]
@@ -54,6 +80,7 @@ pub fn case(
     robot: &Arc<Robot>,
     condition: &str,
     seed: u64,
+    filter: GraspFilter,
 ) -> Result<Option<TestCase>, EvalError> {
     let scene = random_scene(sc, robot, condition, seed)?;
     let environment = scene.environment(sc)?;
@@ -81,9 +108,10 @@ pub fn case(
             continue;
         };
         let deadline = std::time::Instant::now() + std::time::Duration::from_secs(1);
-        if planner
-            .approach_near(&g.pose, &sol.joints, seed, deadline)
-            .is_ok()
+        if filter == GraspFilter::Ik
+            || planner
+                .approach_near(&g.pose, &sol.joints, seed, deadline)
+                .is_ok()
         {
             let map = scene.map(sc, false)?;
             return Ok(Some(TestCase {
@@ -108,6 +136,7 @@ pub fn draw(
     condition: &str,
     first_seed: u64,
     count: usize,
+    filter: GraspFilter,
 ) -> Result<TestSet, EvalError> {
     let mut cases = Vec::with_capacity(count);
     let mut skipped = Vec::new();
@@ -119,7 +148,7 @@ pub fn draw(
         next = seeds[seeds.len() - 1] + 1;
         let drawn: Vec<(u64, Option<TestCase>)> = seeds
             .par_iter()
-            .map(|&s| case(sc, robot, condition, s).map(|c| (s, c)))
+            .map(|&s| case(sc, robot, condition, s, filter).map(|c| (s, c)))
             .collect::<Result<_, _>>()?;
         for (s, c) in drawn {
             if cases.len() == count {

@@ -18,8 +18,13 @@
 //! Cartesian resolution `r` are checked against obstacles grown by `r / 2` (see
 //! [`CollisionWorld::with_margin`]): the transit against obstacles grown by half the transit
 //! resolution (5 mm by default), the approach — which ends with the fingers around the goal — by
-//! half the approach resolution (1 mm; the open fingers clear the mug by 4 mm). Self-collision between two moving links is checked at
-//! the checked states only.
+//! half the approach resolution (1 mm; the open fingers clear the mug by 4 mm). Self-collision
+//! between two moving links cannot be handled by growing obstacles, so every returned path (and
+//! every connection and re-aimed approach) is re-checked for self-collision alone at
+//! [`SELF_RESOLUTION`] before it is returned; a path that fails is not returned (the next IK
+//! solution is tried). Without this re-check, about 2 in 100,000 planned transits grazed the
+//! robot's own padded primitives between two 10 mm states (found by the evaluation's 1 mm
+//! execution check).
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -207,6 +212,9 @@ pub enum GraspPlannerError {
     },
 }
 
+/// Cartesian resolution (metres) of the self-collision re-check of every returned path.
+pub const SELF_RESOLUTION: f64 = 0.001;
+
 /// Plans grasps in one scene from one start configuration. Build once per scene, then call
 /// [`GraspPlanner::plan`] per target; it is `Sync`, so targets can be planned in parallel.
 #[derive(Debug)]
@@ -214,6 +222,8 @@ pub struct GraspPlanner {
     robot: Arc<Robot>,
     transit: CollisionWorld,
     approach: CollisionWorld,
+    /// The robot alone: the self-collision re-check.
+    alone: CollisionWorld,
     start: Vec<f64>,
     opts: GraspOptions,
 }
@@ -253,13 +263,35 @@ impl GraspPlanner {
                 margin: opts.plan.resolution / 2.0,
             });
         }
+        let alone = CollisionWorld::new(robot.clone(), &Environment::default())?;
         Ok(GraspPlanner {
             robot,
             transit,
             approach,
+            alone,
             start: start.to_vec(),
             opts,
         })
+    }
+
+    /// Whether every segment of `path` is free of self-collision at [`SELF_RESOLUTION`], and the
+    /// states checked.
+    ///
+    /// # Performance
+    /// About a microsecond per state; a planned HIRO transit has several hundred states at 1 mm.
+    pub fn self_collision_free(&self, path: &[Vec<f64>]) -> (bool, usize) {
+        let mut s = self.alone.scratch();
+        let mut checks = 0;
+        for w in path.windows(2) {
+            let m = self
+                .alone
+                .check_motion_unchecked(&w[0], &w[1], SELF_RESOLUTION, &mut s);
+            checks += m.states_checked;
+            if !m.valid {
+                return (false, checks);
+            }
+        }
+        (true, checks)
     }
 
     /// The world the transit is checked in (obstacles grown by half the transit resolution).
@@ -436,6 +468,15 @@ impl GraspPlanner {
             let pregrasp_index = short.path.len() - 1;
             let mut path = short.path;
             path.extend(approach.into_iter().skip(1));
+            let (free, checks) = self.self_collision_free(&path);
+            stats.collision_checks += checks;
+            if !free {
+                last_failure = GraspFailure::NoPath(format!(
+                    "the path grazes the robot itself between checked states (re-check at {} mm)",
+                    SELF_RESOLUTION * 1e3
+                ));
+                continue;
+            }
             let tt = Instant::now();
             let trajectory = time_parameterize(robot, &path, &opts.timing)
                 .map_err(|e| GraspFailure::Internal(e.to_string()))?;
@@ -493,7 +534,13 @@ impl GraspPlanner {
         let path = self
             .approach_path(target, &sol.joints, &mut stats)
             .map_err(GraspFailure::Approach)?;
-        Ok((path, stats.collision_checks))
+        let (free, checks) = self.self_collision_free(&path);
+        if !free {
+            return Err(GraspFailure::Approach(
+                "the approach grazes the robot itself between checked states".into(),
+            ));
+        }
+        Ok((path, stats.collision_checks + checks))
     }
 
     /// A checked transit path from `a` to `b` (both must be free in the transit world): the
@@ -520,19 +567,27 @@ impl GraspPlanner {
             e => GraspFailure::NoPath(e.to_string()),
         })?;
         let mut checks = planned.stats.collision_checks;
-        if planned.path.len() == 2 {
-            return Ok((planned.path, checks));
+        let path = if planned.path.len() == 2 {
+            planned.path
+        } else {
+            let short = shortcut(
+                &self.transit,
+                &planned.path,
+                self.opts.shortcut_iterations,
+                self.opts.plan.resolution,
+                seed,
+            )
+            .ok_or_else(|| GraspFailure::NoPath("shortcut re-validation failed".into()))?;
+            checks += short.collision_checks;
+            short.path
+        };
+        let (free, self_checks) = self.self_collision_free(&path);
+        if !free {
+            return Err(GraspFailure::NoPath(
+                "the connection grazes the robot itself between checked states".into(),
+            ));
         }
-        let short = shortcut(
-            &self.transit,
-            &planned.path,
-            self.opts.shortcut_iterations,
-            self.opts.plan.resolution,
-            seed,
-        )
-        .ok_or_else(|| GraspFailure::NoPath("shortcut re-validation failed".into()))?;
-        checks += short.collision_checks;
-        Ok((short.path, checks))
+        Ok((path, checks + self_checks))
     }
 
     /// The approach from the pre-grasp configuration to `grasp` (both included), checked.

@@ -16,7 +16,7 @@ pub mod timing;
 
 pub use grasp::{
     GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspPlannerError,
-    GraspStats,
+    GraspStats, SELF_RESOLUTION,
 };
 pub use rrt::{PlanError, PlanOptions, PlanStats, Planned, rrt_connect};
 pub use shortcut::{Shortened, shortcut};

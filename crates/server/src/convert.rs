@@ -308,7 +308,8 @@ pub const MAX_UPLOAD_ENTRIES: usize = 1_000;
 /// The store form of an upload, every entry and trajectory validated: the trajectory against the
 /// robot (joint names and order, counts, finite numbers, position/velocity/acceleration limits,
 /// strictly increasing time), ending on its goal pose (1 mm, 0.5°), and free of its own scene —
-/// checked at 2 mm against the exact obstacles, self-collision included (the store keeps only
+/// checked at 2 mm against the exact obstacles and at `planner::SELF_RESOLUTION` against the robot
+/// itself (the store keeps only
 /// self-collision-checked paths: see `retrieval::verify`).
 pub fn upload_entries(
     sc: &Scenario,
@@ -343,6 +344,8 @@ pub fn upload_entries(
                 ));
             }
             let world = robot::CollisionWorld::new(robot.clone(), &env)
+                .map_err(|err| ApiError::invalid(format!("{f}.scene"), err.to_string()))?;
+            let alone = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default())
                 .map_err(|err| ApiError::invalid(format!("{f}.scene"), err.to_string()))?;
             let mut trajectories = Vec::new();
             let mut tile = None;
@@ -403,6 +406,19 @@ pub fn upload_entries(
                     ));
                 }
                 for (j, w) in waypoints.windows(2).enumerate() {
+                    // The scene at 2 mm; the robot alone at the planner's self-collision
+                    // resolution, as planned paths are checked.
+                    let own = alone
+                        .check_motion_with(&w[0], &w[1], planner::SELF_RESOLUTION)
+                        .map_err(|err| {
+                            ApiError::invalid(format!("{g}.trajectory"), err.to_string())
+                        })?;
+                    if !own.valid {
+                        return Err(ApiError::invalid(
+                            format!("{g}.trajectory"),
+                            format!("collides with the robot itself after waypoint {j}"),
+                        ));
+                    }
                     let m = world
                         .check_motion_with(&w[0], &w[1], 0.002)
                         .map_err(|err| {
