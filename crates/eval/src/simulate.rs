@@ -116,6 +116,15 @@ pub fn execute(world: &CollisionWorld, points: &[&[f64]]) -> Result<Execution, E
     })
 }
 
+/// Executes a timed trajectory's points in `world`.
+pub fn execute_trajectory(
+    world: &CollisionWorld,
+    t: &robot::Trajectory,
+) -> Result<Execution, EvalError> {
+    let points: Vec<&[f64]> = t.points.iter().map(|p| p.positions.as_slice()).collect();
+    execute(world, &points)
+}
+
 /// The run of an engine that returned nothing.
 pub fn no_usable_sample() -> Execution {
     Execution {

@@ -13,7 +13,7 @@ use scene::Scenario;
 use serde::Serialize;
 use store::Store;
 
-use crate::simulate::{Execution, Outcome, execute, no_usable_sample};
+use crate::simulate::{Outcome, execute_trajectory, no_usable_sample};
 use crate::testset::{GraspFilter, TestCase, TestSet};
 use crate::{EvalError, Stats};
 
@@ -423,15 +423,10 @@ fn birrt_runs(
         let attempt = planner.plan(&c.goal, c.seed)?;
         let total_ms = 1e3 * t.elapsed().as_secs_f64();
         let (result, exec) = match &attempt.result {
-            Ok(p) => {
-                let points: Vec<&[f64]> = p
-                    .trajectory
-                    .points
-                    .iter()
-                    .map(|p| p.positions.as_slice())
-                    .collect();
-                ("planned".to_string(), execute(world, &points)?)
-            }
+            Ok(p) => (
+                "planned".to_string(),
+                execute_trajectory(world, &p.trajectory)?,
+            ),
             Err(f) => (f.code().to_string(), no_usable_sample()),
         };
         out.push(BirrtRun {
@@ -482,14 +477,8 @@ fn ask(
         let answer_ms = 1e3 * d.total_time.as_secs_f64();
         let run = match answer {
             Ok(p) => {
-                let points: Vec<&[f64]> = p
-                    .trajectory
-                    .points
-                    .iter()
-                    .map(|p| p.positions.as_slice())
-                    .collect();
-                let exec: Execution = execute(world, &points)?;
-                let last = points.last().copied().unwrap_or(&[]);
+                let exec = execute_trajectory(world, &p.trajectory)?;
+                let last = p.trajectory.points.last().map_or(&[][..], |q| &q.positions);
                 let (mm, deg) = end_error(robot, last, &c.goal)?;
                 let detail = serde_json::to_value(p.provenance)
                     .ok()

@@ -405,30 +405,26 @@ pub fn upload_entries(
                         "the trajectory does not move",
                     ));
                 }
+                // The scene at 2 mm; the robot alone at the planner's self-collision
+                // resolution, as planned paths are checked.
+                let checks = [
+                    (&world, 0.002, "its scene (or itself)"),
+                    (&alone, planner::SELF_RESOLUTION, "the robot itself"),
+                ];
                 for (j, w) in waypoints.windows(2).enumerate() {
-                    // The scene at 2 mm; the robot alone at the planner's self-collision
-                    // resolution, as planned paths are checked.
-                    let own = alone
-                        .check_motion_with(&w[0], &w[1], planner::SELF_RESOLUTION)
-                        .map_err(|err| {
-                            ApiError::invalid(format!("{g}.trajectory"), err.to_string())
-                        })?;
-                    if !own.valid {
-                        return Err(ApiError::invalid(
-                            format!("{g}.trajectory"),
-                            format!("collides with the robot itself after waypoint {j}"),
-                        ));
-                    }
-                    let m = world
-                        .check_motion_with(&w[0], &w[1], 0.002)
-                        .map_err(|err| {
-                            ApiError::invalid(format!("{g}.trajectory"), err.to_string())
-                        })?;
-                    if !m.valid {
-                        return Err(ApiError::invalid(
-                            format!("{g}.trajectory"),
-                            format!("collides with its scene (or itself) after waypoint {j}"),
-                        ));
+                    for (world, resolution, what) in checks {
+                        let m =
+                            world
+                                .check_motion_with(&w[0], &w[1], resolution)
+                                .map_err(|err| {
+                                    ApiError::invalid(format!("{g}.trajectory"), err.to_string())
+                                })?;
+                        if !m.valid {
+                            return Err(ApiError::invalid(
+                                format!("{g}.trajectory"),
+                                format!("collides with {what} after waypoint {j}"),
+                            ));
+                        }
                     }
                 }
                 let p = to_map * nalgebra::Point3::from(goal.translation.vector);
