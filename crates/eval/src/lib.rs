@@ -72,6 +72,22 @@ pub enum EvalError {
     Check(String),
 }
 
+/// The robot's `home`, where every stored trajectory and every test request starts.
+pub(crate) fn home(robot: &robot::Robot) -> Result<Vec<f64>, EvalError> {
+    ingest::plan::home(robot).map_err(|e| EvalError::Invalid {
+        field: "robot".into(),
+        message: e.to_string(),
+    })
+}
+
+/// The grasp planner's options with the scenario's pre-grasp stand-off (as the ingest plans).
+pub(crate) fn grasp_options(sc: &scene::Scenario) -> planner::GraspOptions {
+    planner::GraspOptions {
+        pregrasp_distance: sc.grasp.pregrasp_distance,
+        ..planner::GraspOptions::default()
+    }
+}
+
 /// Parses a list of database sizes: comma-separated numbers or `first:last:step` ranges
 /// (`100:1000:100,1500:7000:500`). The result is strictly increasing and positive.
 pub fn parse_sizes(spec: &str) -> Result<Vec<u64>, EvalError> {

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use planner::{GraspOptions, GraspPlanner};
 use retrieval::{Engine, Index, Mode, QueryOptions, Request, VerifyOptions};
-use robot::{CollisionWorld, Iso, Robot};
+use robot::{Iso, Robot};
 use scene::Scenario;
 use serde::Serialize;
 use store::Store;
@@ -293,13 +293,8 @@ pub fn run(
         set.skipped.len(),
         cfg.grasp_filter
     ));
-    let worlds: Vec<CollisionWorld> = set
-        .cases
-        .iter()
-        .map(|c| CollisionWorld::new(robot.clone(), &c.environment))
-        .collect::<Result<_, _>>()?;
     // 3. BiRRT from scratch.
-    let birrt = birrt_runs(sc, robot, cfg, &set, &worlds)?;
+    let birrt = birrt_runs(sc, robot, cfg, &set)?;
     let birrt_ms = Stats::of(&birrt.iter().map(|b| b.total_ms).collect::<Vec<_>>());
     let birrt_solved_ms = Stats::of(
         &birrt
@@ -326,7 +321,7 @@ pub fn run(
     for &size in &cfg.sizes {
         grow(&mut index, &st, size, &run_name)?;
         for &mode in &cfg.modes {
-            let mode_runs = ask(&engine, &index, cfg, mode, size, &set.cases, &worlds)?;
+            let mode_runs = ask(&engine, &index, cfg, mode, size, &set.cases)?;
             let mut row = row(size, mode, &mode_runs);
             row.k = Some(cfg.k_at(size)).filter(|&k| k != usize::MAX);
             progress(&format!(
@@ -405,19 +400,12 @@ fn birrt_runs(
     robot: &Arc<Robot>,
     cfg: &SweepConfig,
     set: &TestSet,
-    worlds: &[CollisionWorld],
 ) -> Result<Vec<BirrtRun>, EvalError> {
-    let home = ingest::plan::home(robot).map_err(|e| EvalError::Invalid {
-        field: "robot".into(),
-        message: e.to_string(),
-    })?;
-    let mut opts = GraspOptions {
-        pregrasp_distance: sc.grasp.pregrasp_distance,
-        ..GraspOptions::default()
-    };
+    let home = crate::home(robot)?;
+    let mut opts = crate::grasp_options(sc);
     opts.plan.timeout = cfg.birrt_deadline;
     let mut out = Vec::with_capacity(set.cases.len());
-    for (c, world) in set.cases.iter().zip(worlds) {
+    for c in &set.cases {
         let t = Instant::now();
         let planner = GraspPlanner::new(robot.clone(), &c.environment, &home, opts.clone())?;
         let attempt = planner.plan(&c.goal, c.seed)?;
@@ -425,7 +413,7 @@ fn birrt_runs(
         let (result, exec) = match &attempt.result {
             Ok(p) => (
                 "planned".to_string(),
-                execute_trajectory(world, &p.trajectory)?,
+                execute_trajectory(&c.world, &p.trajectory)?,
             ),
             Err(f) => (f.code().to_string(), no_usable_sample()),
         };
@@ -450,7 +438,6 @@ fn ask(
     mode: Mode,
     size: u64,
     cases: &[TestCase],
-    worlds: &[CollisionWorld],
 ) -> Result<Vec<Run>, EvalError> {
     let opts = QueryOptions {
         mode,
@@ -459,7 +446,7 @@ fn ask(
     };
     let robot = engine.robot();
     let mut out = Vec::with_capacity(cases.len());
-    for (c, world) in cases.iter().zip(worlds) {
+    for c in cases {
         let verify = VerifyOptions {
             seed: c.seed,
             deadline: cfg.verify_deadline,
@@ -477,7 +464,7 @@ fn ask(
         let answer_ms = 1e3 * d.total_time.as_secs_f64();
         let run = match answer {
             Ok(p) => {
-                let exec = execute_trajectory(world, &p.trajectory)?;
+                let exec = execute_trajectory(&c.world, &p.trajectory)?;
                 let last = p.trajectory.points.last().map_or(&[][..], |q| &q.positions);
                 let (mm, deg) = end_error(robot, last, &c.goal)?;
                 let detail = serde_json::to_value(p.provenance)

@@ -15,7 +15,7 @@
 
 use std::sync::Arc;
 
-use planner::{GraspOptions, GraspPlanner};
+use planner::GraspPlanner;
 use rayon::prelude::*;
 use robot::ik::{IkOptions, solve};
 use robot::{CollisionWorld, Environment, Iso, Robot};
@@ -54,6 +54,8 @@ pub struct TestCase {
     pub scene: Scene,
     /// Its exact obstacles (WAIST frame): table, goal object, obstacles.
     pub environment: Environment,
+    /// The robot in them, exact (no margins): where the simulator executes answers.
+    pub world: CollisionWorld,
     /// Its objects-arrangement map (goal excluded).
     pub map: VoxelMap,
     /// The requested grasp hand pose.
@@ -85,15 +87,12 @@ pub fn case(
     let scene = random_scene(sc, robot, condition, seed)?;
     let environment = scene.environment(sc)?;
     let world = CollisionWorld::new(robot.clone(), &environment)?;
-    let home = ingest::plan::home(robot).map_err(|e| EvalError::Invalid {
-        field: "robot".into(),
-        message: e.to_string(),
-    })?;
-    let grasp = GraspOptions {
-        pregrasp_distance: sc.grasp.pregrasp_distance,
-        ..GraspOptions::default()
-    };
-    let planner = GraspPlanner::new(robot.clone(), &environment, &home, grasp)?;
+    let planner = GraspPlanner::new(
+        robot.clone(),
+        &environment,
+        &crate::home(robot)?,
+        crate::grasp_options(sc),
+    )?;
     for (candidate, g) in scene.grasp_candidates(sc).into_iter().enumerate() {
         let opts = IkOptions {
             seed,
@@ -118,6 +117,7 @@ pub fn case(
                 seed,
                 scene,
                 environment,
+                world,
                 map,
                 goal: g.pose,
                 candidate,

@@ -407,10 +407,10 @@ impl Engine {
         };
         let coarse = Coarse::new(&self.robot, env, &verify.grasp)?;
         // The best candidates that passed the pose filter (at most `RANKED_POOL`), in the
-        // index's order (fewest swept overlaps, then S), the ones stored for this very goal first: their check is cheap and
-        // their stored approach is used as it is (the swept overlap is a conservative proxy, so
-        // an overlapping one is often free); the others need refinement. Then the first
-        // `candidates`.
+        // index's order (fewest swept overlaps, then S), the ones stored for this very goal
+        // first: their check is cheap and their stored approach is used as it is (the swept
+        // overlap is a conservative proxy, so an overlapping one is often free); the others need
+        // refinement. Then the first `candidates`.
         let pool = opts.k.min(RANKED_POOL).max(verify.candidates);
         let (ranked, rd) = index.ranked(req.map, &req.goal, opts, pool)?;
         d.retrieval = rd;

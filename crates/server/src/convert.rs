@@ -331,6 +331,9 @@ pub fn upload_entries(
         .map_err(|e| ApiError::new(wire::ErrorCode::Internal, e.to_string()))?;
     let to_map = sc.table_pose().inverse();
     let group = robot.group();
+    // The robot alone, for the self-collision check of every trajectory.
+    let alone = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default())
+        .map_err(|e| ApiError::new(wire::ErrorCode::Internal, e.to_string()))?;
     req.entries
         .iter()
         .enumerate()
@@ -344,8 +347,6 @@ pub fn upload_entries(
                 ));
             }
             let world = robot::CollisionWorld::new(robot.clone(), &env)
-                .map_err(|err| ApiError::invalid(format!("{f}.scene"), err.to_string()))?;
-            let alone = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default())
                 .map_err(|err| ApiError::invalid(format!("{f}.scene"), err.to_string()))?;
             let mut trajectories = Vec::new();
             let mut tile = None;
