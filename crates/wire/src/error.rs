@@ -19,6 +19,12 @@ pub enum ErrorCode {
     NotFound,
     /// The body is larger than the limit: HTTP 413, `OUT_OF_RANGE`.
     PayloadTooLarge,
+    /// A JSON body sent without `Content-Type: application/json`: HTTP 415,
+    /// `INVALID_ARGUMENT`.
+    UnsupportedMediaType,
+    /// The request (its headers or body) did not arrive within the server's timeout: HTTP 408,
+    /// `DEADLINE_EXCEEDED`.
+    RequestTimeout,
     /// Too many requests in flight, or the server is starting or stopping: HTTP 503,
     /// `UNAVAILABLE`.
     Unavailable,
@@ -30,13 +36,15 @@ pub enum ErrorCode {
 
 impl ErrorCode {
     /// Every code (for documentation and tests).
-    pub const ALL: [ErrorCode; 9] = [
+    pub const ALL: [ErrorCode; 11] = [
         ErrorCode::InvalidArgument,
         ErrorCode::BadRequest,
         ErrorCode::Unauthenticated,
         ErrorCode::PermissionDenied,
         ErrorCode::NotFound,
         ErrorCode::PayloadTooLarge,
+        ErrorCode::UnsupportedMediaType,
+        ErrorCode::RequestTimeout,
         ErrorCode::Unavailable,
         ErrorCode::DeadlineExceeded,
         ErrorCode::Internal,
@@ -51,6 +59,8 @@ impl ErrorCode {
             ErrorCode::PermissionDenied => "permission_denied",
             ErrorCode::NotFound => "not_found",
             ErrorCode::PayloadTooLarge => "payload_too_large",
+            ErrorCode::UnsupportedMediaType => "unsupported_media_type",
+            ErrorCode::RequestTimeout => "request_timeout",
             ErrorCode::Unavailable => "unavailable",
             ErrorCode::DeadlineExceeded => "deadline_exceeded",
             ErrorCode::Internal => "internal",
@@ -66,6 +76,8 @@ impl ErrorCode {
             ErrorCode::PermissionDenied => 403,
             ErrorCode::NotFound => 404,
             ErrorCode::PayloadTooLarge => 413,
+            ErrorCode::UnsupportedMediaType => 415,
+            ErrorCode::RequestTimeout => 408,
             ErrorCode::Unavailable => 503,
             ErrorCode::DeadlineExceeded => 504,
             ErrorCode::Internal => 500,
@@ -75,14 +87,18 @@ impl ErrorCode {
     /// The gRPC status code.
     pub fn grpc_code(self) -> tonic::Code {
         match self {
-            ErrorCode::InvalidArgument | ErrorCode::BadRequest => tonic::Code::InvalidArgument,
+            ErrorCode::InvalidArgument
+            | ErrorCode::BadRequest
+            | ErrorCode::UnsupportedMediaType => tonic::Code::InvalidArgument,
             ErrorCode::Unauthenticated => tonic::Code::Unauthenticated,
             ErrorCode::PermissionDenied => tonic::Code::PermissionDenied,
             ErrorCode::NotFound => tonic::Code::NotFound,
             // (What tonic itself answers for a message over the decoding limit.)
             ErrorCode::PayloadTooLarge => tonic::Code::OutOfRange,
             ErrorCode::Unavailable => tonic::Code::Unavailable,
-            ErrorCode::DeadlineExceeded => tonic::Code::DeadlineExceeded,
+            ErrorCode::DeadlineExceeded | ErrorCode::RequestTimeout => {
+                tonic::Code::DeadlineExceeded
+            }
             ErrorCode::Internal => tonic::Code::Internal,
         }
     }
@@ -156,6 +172,7 @@ impl ApiError {
                 code: self.code.name().into(),
                 field: self.field.clone(),
                 message: self.message.clone(),
+                request_id: None,
             },
         }
     }
@@ -220,8 +237,18 @@ mod tests {
         assert_eq!(e.to_status().code(), tonic::Code::InvalidArgument);
         for c in ErrorCode::ALL {
             let back = ErrorCode::from_grpc(c.grpc_code());
-            // BadRequest and InvalidArgument share INVALID_ARGUMENT.
-            assert!(back == c || (c, back) == (ErrorCode::BadRequest, ErrorCode::InvalidArgument));
+            // BadRequest and UnsupportedMediaType share INVALID_ARGUMENT with InvalidArgument,
+            // RequestTimeout shares DEADLINE_EXCEEDED.
+            assert!(
+                back == c
+                    || matches!(
+                        (c, back),
+                        (
+                            ErrorCode::BadRequest | ErrorCode::UnsupportedMediaType,
+                            ErrorCode::InvalidArgument
+                        ) | (ErrorCode::RequestTimeout, ErrorCode::DeadlineExceeded)
+                    )
+            );
         }
         let back = ApiError::from_status(&e.to_status());
         assert_eq!(

@@ -6,6 +6,7 @@
 //! **Architecture Invariant:** this crate knows no robot, geometry library or database: the
 //! thin client depends on it and must stay free of parry3d and SQLite.
 
+pub mod codec;
 pub mod convert;
 pub mod error;
 pub mod outcome;

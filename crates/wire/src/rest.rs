@@ -319,4 +319,8 @@ pub struct ErrorDetail {
     pub field: Option<String>,
     /// What is wrong, lowercase.
     pub message: String,
+    /// The server's id of the request (`x-request-id`), on errors that are the server's fault,
+    /// to find it in the server's log.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub request_id: Option<String>,
 }
