@@ -138,3 +138,9 @@ pub fn assert_trajectory_ok(robot: &Robot, exact: &CollisionWorld, t: &Trajector
     // The planner's own validation agrees.
     robot.validate_trajectory("trajectory", t).unwrap();
 }
+
+/// The repository's `assets/` (the robot and the scenario). Binaries take it from
+/// `--assets-dir` / `AAD_ASSETS_DIR`; only test code knows where the source tree is.
+pub fn assets() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets")
+}

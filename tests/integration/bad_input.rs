@@ -5,14 +5,14 @@ use std::sync::Arc;
 use aad_tests::{cuboid, env, table};
 use robot::acm::Acm;
 use robot::model::RobotModel;
-use robot::{CollisionWorld, Pose, Robot, RobotConfig, RobotError, SolidPrimitive, assets_dir};
+use robot::{CollisionWorld, Pose, Robot, RobotConfig, RobotError, SolidPrimitive};
 
 fn config() -> RobotConfig {
-    RobotConfig::from_file(&assets_dir().join("hiro/robot.toml")).unwrap()
+    RobotConfig::from_file(&aad_tests::assets().join("hiro/robot.toml")).unwrap()
 }
 
 fn model() -> RobotModel {
-    RobotModel::from_urdf_file(&assets_dir().join("hiro/hiro.urdf")).unwrap()
+    RobotModel::from_urdf_file(&aad_tests::assets().join("hiro/hiro.urdf")).unwrap()
 }
 
 #[test]
@@ -40,7 +40,7 @@ fn a_urdf_without_the_group_joints_is_rejected_by_name() {
 
 #[test]
 fn joint_vectors_of_the_wrong_length_non_finite_or_out_of_limits_are_rejected() {
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let err = robot.fk(&[0.0; 6]).unwrap_err().to_string();
     assert!(err.contains("expected 7") && err.contains("got 6"), "{err}");
     let err = robot
@@ -67,7 +67,7 @@ fn joint_vectors_of_the_wrong_length_non_finite_or_out_of_limits_are_rejected() 
 
 #[test]
 fn scene_objects_with_bad_dimensions_or_poses_are_rejected_by_field() {
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let mut bad = cuboid("b", [0.1, 0.1, 0.1], [0.4, 0.0, 0.0]);
     bad.shape = SolidPrimitive::cuboid(0.0, 0.1, 0.1);
     let err = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), bad.clone()])).unwrap_err();
@@ -140,7 +140,7 @@ fn urdf_collision_geometry_with_bad_sizes_or_meshes_is_rejected() {
 #[test]
 fn a_trajectory_that_breaks_a_rule_is_rejected_naming_the_field() {
     use planner::{TimingOptions, time_parameterize};
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let home = robot.named_pose("home").unwrap().to_vec();
     let mut b = home.clone();
     b[0] += 0.5;

@@ -6,10 +6,10 @@ use aad_tests::{cuboid, env, random_q, table};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use robot::acm::Acm;
-use robot::{CollisionWorld, Environment, Obstacle, Robot, SolidPrimitive, assets_dir};
+use robot::{CollisionWorld, Environment, Obstacle, Robot, SolidPrimitive};
 
 fn hiro() -> Arc<Robot> {
-    Arc::new(Robot::hiro().unwrap())
+    Arc::new(Robot::hiro(&aad_tests::assets()).unwrap())
 }
 
 #[test]
@@ -244,10 +244,10 @@ fn check_motion_steps_bound_the_cartesian_displacement() {
 
 #[test]
 fn the_committed_allowed_collision_matrix_is_current() {
-    let path = assets_dir().join("hiro/hiro.acm.toml");
+    let path = aad_tests::assets().join("hiro/hiro.acm.toml");
     let committed = Acm::from_file(&path).unwrap();
     let (samples, seed) = committed.provenance();
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let (fresh, report) = Acm::generate(robot.model(), samples, seed).unwrap();
     assert_eq!(
         fresh, committed,

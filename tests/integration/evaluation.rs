@@ -10,7 +10,7 @@ use robot::{CollisionWorld, Robot};
 use scene::Scenario;
 
 fn robot() -> Arc<Robot> {
-    Arc::new(Robot::hiro().unwrap())
+    Arc::new(Robot::hiro(&aad_tests::assets()).unwrap())
 }
 
 #[test]
@@ -68,7 +68,7 @@ fn the_simulator_names_what_a_trajectory_touches_first() {
 
 #[test]
 fn test_scenes_are_seeded_solvable_and_ask_for_one_of_their_grasps() {
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
     let robot = robot();
     let a = testset::draw(&sc, &robot, "2", 5_000_000, 24, GraspFilter::Approach).unwrap();
     let b = testset::draw(&sc, &robot, "2", 5_000_000, 24, GraspFilter::Approach).unwrap();

@@ -11,7 +11,7 @@ use robot::{CollisionWorld, Environment, Robot};
 
 #[test]
 fn group_fk_equals_full_model_fk() {
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     for _ in 0..500 {
         let q = random_q(&robot, &mut rng);
@@ -29,7 +29,7 @@ fn group_fk_equals_full_model_fk() {
 
 #[test]
 fn grasp_frame_sits_between_the_fingers_and_approaches_along_minus_x_of_j5() {
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let q = robot.named_pose("init").unwrap();
     let poses = robot.fk(q).unwrap();
     let m = robot.model();
@@ -59,7 +59,7 @@ fn grasp_frame_sits_between_the_fingers_and_approaches_along_minus_x_of_j5() {
 
 #[test]
 fn jacobian_matches_finite_differences() {
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let h = 1e-6;
     for _ in 0..100 {
@@ -85,7 +85,7 @@ fn jacobian_matches_finite_differences() {
 
 #[test]
 fn ik_round_trip_on_1000_random_collision_free_configurations() {
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let (mut tried, mut solved) = (0, 0);
@@ -122,7 +122,7 @@ fn ik_round_trip_on_1000_random_collision_free_configurations() {
 
 #[test]
 fn ik_returns_distinct_collision_free_solutions_and_is_reproducible() {
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let world =
         CollisionWorld::new(robot.clone(), &aad_tests::env(vec![aad_tests::table(-0.1)])).unwrap();
     let target = robot.grasp_pose(robot.named_pose("init").unwrap()).unwrap();
@@ -154,7 +154,7 @@ fn ik_returns_distinct_collision_free_solutions_and_is_reproducible() {
 
 #[test]
 fn ik_out_of_reach_finds_nothing() {
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     let target = robot::Pose {
         position: [2.0, 0.0, 0.0],
         orientation: [0.0, 0.0, 0.0, 1.0],
@@ -181,7 +181,7 @@ fn the_model_and_worlds_are_shareable_between_threads() {
     shareable::<CollisionWorld>();
     shareable::<robot::RobotModel>();
     // And used concurrently: four threads check the same configurations against one world.
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let world = Arc::new(
         CollisionWorld::new(robot.clone(), &aad_tests::env(vec![aad_tests::table(-0.1)])).unwrap(),
     );

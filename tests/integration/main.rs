@@ -6,7 +6,9 @@
 mod bad_input;
 mod collision;
 mod evaluation;
+mod fuzz;
 mod grasping;
+mod hardening;
 mod kinematics;
 mod planning;
 mod reference;

@@ -4,11 +4,11 @@
 use aad_tests::{dae_vertices, reference_urdf, shared_dir};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use robot::Robot;
 use robot::model::{Geometry, RobotModel};
-use robot::{Robot, assets_dir};
 
 fn our_model() -> RobotModel {
-    RobotModel::from_urdf_file(&assets_dir().join("hiro/hiro.urdf")).unwrap()
+    RobotModel::from_urdf_file(&aad_tests::assets().join("hiro/hiro.urdf")).unwrap()
 }
 
 #[test]
@@ -89,7 +89,7 @@ fn velocity_limits_are_the_published_controller_speeds() {
         let j = &ours.joints()[ours.joint_id(name).unwrap()];
         assert_eq!(j.limits.velocity, v, "{name}");
     }
-    let robot = Robot::hiro().unwrap();
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
     assert!(
         robot
             .group()

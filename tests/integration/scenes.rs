@@ -7,7 +7,7 @@ use robot::{CollisionWorld, Robot};
 use scene::{Placed, Scenario, Scene, random_scene};
 
 fn scenario() -> Scenario {
-    Scenario::from_file(&Scenario::default_path()).unwrap()
+    Scenario::from_assets(&aad_tests::assets()).unwrap()
 }
 
 #[test]
@@ -30,7 +30,7 @@ fn the_scenario_holds_the_papers_numbers() {
 #[test]
 fn random_scenes_are_reproducible_valid_and_never_overlap() {
     let sc = scenario();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     for condition in ["1", "2"] {
         for seed in 0..15 {
             let s = random_scene(&sc, &robot, condition, seed).unwrap();
@@ -99,7 +99,7 @@ fn random_scenes_are_reproducible_valid_and_never_overlap() {
 #[test]
 fn the_map_leaves_the_goal_out_unless_asked_and_the_robot_sees_every_object() {
     let sc = scenario();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let s = random_scene(&sc, &robot, "2", 3).unwrap();
     let without = s.map(&sc, false).unwrap();
     let with = s.map(&sc, true).unwrap();
@@ -124,7 +124,7 @@ fn the_map_leaves_the_goal_out_unless_asked_and_the_robot_sees_every_object() {
 #[test]
 fn bad_scenes_are_rejected_by_name() {
     let sc = scenario();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let good = random_scene(&sc, &robot, "1", 0).unwrap();
     let mut s = good.clone();
     s.obstacles[1].x = 0.9;
@@ -162,7 +162,7 @@ fn bad_scenes_are_rejected_by_name() {
 
 #[test]
 fn a_scenario_with_bad_sizes_or_names_is_rejected() {
-    let text = std::fs::read_to_string(Scenario::default_path()).unwrap();
+    let text = std::fs::read_to_string(aad_tests::assets().join("scenario.toml")).unwrap();
     let bad = text.replace(
         "dimensions = [0.065, 0.075]",
         "dimensions = [0.065, -0.075]",

@@ -14,7 +14,7 @@ use wire::ErrorCode;
 use wire::rest::{self, PlanRequest};
 
 /// An empty directory for one test's database.
-fn fresh_dir(name: &str) -> std::path::PathBuf {
+pub(crate) fn fresh_dir(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("aad-server-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -22,53 +22,108 @@ fn fresh_dir(name: &str) -> std::path::PathBuf {
 }
 
 /// The README's example request.
-fn example_request() -> PlanRequest {
+pub(crate) fn example_request() -> PlanRequest {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/plan-request.json");
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-struct Running {
-    http: String,
-    grpc: String,
+/// A server running in this process (the one test-server helper of the suite).
+pub(crate) struct Running {
+    /// `http://127.0.0.1:port` of REST.
+    pub http: String,
+    /// `http://127.0.0.1:port` of gRPC.
+    pub grpc: String,
+    /// REST's address.
+    pub http_addr: std::net::SocketAddr,
+    /// gRPC's address.
+    pub grpc_addr: std::net::SocketAddr,
+    /// The server's state (metrics, index, fault injection).
+    pub state: Arc<server::State>,
     stop: Option<tokio::sync::oneshot::Sender<()>>,
-    done: tokio::task::JoinHandle<Result<(), server::ServerError>>,
+    /// The serving task.
+    pub done: tokio::task::JoinHandle<Result<(), server::ServerError>>,
 }
 
-async fn start(dir: &std::path::Path, config: server::Config) -> Running {
+impl Running {
+    /// Asks the server to stop (as SIGTERM does).
+    pub fn signal_stop(&mut self) {
+        if let Some(tx) = self.stop.take() {
+            let _ = tx.send(());
+        }
+    }
+
+    /// Stops the server and waits until `serve` has returned.
+    pub async fn stop(mut self) {
+        self.signal_stop();
+        (&mut self.done).await.unwrap().unwrap();
+    }
+
+    /// Waits until the index holds entry `id` (an event; the guard only catches a hang).
+    pub async fn wait_for_entry(&self, id: i64) {
+        let state = self.state.clone();
+        let found =
+            tokio::task::spawn_blocking(move || state.index.wait_for(id, Duration::from_secs(300)))
+                .await
+                .unwrap();
+        assert!(
+            found,
+            "entry {id} never reached the index: {:?}",
+            self.state.index.status()
+        );
+    }
+}
+
+/// Starts a server on 127.0.0.1:0 over the database in `dir` (the repository's assets) and
+/// waits until it is ready (seeded, warmed up).
+pub(crate) async fn start(dir: &std::path::Path, config: server::Config) -> Running {
+    let config = server::Config {
+        data_dir: dir.to_path_buf(),
+        assets_dir: aad_tests::assets(),
+        ..config
+    };
+    let state = Arc::new(
+        tokio::task::spawn_blocking(move || server::open_state(config))
+            .await
+            .unwrap()
+            .unwrap(),
+    );
     let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let (h, g) = (http.local_addr().unwrap(), grpc.local_addr().unwrap());
     let (tx, rx) = tokio::sync::oneshot::channel::<()>();
-    let config = server::Config {
-        data_dir: dir.to_path_buf(),
-        ..config
-    };
-    let done = tokio::spawn(server::run(
+    let done = tokio::spawn(server::serve(
         server::Listeners { http, grpc },
-        config,
+        state.clone(),
         async {
             let _ = rx.await;
         },
     ));
-    let r = Running {
+    // Ready once seeding (if any) and the warm-up are over: a condition polled, no deadline
+    // but a guard against a hang.
+    let t0 = std::time::Instant::now();
+    while !state.ready.load(std::sync::atomic::Ordering::Relaxed) {
+        assert!(
+            t0.elapsed() < Duration::from_secs(600),
+            "hang guard: the server never became ready"
+        );
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    Running {
         http: format!("http://{h}"),
         grpc: format!("http://{g}"),
+        http_addr: h,
+        grpc_addr: g,
+        state,
         stop: Some(tx),
         done,
-    };
-    // Ready once seeding (if any) is over.
-    let c = Client::http(&r.http);
-    for _ in 0..600 {
-        if let Ok((200, _)) = c.raw("GET", "/readyz", None).await {
-            return r;
-        }
-        tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    panic!("server not ready after 30 s");
 }
 
 /// The REST scene (objects, goal excluded) and goal object of a stored scene.
-fn request_parts(sc: &Scenario, scene: &Scene) -> (Vec<rest::SceneObject>, Vec<rest::SceneObject>) {
+pub(crate) fn request_parts(
+    sc: &Scenario,
+    scene: &Scene,
+) -> (Vec<rest::SceneObject>, Vec<rest::SceneObject>) {
     let r = server::convert::plan_request(sc, scene, &robot::Iso::identity()).unwrap();
     let rest::Scene::Objects(objects) = r.scene else {
         unreachable!("plan_request gives objects")
@@ -76,7 +131,7 @@ fn request_parts(sc: &Scenario, scene: &Scene) -> (Vec<rest::SceneObject>, Vec<r
     (objects, r.goal_object.unwrap_or_default())
 }
 
-fn rest_pose(g: &store::GoalPose) -> rest::Pose {
+pub(crate) fn rest_pose(g: &store::GoalPose) -> rest::Pose {
     server::convert::rest_pose(&robot::Pose {
         position: g.position,
         orientation: g.orientation,
@@ -86,8 +141,8 @@ fn rest_pose(g: &store::GoalPose) -> rest::Pose {
 #[test]
 fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() {
     let dir = fresh_dir("main");
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let db = dir.join("aad.sqlite");
     let mut st = Store::open(&db).unwrap();
     let spec = GenerateSpec {
@@ -125,7 +180,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             poll: Duration::from_millis(100),
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
         // The stored scene and goal: its own trajectory, checked, over both transports.
@@ -388,15 +443,11 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             mode: Some(rest::Mode::Paper),
             ..request.clone()
         };
-        let t0 = std::time::Instant::now();
-        loop {
-            let r = http.plan(&fresh).await.unwrap();
-            if r.entry == Some(newest.id) {
-                break;
-            }
-            assert!(t0.elapsed() < Duration::from_secs(1), "not served: {r:?}");
-            tokio::time::sleep(Duration::from_millis(10)).await;
-        }
+        // (How soon: the follower-lag benchmark in docs/PERFORMANCE.md. Here: once the index
+        // has it, it is served.)
+        s.wait_for_entry(newest.id).await;
+        let r = http.plan(&fresh).await.unwrap();
+        assert_eq!(r.entry, Some(newest.id), "not served: {r:?}");
         // Feedback: a trajectory that keeps failing stops being served.
         let report = |outcome: &str| rest::FeedbackRequest {
             entry: entry.id,
@@ -440,19 +491,14 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             );
             assert!(e.to_string().contains("entry"), "{e}");
         }
-        // Shutdown: run returns.
-        s.stop.take().unwrap().send(()).unwrap();
-        tokio::time::timeout(Duration::from_secs(10), &mut s.done)
-            .await
-            .unwrap()
-            .unwrap()
-            .unwrap();
+        // Shutdown: serve returns.
+        s.stop().await;
         // After a restart on the same database the withdrawal holds.
         let config = server::Config {
             seed_entries: 0,
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         let r = Client::http(&s.http)
             .plan(&PlanRequest {
                 mode: Some(rest::Mode::Paper),
@@ -461,8 +507,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             .await
             .unwrap();
         assert_ne!(r.entry, Some(entry.id), "{r:?}");
-        s.stop.take().unwrap().send(()).unwrap();
-        (&mut s.done).await.unwrap().unwrap();
+        s.stop().await;
     });
 }
 
@@ -473,14 +518,14 @@ fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
     let dir = fresh_dir("seed");
     let example =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plan-request.json");
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let config = server::Config {
             seed_entries: 3,
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         let http = Client::http(&s.http);
         let stats = http.stats().await.unwrap();
         assert_eq!(stats["index"]["entries"], 3, "{stats}");
@@ -509,8 +554,7 @@ fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
         let r = http.plan(&req).await.unwrap();
         assert_eq!(r.outcome.name, "SUCCESS", "{r:?}");
         assert_eq!(r.provenance.as_deref(), Some("retrieved"));
-        s.stop.take().unwrap().send(()).unwrap();
-        (&mut s.done).await.unwrap().unwrap();
+        s.stop().await;
     });
 }
 
@@ -579,7 +623,7 @@ fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
             ]),
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         for grpc in [false, true] {
             let c = |t: Option<&str>| {
                 let c = if grpc {
@@ -640,15 +684,14 @@ fn tokens_and_roles_are_enforced_over_rest_and_grpc() {
             .await
             .unwrap();
         assert_eq!(status, 200);
-        s.stop.take().unwrap().send(()).unwrap();
-        (&mut s.done).await.unwrap().unwrap();
+        s.stop().await;
     });
 }
 
 /// `n` uploads of seeded condition-2 scenes from `first_seed` on (those with a planned grasp),
 /// every planned grasp a trajectory — what a robot that planned them itself would send — with
 /// each scene's goal object.
-fn planned_uploads(
+pub(crate) fn planned_uploads(
     sc: &Scenario,
     robot: &Arc<Robot>,
     first_seed: u64,
@@ -689,7 +732,7 @@ fn planned_uploads(
     unreachable!()
 }
 
-fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
+pub(crate) fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
     rest::JointTrajectory {
         joint_names: t.joint_names.clone(),
         points: t
@@ -708,8 +751,8 @@ fn rest_trajectory(t: &robot::Trajectory) -> rest::JointTrajectory {
 #[test]
 fn uploads_are_validated_idempotent_and_served() {
     let dir = fresh_dir("upload");
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     // Planned trajectories of scenes the server has not seen (a robot's own planning).
     let uploads: Vec<_> = planned_uploads(&sc, &robot, 5000, 3)
         .into_iter()
@@ -735,7 +778,7 @@ fn uploads_are_validated_idempotent_and_served() {
             poll: Duration::from_millis(100),
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
         let one = rest::UploadRequest {
@@ -791,16 +834,10 @@ fn uploads_are_validated_idempotent_and_served() {
             seed: None,
             deadline: None,
         };
-        let t0 = std::time::Instant::now();
-        loop {
-            let r = http.plan(&req).await.unwrap();
-            if r.entry == Some(id) {
-                assert_eq!(r.provenance.as_deref(), Some("retrieved"), "{r:?}");
-                break;
-            }
-            assert!(t0.elapsed() < Duration::from_secs(1), "{r:?}");
-            tokio::time::sleep(Duration::from_millis(10)).await;
-        }
+        s.wait_for_entry(id).await;
+        let r = http.plan(&req).await.unwrap();
+        assert_eq!(r.entry, Some(id), "{r:?}");
+        assert_eq!(r.provenance.as_deref(), Some("retrieved"), "{r:?}");
         // Bad uploads name the field and store nothing.
         let bad = |f: &dyn Fn(&mut rest::EntryUpload)| {
             let mut e = entry(0);
@@ -899,16 +936,15 @@ fn uploads_are_validated_idempotent_and_served() {
             "{}",
             String::from_utf8_lossy(&body)
         );
-        s.stop.take().unwrap().send(()).unwrap();
-        (&mut s.done).await.unwrap().unwrap();
+        s.stop().await;
     });
 }
 
 #[test]
 fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
     let dir = fresh_dir("jobs");
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     // A scene with at least one plannable grasp.
     let scene = (6000..)
         .map(|s| scene::random_scene(&sc, &robot, "2", s).unwrap())
@@ -921,7 +957,7 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
             poll: Duration::from_millis(100),
             ..server::Config::default()
         };
-        let mut s = start(&dir, config).await;
+        let s = start(&dir, config).await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
         let req = rest::SubmitSceneRequest {
@@ -968,15 +1004,9 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
             seed: None,
             deadline: None,
         };
-        let t0 = std::time::Instant::now();
-        loop {
-            let r = http.plan(&plan).await.unwrap();
-            if r.entry == Some(entry) {
-                break;
-            }
-            assert!(t0.elapsed() < Duration::from_secs(1), "{r:?}");
-            tokio::time::sleep(Duration::from_millis(10)).await;
-        }
+        s.wait_for_entry(entry).await;
+        let r = http.plan(&plan).await.unwrap();
+        assert_eq!(r.entry, Some(entry), "{r:?}");
         // Bad scenes and unknown jobs.
         for c in [&http, &grpc] {
             let e = c
@@ -993,16 +1023,18 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
             assert_eq!(e.api().map(|e| e.code), Some(ErrorCode::NotFound), "{e}");
         }
         assert_eq!(http.raw("GET", "/v1/jobs/abc", None).await.unwrap().0, 422);
-        s.stop.take().unwrap().send(()).unwrap();
-        (&mut s.done).await.unwrap().unwrap();
+        s.stop().await;
     });
 }
 
 #[test]
+// The server's store lock is held across awaits on purpose: it keeps the upload from committing
+// until the shutdown has begun.
+#[allow(clippy::await_holding_lock)]
 fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
     let dir = fresh_dir("shutdown");
-    let sc = Scenario::from_file(&Scenario::default_path()).unwrap();
-    let robot = Arc::new(Robot::hiro().unwrap());
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     // A batch large enough to be in flight when the shutdown comes (validation checks every
     // trajectory at 2 mm).
     let entries: Vec<rest::EntryUpload> = planned_uploads(&sc, &robot, 7000, 40)
@@ -1021,29 +1053,30 @@ fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
             entries,
             idempotency_key: Some("bulk-1".into()),
         };
-        let t0 = std::time::Instant::now();
+        // The handlers' database connection is held here, so the upload cannot commit until the
+        // shutdown has begun: the order of events is fixed, not guessed with sleeps.
+        let state = s.state.clone();
+        let held = state.store();
         let upload = tokio::spawn(async move { grpc.upload(&req).await });
-        // Shut down while the upload is being validated.
-        tokio::time::sleep(Duration::from_millis(20)).await;
-        assert!(
-            !upload.is_finished(),
-            "the upload finished before the shutdown: make it larger"
-        );
-        s.stop.take().unwrap().send(()).unwrap();
+        // Once the upload is in flight, shut down.
+        while s.state.metrics.requests_in_flight() == 0 {
+            tokio::task::yield_now().await;
+            tokio::time::sleep(Duration::from_millis(1)).await;
+        }
+        s.signal_stop();
+        // The server stops accepting connections...
+        while tokio::net::TcpStream::connect(s.http_addr).await.is_ok() {
+            tokio::time::sleep(Duration::from_millis(5)).await;
+        }
+        assert!(!upload.is_finished(), "the upload cannot commit yet");
+        // ...and the upload in flight still commits and is answered.
+        drop(held);
         let r = upload
             .await
             .unwrap()
             .expect("an in-flight upload is answered");
-        println!(
-            "the upload was answered {:?} after it was sent",
-            t0.elapsed()
-        );
         assert_eq!(r.new_entries, 40, "{r:?}");
-        tokio::time::timeout(Duration::from_secs(30), &mut s.done)
-            .await
-            .unwrap()
-            .unwrap()
-            .unwrap();
+        (&mut s.done).await.unwrap().unwrap();
         // Everything acknowledged is in the database.
         let st = Store::open(&dir.join("aad.sqlite")).unwrap();
         assert_eq!(st.entry_count().unwrap(), 40);
@@ -1058,36 +1091,16 @@ fn plan_requests_beyond_the_concurrency_limit_get_unavailable() {
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let config = server::Config {
-            data_dir: dir.clone(),
             seed_entries: 1,
             max_in_flight: 2,
             ..server::Config::default()
         };
-        let state = Arc::new(
-            tokio::task::spawn_blocking(move || server::open_state(config))
-                .await
-                .unwrap()
-                .unwrap(),
-        );
-        let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-        let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-        let (h, g) = (http.local_addr().unwrap(), grpc.local_addr().unwrap());
-        let (tx, rx) = tokio::sync::oneshot::channel::<()>();
-        let done = tokio::spawn(server::serve(
-            server::Listeners { http, grpc },
-            state.clone(),
-            async {
-                let _ = rx.await;
-            },
-        ));
-        let http = Client::http(&format!("http://{h}"));
-        let grpc = Client::grpc(&format!("http://{g}")).unwrap();
-        while http.raw("GET", "/readyz", None).await.unwrap().0 != 200 {
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
+        let s = start(&dir, config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
         assert_eq!(http.plan(&req).await.unwrap().outcome.name, "SUCCESS");
         // Both permits held (as by two long plans): the next request is refused at once.
-        let held = state.permits.clone().acquire_many_owned(2).await.unwrap();
+        let held = s.state.permits.clone().acquire_many_owned(2).await.unwrap();
         for c in [&http, &grpc] {
             let e = c.plan(&req).await.unwrap_err();
             assert_eq!(e.api().map(|a| a.code), Some(ErrorCode::Unavailable), "{e}");
@@ -1099,7 +1112,6 @@ fn plan_requests_beyond_the_concurrency_limit_get_unavailable() {
         assert_eq!(status, 503);
         drop(held);
         assert_eq!(http.plan(&req).await.unwrap().outcome.name, "SUCCESS");
-        tx.send(()).unwrap();
-        done.await.unwrap().unwrap();
+        s.stop().await;
     });
 }

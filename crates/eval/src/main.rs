@@ -32,7 +32,10 @@ use serde_json::{Value, json};
     about = "Reproduces the paper's evaluation (Section VI) in every retrieval mode"
 )]
 struct Cli {
-    /// The scenario file; defaults to assets/scenario.toml of this source tree.
+    /// The assets directory (the robot in `hiro/`, `scenario.toml`).
+    #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets", global = true)]
+    assets_dir: PathBuf,
+    /// The scenario file (default: `scenario.toml` of the assets directory).
     #[arg(long, env = "AAD_SCENARIO", global = true)]
     scenario: Option<PathBuf>,
     #[command(subcommand)]
@@ -193,7 +196,11 @@ fn meta() -> Value {
 
 fn run() -> Result<()> {
     let cli = Cli::parse();
-    let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
+    let sc = Scenario::from_file(
+        &cli.scenario
+            .clone()
+            .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
+    )?;
     match cli.command {
         Command::Sweep {
             which,
@@ -219,7 +226,7 @@ fn run() -> Result<()> {
                     .build_global()
                     .context("--threads")?;
             }
-            let robot = Arc::new(Robot::hiro()?);
+            let robot = Arc::new(Robot::hiro(&cli.assets_dir)?);
             let mut cfg = SweepConfig::new(&which.condition, which.sizes()?, data_dir);
             cfg.modes = which.modes.clone();
             cfg.scenes = which.scenes;

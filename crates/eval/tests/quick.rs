@@ -19,7 +19,14 @@ fn dir(name: &str) -> PathBuf {
 }
 
 fn eval(args: &[&str]) -> (bool, serde_json::Value, String) {
-    let out = Command::new(BIN).args(args).output().unwrap();
+    let out = Command::new(BIN)
+        .env(
+            "AAD_ASSETS_DIR",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+        )
+        .args(args)
+        .output()
+        .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     let v = serde_json::from_str(&stdout)

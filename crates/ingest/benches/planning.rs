@@ -28,8 +28,18 @@ struct Case {
 }
 
 fn bench(c: &mut Criterion) {
-    let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
-    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let sc = Scenario::from_assets(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets"
+    )))
+    .expect("scenario");
+    let robot = Arc::new(
+        Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .expect("robot"),
+    );
     let home = robot.named_pose("home").expect("home").to_vec();
     let opts = GraspOptions {
         pregrasp_distance: sc.grasp.pregrasp_distance,

@@ -100,6 +100,8 @@ pub struct FollowStatus {
 pub struct LiveIndex {
     index: std::sync::Arc<std::sync::RwLock<retrieval::Index>>,
     status: std::sync::Arc<std::sync::Mutex<FollowStatus>>,
+    /// Signalled with `status` whenever the follower changed it.
+    changed: std::sync::Arc<std::sync::Condvar>,
     stop: std::sync::Arc<std::sync::atomic::AtomicBool>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
@@ -136,16 +138,19 @@ impl LiveIndex {
         let index = std::sync::Arc::new(std::sync::RwLock::new(index));
         let status = std::sync::Arc::new(std::sync::Mutex::new(status));
         let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let changed = std::sync::Arc::new(std::sync::Condvar::new());
         let thread = {
-            let (index, status, stop) = (index.clone(), status.clone(), stop.clone());
+            let (index, status, stop, changed) =
+                (index.clone(), status.clone(), stop.clone(), changed.clone());
             std::thread::Builder::new()
                 .name("index-follower".into())
-                .spawn(move || follow(&store, &index, &status, &stop, poll))
+                .spawn(move || follow(&store, &index, &status, &changed, &stop, poll))
                 .map_err(|e| format!("cannot start the index follower: {e}"))?
         };
         Ok(LiveIndex {
             index,
             status,
+            changed,
             stop,
             thread: Some(thread),
         })
@@ -166,6 +171,40 @@ impl LiveIndex {
             .write()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
             .withdraw(id, ordinal)
+    }
+
+    /// Asks the follower to look at the store now instead of at its next poll.
+    pub fn refresh(&self) {
+        if let Some(t) = &self.thread {
+            t.thread().unpark();
+        }
+    }
+
+    /// Waits until the index holds every entry up to sequence number `id` (true), or `timeout`
+    /// passes (false) — an event to wait on, for callers that must not guess with sleeps.
+    /// The wait is only a guard against a hang; the follower is woken at once.
+    pub fn wait_for(&self, id: i64, timeout: std::time::Duration) -> bool {
+        let end = std::time::Instant::now() + timeout;
+        let mut s = self
+            .status
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        loop {
+            if s.last_id >= id {
+                return true;
+            }
+            let now = std::time::Instant::now();
+            if now >= end {
+                return false;
+            }
+            self.refresh();
+            // Woken by the follower after every change (and at least every poll).
+            s = self
+                .changed
+                .wait_timeout(s, (end - now).min(std::time::Duration::from_millis(100)))
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .0;
+        }
     }
 
     /// The follower's counters.
@@ -191,6 +230,7 @@ fn follow(
     store: &store::Store,
     index: &std::sync::RwLock<retrieval::Index>,
     status: &std::sync::Mutex<FollowStatus>,
+    changed: &std::sync::Condvar,
     stop: &std::sync::atomic::AtomicBool,
     poll: std::time::Duration,
 ) {
@@ -205,6 +245,7 @@ fn follow(
             Ok(f) => f,
             Err(e) => {
                 status.lock().unwrap_or_else(PoisonError::into_inner).error = Some(e.to_string());
+                changed.notify_all();
                 continue;
             }
         };
@@ -242,6 +283,8 @@ fn follow(
             let mut s = status.lock().unwrap_or_else(PoisonError::into_inner);
             s.entries = n;
             s.last_id = last;
+            drop(s);
+            changed.notify_all();
             if error.is_some() {
                 break;
             }
@@ -250,5 +293,7 @@ fn follow(
         s.refreshes += 1;
         s.max_write_hold = s.max_write_hold.max(max_hold);
         s.error = error;
+        drop(s);
+        changed.notify_all();
     }
 }

@@ -34,7 +34,10 @@ use serde_json::{Value, json};
     about = "Plans grasp trajectories for table scenes (JSON out)"
 )]
 struct Cli {
-    /// The scenario file; defaults to assets/scenario.toml of this source tree.
+    /// The assets directory (the robot in `hiro/`, `scenario.toml`).
+    #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets", global = true)]
+    assets_dir: PathBuf,
+    /// The scenario file (default: `scenario.toml` of the assets directory).
     #[arg(long, env = "AAD_SCENARIO", global = true)]
     scenario: Option<PathBuf>,
     #[command(subcommand)]
@@ -351,8 +354,12 @@ fn grasp_json(g: &GraspResult) -> Value {
 
 fn run() -> Result<()> {
     let cli = Cli::parse();
-    let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
-    let robot = Arc::new(Robot::hiro()?);
+    let sc = Scenario::from_file(
+        &cli.scenario
+            .clone()
+            .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
+    )?;
+    let robot = Arc::new(Robot::hiro(&cli.assets_dir)?);
     let out = match cli.command {
         Command::Generate {
             condition,

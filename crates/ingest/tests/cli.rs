@@ -7,6 +7,10 @@ use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_aad-ingest"))
+        .env(
+            "AAD_ASSETS_DIR",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+        )
         .args(args)
         .output()
         .expect("run aad-ingest");
@@ -180,6 +184,10 @@ fn query_answers_a_stored_scene_from_the_database_in_every_mode() {
         let mut all = vec!["query", "--db", db, "--condition", "2", "--seed", &seed];
         all.extend(args);
         let out = Command::new(env!("CARGO_BIN_EXE_aad-ingest"))
+            .env(
+                "AAD_ASSETS_DIR",
+                concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+            )
             .args(&all)
             .output()
             .unwrap();

@@ -12,7 +12,12 @@ use std::time::Instant;
 use store::{JobState, Store};
 
 fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_aad-ingest"))
+    let mut c = Command::new(env!("CARGO_BIN_EXE_aad-ingest"));
+    c.env(
+        "AAD_ASSETS_DIR",
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+    );
+    c
 }
 
 fn run(args: &[&str]) -> serde_json::Value {

@@ -145,8 +145,18 @@ fn build(sc: &Scenario, robot: &Robot, templates: &[Template], n: usize, spread:
 }
 
 fn bench(c: &mut Criterion) {
-    let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
-    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let sc = Scenario::from_assets(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets"
+    )))
+    .expect("scenario");
+    let robot = Arc::new(
+        Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .expect("robot"),
+    );
     let home = robot.named_pose("home").expect("home").to_vec();
     let t0 = std::time::Instant::now();
     let templates = templates(&sc, &robot, &home);

@@ -482,6 +482,8 @@ impl Engine {
             Err(e) => return Err(RetrievalError::Internal(e.to_string())),
         };
         d.collision_checks += attempt.stats.collision_checks;
+        // The planner timed the trajectory itself.
+        d.timing_time = attempt.stats.timing_time;
         match attempt.result {
             Ok(p) => Ok(Ok(Plan {
                 provenance: Provenance::Planned,

@@ -25,7 +25,10 @@ use serde_json::json;
     about = "HIRO kinematics and collision checks (JSON in, JSON out)"
 )]
 struct Cli {
-    /// The robot configuration (robot.toml); defaults to the HIRO assets of this source tree.
+    /// The assets directory (the robot in `hiro/`, `scenario.toml`).
+    #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets", global = true)]
+    assets_dir: PathBuf,
+    /// The robot configuration (robot.toml; default: `hiro/robot.toml` of the assets directory).
     #[arg(long, env = "AAD_ROBOT_CONFIG", global = true)]
     config: Option<PathBuf>,
     #[command(subcommand)]
@@ -95,7 +98,7 @@ fn main() {
 fn config_path(cli: &Cli) -> PathBuf {
     cli.config
         .clone()
-        .unwrap_or_else(|| robot::assets_dir().join("hiro/robot.toml"))
+        .unwrap_or_else(|| cli.assets_dir.join("hiro/robot.toml"))
 }
 
 fn json_arg(arg: &str) -> Result<String> {

@@ -35,7 +35,13 @@ fn main() {
     let shared = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
     let urdf = shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config/models/HiroNX.urdf");
     let reference = RobotModel::from_urdf_file(&urdf).unwrap();
-    let robot = Arc::new(robot::Robot::hiro().unwrap());
+    let robot = Arc::new(
+        robot::Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .unwrap(),
+    );
     let world = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default()).unwrap();
     let ours = robot.model();
     // One trimesh per link, in the link frame (triangles are consecutive vertex triples).

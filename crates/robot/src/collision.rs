@@ -1270,7 +1270,13 @@ mod tests {
 
     #[test]
     fn waist_ring_pruning_keeps_every_pair_that_can_touch() {
-        let robot = Arc::new(Robot::hiro().unwrap());
+        let robot = Arc::new(
+            Robot::hiro(std::path::Path::new(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../assets"
+            )))
+            .unwrap(),
+        );
         let cm = robot.collision_model();
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let mut pruned = 0;

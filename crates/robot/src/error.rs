@@ -112,5 +112,21 @@ pub enum RobotError {
     FixedPoseInCollision(String, String),
 }
 
+impl RobotError {
+    /// The input field an error names (`joints[2]`, `trajectory.points[3].positions`), if it is
+    /// about one.
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            RobotError::WrongJointCount { field, .. }
+            | RobotError::NonFinite { field, .. }
+            | RobotError::OutOfLimits { field, .. }
+            | RobotError::NonUnitQuaternion { field, .. }
+            | RobotError::InvalidShape { field, .. }
+            | RobotError::InvalidTrajectory { field, .. } => Some(field),
+            _ => None,
+        }
+    }
+}
+
 /// Shorthand for results of this crate.
 pub type Result<T, E = RobotError> = std::result::Result<T, E>;

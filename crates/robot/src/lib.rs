@@ -31,5 +31,5 @@ pub use environment::{Environment, Obstacle, SolidPrimitive, SolidPrimitiveType}
 pub use error::{Result, RobotError};
 pub use math::{Iso, Pose};
 pub use model::RobotModel;
-pub use robot::{PlanningGroup, Robot, RobotConfig, assets_dir};
+pub use robot::{PlanningGroup, Robot, RobotConfig};
 pub use trajectory::{Trajectory, TrajectoryPoint};

@@ -93,19 +93,12 @@ pub struct Robot {
     collision: CollisionModel,
 }
 
-/// Directory of the assets: `AAD_ASSETS_DIR` if set (an installed binary), else the source
-/// tree's `<workspace>/assets`.
-pub fn assets_dir() -> PathBuf {
-    // An installed binary (a container image) points at its copy; a source tree uses its own.
-    std::env::var_os("AAD_ASSETS_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets"))
-}
-
 impl Robot {
-    /// Loads the HIRO robot from `assets/hiro/robot.toml` in the source tree.
-    pub fn hiro() -> Result<Self> {
-        Self::load(&assets_dir().join("hiro/robot.toml"))
+    /// Loads the HIRO robot from `hiro/robot.toml` of an assets directory (the repository's
+    /// `assets/`; binaries take it from `--assets-dir` / `AAD_ASSETS_DIR`). The crate reads no
+    /// environment and knows no path of its own.
+    pub fn hiro(assets_dir: &Path) -> Result<Self> {
+        Self::load(&assets_dir.join("hiro/robot.toml"))
     }
 
     /// Loads a robot from a `robot.toml` file (URDF and ACM paths relative to it).

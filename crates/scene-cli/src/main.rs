@@ -22,7 +22,10 @@ use serde_json::json;
     about = "Random table scenes and their voxel maps (JSON out)"
 )]
 struct Cli {
-    /// The scenario file; defaults to assets/scenario.toml of this source tree.
+    /// The assets directory (the robot in `hiro/`, `scenario.toml`).
+    #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets", global = true)]
+    assets_dir: PathBuf,
+    /// The scenario file (default: `scenario.toml` of the assets directory).
     #[arg(long, env = "AAD_SCENARIO", global = true)]
     scenario: Option<PathBuf>,
     #[command(subcommand)]
@@ -72,10 +75,14 @@ fn main() {
 
 fn run() -> Result<()> {
     let cli = Cli::parse();
-    let sc = Scenario::from_file(&cli.scenario.clone().unwrap_or_else(Scenario::default_path))?;
+    let sc = Scenario::from_file(
+        &cli.scenario
+            .clone()
+            .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
+    )?;
     let out = match cli.command {
         Command::Random { condition, seed } => {
-            let robot = Arc::new(Robot::hiro()?);
+            let robot = Arc::new(Robot::hiro(&cli.assets_dir)?);
             serde_json::to_value(random_scene(&sc, &robot, &condition, seed)?)?
         }
         Command::Voxels { scene, with_goal } => {
@@ -101,7 +108,7 @@ fn run() -> Result<()> {
             count,
             seed,
         } => {
-            let robot = Arc::new(Robot::hiro()?);
+            let robot = Arc::new(Robot::hiro(&cli.assets_dir)?);
             let mut sizes = Vec::new();
             let mut voxels = Vec::new();
             for s in seed..seed + count {

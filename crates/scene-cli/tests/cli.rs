@@ -6,6 +6,10 @@ use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, serde_json::Value) {
     let out = Command::new(env!("CARGO_BIN_EXE_aad-scene"))
+        .env(
+            "AAD_ASSETS_DIR",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+        )
         .args(args)
         .output()
         .unwrap();

@@ -16,9 +16,19 @@ use scene::{
 
 fn bench(c: &mut Criterion) {
     // 64 seeded condition-2 scenes of the scenario: the mug (body + handle) and 4 obstacles.
-    let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
+    let sc = Scenario::from_assets(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets"
+    )))
+    .expect("scenario");
     let spec = sc.grid().expect("grid");
-    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let robot = Arc::new(
+        Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .expect("robot"),
+    );
     let tables: Vec<Scene> = (0..64)
         .map(|s| random_scene(&sc, &robot, "2", s).expect("scene"))
         .collect();

@@ -2,7 +2,7 @@
 //! space, tiles, the object catalog, the grasp and the sampling ranges of the two conditions.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use nalgebra::{Translation3, UnitQuaternion};
 use robot::environment::{SolidPrimitive, SolidPrimitiveType};
@@ -133,9 +133,9 @@ pub struct PlacementSpec {
 }
 
 impl Scenario {
-    /// The scenario shipped with the source tree.
-    pub fn default_path() -> PathBuf {
-        robot::assets_dir().join("scenario.toml")
+    /// The scenario of an assets directory (`<assets_dir>/scenario.toml`).
+    pub fn from_assets(assets_dir: &Path) -> Result<Self> {
+        Self::from_file(&assets_dir.join("scenario.toml"))
     }
 
     /// Loads and validates a scenario file.

@@ -45,7 +45,18 @@ fn finite(field: &str, v: f64) -> Result<f64, ApiError> {
     }
 }
 
-/// A REST pose as the robot's, validated (finite, unit quaternion within 1e-6).
+/// A robot input error as an API error naming its field (`fallback` when it names none), the
+/// message without the field.
+pub fn robot_error(e: &robot::RobotError, fallback: &str) -> ApiError {
+    let text = e.to_string();
+    match e.field() {
+        Some(f) => ApiError::invalid(f, text.strip_prefix(&format!("{f}: ")).unwrap_or(&text)),
+        None => ApiError::invalid(fallback, text),
+    }
+}
+
+/// A REST pose as the robot's, validated (finite; a unit quaternion within
+/// `robot::math::QUATERNION_NORM_TOLERANCE`, 1e-3, then normalised).
 pub fn pose(p: &rest::Pose, field: &str) -> Result<Iso, ApiError> {
     let (t, q) = (p.position, p.orientation);
     for (name, v) in [("x", t.x), ("y", t.y), ("z", t.z)] {
@@ -59,7 +70,7 @@ pub fn pose(p: &rest::Pose, field: &str) -> Result<Iso, ApiError> {
         orientation: [q.x, q.y, q.z, q.w],
     }
     .to_iso(field)
-    .map_err(|e| ApiError::invalid(format!("{field}.orientation"), e.to_string()))
+    .map_err(|e| robot_error(&e, &format!("{field}.orientation")))
 }
 
 fn objects(
@@ -224,7 +235,7 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
     if let Some(s) = &r.start {
         robot
             .validate("start", s)
-            .map_err(|e| ApiError::invalid("start", e.to_string()))?;
+            .map_err(|e| robot_error(&e, "start"))?;
     }
     let (map, mut environment, points_outside) = scene_inputs(sc, &r.scene, "scene")?;
     if let Some(g) = &r.goal_object {
@@ -369,9 +380,7 @@ pub fn upload_entries(
                 };
                 robot
                     .validate_trajectory(&format!("{g}.trajectory"), &traj)
-                    .map_err(|err| {
-                        ApiError::new(wire::ErrorCode::InvalidArgument, err.to_string())
-                    })?;
+                    .map_err(|err| robot_error(&err, &format!("{g}.trajectory")))?;
                 if traj.joint_names != group.joint_names {
                     return Err(ApiError::invalid(
                         format!("{g}.trajectory.joint_names"),

@@ -127,31 +127,40 @@ impl Planner for Service {
     }
 }
 
-/// Serves gRPC on `listener` until `shutdown`.
-pub async fn serve(
-    state: Arc<State>,
-    listener: tokio::net::TcpListener,
-    shutdown: impl std::future::Future<Output = ()> + Send,
-) -> Result<(), tonic::transport::Error> {
+/// The gRPC services: `aad.v1.Planner`, health, reflection (`v1` and `v1alpha`: many tools —
+/// older grpcurl, grpc_cli, Python's reflection stubs — speak only the latter).
+pub async fn routes(state: Arc<State>) -> tonic::service::Routes {
     let (reporter, health) = tonic_health::server::health_reporter();
     reporter.set_serving::<PlannerServer<Service>>().await;
-    // Reflection (grpcurl, Postman): our service and the health service.
-    let reflection = tonic_reflection::server::Builder::configure()
-        .register_encoded_file_descriptor_set(wire::FILE_DESCRIPTOR_SET)
-        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+    let reflection = || {
+        tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(wire::FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+    };
+    let v1 = reflection()
         .build_v1()
+        .expect("the compiled descriptor sets are valid");
+    let v1alpha = reflection()
+        .build_v1alpha()
         .expect("the compiled descriptor sets are valid");
     let limit = state.config.max_body_bytes;
     let planner = PlannerServer::new(Service { state })
         .max_decoding_message_size(limit)
         .max_encoding_message_size(limit);
-    tonic::transport::Server::builder()
-        .add_service(health)
-        .add_service(reflection)
+    tonic::service::Routes::new(health)
+        .add_service(v1)
+        .add_service(v1alpha)
         .add_service(planner)
-        .serve_with_incoming_shutdown(
-            tokio_stream::wrappers::TcpListenerStream::new(listener),
-            shutdown,
-        )
-        .await
+        .prepare()
+}
+
+/// The answer of a handler that panicked: `INTERNAL` with the request id (see `crate::serve`).
+pub fn panic_response(request_id: &str) -> axum::http::Response<tonic::body::Body> {
+    let mut status = Status::internal(format!(
+        "the server failed while answering this request (a bug; it is logged under request id {request_id})"
+    ));
+    if let Ok(v) = request_id.parse() {
+        status.metadata_mut().insert("x-request-id", v);
+    }
+    status.into_http()
 }

@@ -18,6 +18,7 @@ pub mod grpc;
 pub mod http;
 pub mod metrics;
 pub mod ops;
+pub mod serve;
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -35,6 +36,8 @@ use scene::Scenario;
 pub struct Config {
     /// Where the database lives (`<data_dir>/aad.sqlite`).
     pub data_dir: PathBuf,
+    /// The assets: the robot (`hiro/robot.toml`) and the scenario (`scenario.toml`).
+    pub assets_dir: PathBuf,
     /// Entries to generate when the database is empty (0: none).
     pub seed_entries: u64,
     /// Largest request body or gRPC message, bytes.
@@ -47,18 +50,22 @@ pub struct Config {
     pub poll: Duration,
     /// Bearer tokens and their roles (none: every caller may do everything; loopback only).
     pub tokens: auth::Tokens,
+    /// Connection limits and timeouts, and the shutdown grace period.
+    pub timeouts: serve::Timeouts,
 }
 
 impl Default for Config {
     fn default() -> Self {
         Config {
             data_dir: PathBuf::from("data"),
+            assets_dir: PathBuf::from("assets"),
             seed_entries: 200,
             max_body_bytes: 8 << 20,
             max_in_flight: 64,
             deadline: Duration::from_secs(2),
             poll: Duration::from_millis(200),
             tokens: auth::Tokens::default(),
+            timeouts: serve::Timeouts::default(),
         }
     }
 }
@@ -88,7 +95,16 @@ pub struct State {
     /// Permits for plan requests.
     pub permits: Arc<tokio::sync::Semaphore>,
     /// Counters and latencies.
-    pub metrics: metrics::Metrics,
+    pub metrics: Arc<metrics::Metrics>,
+    /// Permits for open connections (both ports).
+    pub connections: Arc<tokio::sync::Semaphore>,
+    /// Test-only fault injection: [`Fault::PanicInHandler`] or [`Fault::PanicInTask`] makes the
+    /// next plan request panic there. No request can set it; `aad-server` never does.
+    pub fault: std::sync::atomic::AtomicU8,
+    /// The OpenAPI document this server answers (see `http::openapi_document`).
+    pub openapi: String,
+    /// What the warm-up before ready did: `{"requests", "seconds"}`.
+    pub warm_up: std::sync::Mutex<Option<serde_json::Value>>,
     /// Whether the starter set has been generated (or was not needed).
     pub ready: AtomicBool,
     /// Seeding progress: entries stored so far of the starter set.
@@ -102,6 +118,18 @@ impl std::fmt::Debug for State {
             .field("index", &self.index)
             .finish()
     }
+}
+
+/// Faults a test can inject through [`State::fault`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Fault {
+    /// None (always, outside tests).
+    None = 0,
+    /// The next plan request panics in its async handler.
+    PanicInHandler = 1,
+    /// The next plan request panics on the blocking pool.
+    PanicInTask = 2,
 }
 
 /// The listeners [`run`] serves.
@@ -129,8 +157,8 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
     let err = |e: &dyn std::fmt::Display| ServerError::Startup(e.to_string());
     std::fs::create_dir_all(&config.data_dir)
         .map_err(|e| ServerError::Startup(format!("{}: {e}", config.data_dir.display())))?;
-    let scenario = Scenario::from_file(&Scenario::default_path()).map_err(|e| err(&e))?;
-    let robot = Arc::new(Robot::hiro().map_err(|e| err(&e))?);
+    let scenario = Scenario::from_assets(&config.assets_dir).map_err(|e| err(&e))?;
+    let robot = Arc::new(Robot::hiro(&config.assets_dir).map_err(|e| err(&e))?);
     // Creates the file and applies the migrations before the follower opens it.
     let db = store::Store::open(&config.database()).map_err(|e| err(&e))?;
     let index = ingest::index::new_index(&scenario, &robot).map_err(|e| err(&e))?;
@@ -138,13 +166,19 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
     let engine = Engine::new(robot.clone()).map_err(|e| err(&e))?;
     Ok(State {
         permits: Arc::new(tokio::sync::Semaphore::new(config.max_in_flight.max(1))),
+        connections: Arc::new(tokio::sync::Semaphore::new(
+            config.timeouts.max_connections.max(1),
+        )),
+        fault: std::sync::atomic::AtomicU8::new(Fault::None as u8),
+        openapi: http::openapi_document(config.tokens.enabled()),
         config,
         robot,
         scenario,
         engine,
         index,
         store: std::sync::Mutex::new(db),
-        metrics: metrics::Metrics::default(),
+        metrics: Arc::new(metrics::Metrics::default()),
+        warm_up: std::sync::Mutex::new(None),
         ready: AtomicBool::new(false),
         seeded: std::sync::atomic::AtomicU64::new(0),
     })
@@ -182,13 +216,82 @@ pub fn seed(state: &State) -> Result<(), ServerError> {
         eprintln!();
         tracing::info!("starter set stored");
     }
-    // Ready when the index holds everything stored now (the follower polls).
-    let stored = st.entry_count().map_err(|e| err(&e))? as usize;
-    while state.index.read().len() < stored {
-        std::thread::sleep(std::time::Duration::from_millis(10));
+    // Ready when the index holds everything stored now, and the plan path is warm.
+    let last = st.stats().map_err(|e| err(&e))?.last_sequence;
+    while !state
+        .index
+        .wait_for(last, std::time::Duration::from_secs(5))
+    {
+        tracing::warn!(
+            "waiting for the index to load entry {last}: {:?}",
+            state.index.status()
+        );
     }
+    warm_up(state, &st);
     state.ready.store(true, Ordering::Relaxed);
     Ok(())
+}
+
+/// Answers one request in every mode before the server says it is ready, so that the first
+/// robot's plan does not pay for first-touch costs (page faults of the index and the engine,
+/// the planner's first allocations): a stored scene and goal when there is one, else the hand
+/// at `home` in an empty scene.
+fn warm_up(state: &State, st: &store::Store) {
+    let t0 = std::time::Instant::now();
+    let first = st.load_page(0, 1).ok().and_then(|mut v| v.pop());
+    let request = first.and_then(|e| {
+        let g = e.trajectories.first()?.goal;
+        let goal = robot::Pose {
+            position: g.position,
+            orientation: g.orientation,
+        }
+        .to_iso("goal")
+        .ok()?;
+        match e.scene.as_deref().map(serde_json::from_str::<scene::Scene>) {
+            Some(Ok(scene)) => convert::plan_request(&state.scenario, &scene, &goal).ok(),
+            _ => Some(empty_scene_request(&goal)),
+        }
+    });
+    let request = request.or_else(|| {
+        let home = state.robot.named_pose("home")?;
+        let goal = state.robot.grasp_pose(home).ok()?;
+        Some(empty_scene_request(&goal))
+    });
+    let Some(mut request) = request else {
+        return;
+    };
+    let mut answered = 0;
+    for mode in [
+        wire::rest::Mode::Paper,
+        wire::rest::Mode::Swept,
+        wire::rest::Mode::Verified,
+    ] {
+        request.mode = Some(mode);
+        match ops::plan_blocking(state, &request, state.config.deadline) {
+            Ok(_) => answered += 1,
+            Err(e) => tracing::warn!("warm-up request failed: {e}"),
+        }
+    }
+    tracing::info!("plan path warmed up in {:?}", t0.elapsed());
+    *state
+        .warm_up
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(serde_json::json!({
+        "requests": answered,
+        "seconds": t0.elapsed().as_secs_f64(),
+    }));
+}
+
+fn empty_scene_request(goal: &robot::Iso) -> wire::rest::PlanRequest {
+    wire::rest::PlanRequest {
+        scene: wire::rest::Scene::Objects(Vec::new()),
+        goal: convert::rest_pose(&robot::Pose::from_iso(goal)),
+        goal_object: None,
+        mode: None,
+        start: None,
+        seed: None,
+        deadline: None,
+    }
 }
 
 /// Serves REST on `listeners.http` and gRPC on `listeners.grpc` until `shutdown` completes, then
@@ -224,9 +327,6 @@ pub async fn serve(
         shutdown.await;
         let _ = stop_tx.send(true);
     });
-    let stopped = |mut rx: tokio::sync::watch::Receiver<bool>| async move {
-        let _ = rx.wait_for(|v| *v).await;
-    };
     let addr = |l: &tokio::net::TcpListener| l.local_addr().ok();
     let (http_addr, grpc_addr): (Option<SocketAddr>, Option<SocketAddr>) =
         (addr(&listeners.http), addr(&listeners.grpc));
@@ -235,10 +335,30 @@ pub async fn serve(
     if let (Some(h), Some(g)) = (http_addr, grpc_addr) {
         eprintln!("aad-server listening: http={h} grpc={g}");
     }
-    let http = axum::serve(listeners.http, http::router(state.clone()))
-        .with_graceful_shutdown(stopped(stop_rx.clone()));
-    let grpc = grpc::serve(state.clone(), listeners.grpc, stopped(stop_rx));
-    let (h, g) = tokio::join!(http, grpc);
+    let t = state.config.timeouts;
+    let rest = serve::serve_connections(
+        "http",
+        listeners.http,
+        http::router(state.clone()),
+        serve::Protocols::Auto,
+        t,
+        state.connections.clone(),
+        state.metrics.clone(),
+        http::panic_response,
+        stop_rx.clone(),
+    );
+    let grpc = serve::serve_connections(
+        "grpc",
+        listeners.grpc,
+        grpc::routes(state.clone()).await,
+        serve::Protocols::Http2,
+        t,
+        state.connections.clone(),
+        state.metrics.clone(),
+        grpc::panic_response,
+        stop_rx,
+    );
+    let (h, g) = tokio::join!(rest, grpc);
     h.map_err(|e| ServerError::Serve(format!("http: {e}")))?;
     g.map_err(|e| ServerError::Serve(format!("grpc: {e}")))?;
     Ok(())

@@ -22,6 +22,9 @@ struct Cli {
     /// Directory of the database (`aad.sqlite`), created if missing.
     #[arg(long, env = "AAD_DATA_DIR", default_value = "data")]
     data_dir: PathBuf,
+    /// The assets directory: the robot (`hiro/robot.toml`) and the scenario (`scenario.toml`).
+    #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets")]
+    assets_dir: PathBuf,
     /// REST address.
     #[arg(long, env = "AAD_HTTP_ADDR", default_value = "127.0.0.1:8080")]
     http_addr: SocketAddr,
@@ -41,9 +44,33 @@ struct Cli {
     /// Without it the server only binds loopback addresses.
     #[arg(long, env = "AAD_TOKENS_FILE")]
     tokens_file: Option<PathBuf>,
-    /// Default and largest plan deadline, milliseconds.
+    /// Default and largest plan deadline, milliseconds (a larger requested one is clamped).
     #[arg(long, env = "AAD_DEADLINE_MS", default_value_t = 2000)]
     deadline_ms: u64,
+    /// A request's headers (and a new connection's first request) must arrive within this,
+    /// milliseconds.
+    #[arg(long, env = "AAD_HEADER_TIMEOUT_MS", default_value_t = 10_000)]
+    header_timeout_ms: u64,
+    /// A request body must arrive within this (REST) and may not stall longer (both ports),
+    /// milliseconds.
+    #[arg(long, env = "AAD_BODY_TIMEOUT_MS", default_value_t = 30_000)]
+    body_timeout_ms: u64,
+    /// A connection without a request in flight is closed after this, milliseconds.
+    #[arg(long, env = "AAD_IDLE_TIMEOUT_MS", default_value_t = 60_000)]
+    idle_timeout_ms: u64,
+    /// HTTP/2 keep-alive PING interval, milliseconds.
+    #[arg(long, env = "AAD_KEEPALIVE_INTERVAL_MS", default_value_t = 20_000)]
+    keepalive_interval_ms: u64,
+    /// An unanswered HTTP/2 keep-alive PING closes the connection after this, milliseconds.
+    #[arg(long, env = "AAD_KEEPALIVE_TIMEOUT_MS", default_value_t = 10_000)]
+    keepalive_timeout_ms: u64,
+    /// Most open client connections, both ports together (more are closed at once).
+    #[arg(long, env = "AAD_MAX_CONNECTIONS", default_value_t = 1024)]
+    max_connections: usize,
+    /// On SIGTERM/SIGINT, how long requests in flight may take to finish before the remaining
+    /// connections are closed, milliseconds.
+    #[arg(long, env = "AAD_SHUTDOWN_GRACE_MS", default_value_t = 10_000)]
+    shutdown_grace_ms: u64,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -66,7 +93,7 @@ enum Command {
 fn requests(cli: &Cli, count: usize, mode: &str) -> Result<()> {
     let mode: wire::rest::Mode = serde_json::from_value(serde_json::Value::String(mode.into()))
         .with_context(|| format!("--mode: `{mode}` is not paper, swept or verified"))?;
-    let sc = scene::Scenario::from_file(&scene::Scenario::default_path())?;
+    let sc = scene::Scenario::from_assets(&cli.assets_dir)?;
     let db = cli.data_dir.join("aad.sqlite");
     let entries = store::Store::open(&db)
         .with_context(|| format!("cannot open {}", db.display()))?
@@ -93,8 +120,19 @@ fn requests(cli: &Cli, count: usize, mode: &str) -> Result<()> {
     Ok(())
 }
 
-#[tokio::main]
-async fn main() -> Result<()> {
+fn main() -> Result<()> {
+    // Built by hand, not `#[tokio::main]`: at exit a plan or the seeding may still run on the
+    // blocking pool, and dropping a runtime would wait for it without bound.
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("cannot start the async runtime")?;
+    let result = rt.block_on(serve());
+    rt.shutdown_timeout(Duration::from_secs(1));
+    result
+}
+
+async fn serve() -> Result<()> {
     tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
@@ -132,13 +170,39 @@ async fn main() -> Result<()> {
     let grpc = tokio::net::TcpListener::bind(cli.grpc_addr)
         .await
         .with_context(|| format!("cannot bind {}", cli.grpc_addr))?;
+    for (flag, v) in [
+        ("--header-timeout-ms", cli.header_timeout_ms),
+        ("--body-timeout-ms", cli.body_timeout_ms),
+        ("--idle-timeout-ms", cli.idle_timeout_ms),
+        ("--keepalive-interval-ms", cli.keepalive_interval_ms),
+        ("--keepalive-timeout-ms", cli.keepalive_timeout_ms),
+        ("--deadline-ms", cli.deadline_ms),
+    ] {
+        if v == 0 {
+            bail!("{flag}: must be at least 1 millisecond");
+        }
+    }
+    if cli.max_connections == 0 {
+        bail!("--max-connections: must be at least 1");
+    }
+    let ms = Duration::from_millis;
     let config = server::Config {
         data_dir: cli.data_dir,
+        assets_dir: cli.assets_dir,
         seed_entries: cli.seed_entries,
         max_body_bytes: cli.max_body_bytes,
         max_in_flight: cli.max_in_flight,
         deadline: Duration::from_millis(cli.deadline_ms),
         tokens,
+        timeouts: server::serve::Timeouts {
+            header: ms(cli.header_timeout_ms),
+            body: ms(cli.body_timeout_ms),
+            idle: ms(cli.idle_timeout_ms),
+            keepalive_interval: ms(cli.keepalive_interval_ms),
+            keepalive: ms(cli.keepalive_timeout_ms),
+            max_connections: cli.max_connections,
+            grace: ms(cli.shutdown_grace_ms),
+        },
         ..server::Config::default()
     };
     let shutdown = async {
@@ -148,7 +212,7 @@ async fn main() -> Result<()> {
             _ = tokio::signal::ctrl_c() => {}
             _ = term.recv() => {}
         }
-        tracing::info!("shutting down: finishing the requests in flight");
+        tracing::info!("shutting down: no new connections; finishing the requests in flight");
     };
     server::run(server::Listeners { http, grpc }, config, shutdown).await?;
     Ok(())

@@ -22,19 +22,53 @@ fn db_error(e: store::StoreError) -> ApiError {
     }
 }
 
+/// A task of the blocking pool that failed: a panic is counted and logged like a handler's.
+fn task_failed(state: &State, e: tokio::task::JoinError) -> ApiError {
+    if e.is_panic() {
+        state.metrics.panicked();
+        let id = crate::serve::request_id().unwrap_or_default();
+        tracing::error!(request_id = %id, "blocking task panicked: {e}");
+    }
+    ApiError::new(
+        ErrorCode::Internal,
+        "the server failed while answering this request (a bug; it is logged under the request id)",
+    )
+}
+
 /// Runs blocking work (SQLite, validation with collision checks) on tokio's blocking pool.
 async fn blocking<T: Send + 'static>(
+    state: &Arc<State>,
     f: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(f).await.map_err(|e| {
-        ApiError::new(
-            ErrorCode::Internal,
-            format!("the blocking task failed: {e}"),
-        )
-    })?
+    tokio::task::spawn_blocking(f)
+        .await
+        .map_err(|e| task_failed(state, e))?
+}
+
+/// Checks an idempotency key: 1 to 200 characters.
+fn idempotency_key(key: Option<&str>) -> Result<(), ApiError> {
+    match key {
+        Some(k) if k.is_empty() || k.chars().count() > 200 => Err(ApiError::invalid(
+            "idempotency_key",
+            format!("must be 1 to 200 characters, got {}", k.chars().count()),
+        )),
+        _ => Ok(()),
+    }
 }
 
 impl State {
+    /// Whether the test-only fault `f` is set (then cleared).
+    fn take_fault(&self, f: crate::Fault) -> bool {
+        self.fault
+            .compare_exchange(
+                f as u8,
+                crate::Fault::None as u8,
+                Ordering::Relaxed,
+                Ordering::Relaxed,
+            )
+            .is_ok()
+    }
+
     /// The handlers' database connection.
     pub fn store(&self) -> std::sync::MutexGuard<'_, store::Store> {
         // A panic while holding it cannot leave a transaction open (rusqlite rolls back on drop).
@@ -57,19 +91,28 @@ pub async fn plan(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, 
     result
 }
 
-async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, ApiError> {
-    let deadline = match req.deadline {
-        None => state.config.deadline,
+/// The deadline of a request: the server's when absent, clamped to it (never above), refused
+/// when not a positive finite number of seconds.
+fn deadline(state: &State, requested: Option<f64>) -> Result<Duration, ApiError> {
+    let max = state.config.deadline;
+    match requested {
+        None => Ok(max),
+        // Clamped before the conversion: `Duration` cannot hold 1e20 s.
         Some(d) if d.is_finite() && d > 0.0 => {
-            Duration::from_secs_f64(d).min(state.config.deadline)
+            Ok(Duration::from_secs_f64(d.min(max.as_secs_f64())))
         }
-        Some(d) => {
-            return Err(ApiError::invalid(
-                "deadline",
-                format!("must be positive and finite (seconds), got {d}"),
-            ));
-        }
-    };
+        Some(d) => Err(ApiError::invalid(
+            "deadline",
+            format!("must be positive and finite (seconds), got {d}"),
+        )),
+    }
+}
+
+async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse, ApiError> {
+    let deadline = deadline(state, req.deadline)?;
+    if state.take_fault(crate::Fault::PanicInHandler) {
+        panic!("test-only fault: a panic in the plan handler");
+    }
     let permit = state.permits.clone().try_acquire_owned().map_err(|_| {
         ApiError::new(
             ErrorCode::Unavailable,
@@ -82,40 +125,10 @@ async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse
     let st = state.clone();
     let work = tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        let p = crate::convert::prepare(&st.scenario, &st.robot, &req)?;
-        let index = st.index.read();
-        let opts = QueryOptions {
-            mode: p.mode,
-            ..QueryOptions::default()
-        };
-        let verify = VerifyOptions {
-            seed: p.seed,
-            deadline,
-            ..VerifyOptions::default()
-        };
-        let request = Request {
-            map: &p.map,
-            environment: Some(&p.environment),
-            goal: p.goal,
-            start: p.start.as_deref(),
-        };
-        let (r, d) = st
-            .engine
-            .plan(&index, &request, &opts, &verify)
-            .map_err(|e| match e {
-                retrieval::RetrievalError::Invalid { field, message } => {
-                    ApiError::invalid(field, message)
-                }
-                retrieval::RetrievalError::Robot(e) => {
-                    ApiError::new(ErrorCode::InvalidArgument, e.to_string())
-                }
-                retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
-            })?;
-        let mut response = crate::convert::response(r, &d);
-        if p.points_outside > 0 {
-            response.diagnostics["points_outside_voxel_space"] = p.points_outside.into();
+        if st.take_fault(crate::Fault::PanicInTask) {
+            panic!("test-only fault: a panic in the planning task");
         }
-        Ok::<_, ApiError>(response)
+        plan_blocking(&st, &req, deadline)
     });
     // The engine keeps to the deadline itself; this bounds the wait for a permit-holding task
     // that does not (a bug), with some slack for the answer's conversion.
@@ -124,19 +137,57 @@ async fn plan_inner(state: &Arc<State>, req: PlanRequest) -> Result<PlanResponse
             ErrorCode::DeadlineExceeded,
             format!("no answer within the deadline of {deadline:?}"),
         )),
-        Ok(Err(join)) => Err(ApiError::new(
-            ErrorCode::Internal,
-            format!("the planning task failed: {join}"),
-        )),
+        Ok(Err(join)) => Err(task_failed(state, join)),
         Ok(Ok(r)) => r,
     }
+}
+
+/// A plan request answered on the calling thread (blocking: the engine runs here).
+pub fn plan_blocking(
+    st: &State,
+    req: &PlanRequest,
+    deadline: Duration,
+) -> Result<PlanResponse, ApiError> {
+    let p = crate::convert::prepare(&st.scenario, &st.robot, req)?;
+    let index = st.index.read();
+    let opts = QueryOptions {
+        mode: p.mode,
+        ..QueryOptions::default()
+    };
+    let verify = VerifyOptions {
+        seed: p.seed,
+        deadline,
+        ..VerifyOptions::default()
+    };
+    let request = Request {
+        map: &p.map,
+        environment: Some(&p.environment),
+        goal: p.goal,
+        start: p.start.as_deref(),
+    };
+    let (r, d) = st
+        .engine
+        .plan(&index, &request, &opts, &verify)
+        .map_err(|e| match e {
+            retrieval::RetrievalError::Invalid { field, message } => {
+                ApiError::invalid(field, message)
+            }
+            retrieval::RetrievalError::Robot(e) => crate::convert::robot_error(&e, "request"),
+            retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
+        })?;
+    drop(index);
+    let mut response = crate::convert::response(r, &d);
+    if p.points_outside > 0 {
+        response.diagnostics["points_outside_voxel_space"] = p.points_outside.into();
+    }
+    Ok(response)
 }
 
 /// Operator statistics: the index, the follower, the store (entries per tile, jobs, feedback),
 /// the trajectories withdrawn by feedback, the requests, the voxel space.
 pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
     let st = state.clone();
-    blocking(move || {
+    blocking(state, move || {
         let db = st.store();
         let store = db.stats().map_err(db_error)?;
         let withdrawn = db
@@ -147,9 +198,6 @@ pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
             (index.len(), index.trajectory_count())
         };
         let grid = st.scenario.grid().ok();
-        let db_bytes = std::fs::metadata(st.config.database())
-            .map(|m| m.len())
-            .unwrap_or(0);
         Ok(serde_json::json!({
             "ready": st.ready.load(Ordering::Relaxed),
             "seeded": st.seeded.load(Ordering::Relaxed),
@@ -157,7 +205,7 @@ pub async fn stats(state: &Arc<State>) -> Result<serde_json::Value, ApiError> {
             "follower": st.index.status(),
             "store": store,
             "withdrawn_trajectories": withdrawn,
-            "database_bytes": db_bytes,
+            "warm_up": st.warm_up.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clone(),
             "requests": st.metrics.summary(),
             "voxel_space": grid.map(|g| serde_json::json!({
                 "dims": g.dims, "voxel": g.voxel, "origin": g.origin, "frame": "TABLE",
@@ -177,17 +225,10 @@ pub async fn upload(
     req: UploadRequest,
     by: &str,
 ) -> Result<UploadResponse, ApiError> {
-    if let Some(k) = &req.idempotency_key
-        && (k.is_empty() || k.len() > 200)
-    {
-        return Err(ApiError::invalid(
-            "idempotency_key",
-            "must be 1 to 200 characters",
-        ));
-    }
+    idempotency_key(req.idempotency_key.as_deref())?;
     let st = state.clone();
     let by = by.to_string();
-    blocking(move || {
+    blocking(state, move || {
         let entries = crate::convert::upload_entries(&st.scenario, &st.robot, &req, &by)?;
         let mut store = st.store();
         let (inserted, replayed) = store
@@ -227,9 +268,10 @@ pub async fn submit_scene(
     req: SubmitSceneRequest,
     by: &str,
 ) -> Result<Job, ApiError> {
+    idempotency_key(req.idempotency_key.as_deref())?;
     let st = state.clone();
     let by = by.to_string();
-    blocking(move || {
+    blocking(state, move || {
         let scene: scene::Scene = serde_json::from_value(req.scene.clone())
             .map_err(|e| ApiError::invalid("scene", e.to_string()))?;
         scene
@@ -249,7 +291,7 @@ pub async fn submit_scene(
 /// A job's state.
 pub async fn job(state: &Arc<State>, id: i64) -> Result<Job, ApiError> {
     let st = state.clone();
-    blocking(move || {
+    blocking(state, move || {
         let store = st.store();
         store
             .job(id)
@@ -284,7 +326,7 @@ pub async fn feedback(
     }
     let st = state.clone();
     let by = by.to_string();
-    blocking(move || {
+    blocking(state, move || {
         let mut store = st.store();
         store
             .add_feedback(req.entry, req.ordinal, &by, outcome, req.message.as_deref())

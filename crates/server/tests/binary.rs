@@ -1,14 +1,24 @@
 //! The `aad-server` binary itself: flags and their environment twins, the loopback rule, a plan
-//! through the thin client, and a clean exit on SIGTERM.
+//! through the thin client, and a clean exit on SIGTERM even while a client holds a half-sent
+//! request. Nothing here asserts a time: waits are for events (a line printed, the process
+//! exiting), with hang guards only.
 
 #![allow(clippy::unwrap_used)]
 
-use std::io::{BufRead, BufReader};
+use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+/// A guard against a hang (never a measure of speed).
+const HANG_GUARD: Duration = Duration::from_secs(600);
 
 fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_aad-server"))
+    let mut c = Command::new(env!("CARGO_BIN_EXE_aad-server"));
+    c.env(
+        "AAD_ASSETS_DIR",
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"),
+    );
+    c
 }
 
 #[test]
@@ -34,7 +44,19 @@ fn refuses_a_public_address_without_tokens() {
 }
 
 #[test]
-fn serves_a_plan_and_exits_cleanly_on_sigterm() {
+fn refuses_a_zero_timeout() {
+    let out = bin()
+        .args(["--header-timeout-ms", "0", "--seed-entries", "0"])
+        .env("AAD_DATA_DIR", std::env::temp_dir().join("aad-bin-zero"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--header-timeout-ms"), "{err}");
+}
+
+#[test]
+fn serves_a_plan_and_exits_cleanly_on_sigterm_with_a_half_sent_request() {
     let dir = std::env::temp_dir().join(format!("aad-bin-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let mut child = bin()
@@ -43,12 +65,14 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm() {
         .env("AAD_HTTP_ADDR", "127.0.0.1:0")
         .env("AAD_GRPC_ADDR", "127.0.0.1:0")
         .env("AAD_SEED_ENTRIES", "2")
+        // Only the shutdown may end the half-sent request below.
+        .env("AAD_HEADER_TIMEOUT_MS", "3600000")
+        .env("AAD_SHUTDOWN_GRACE_MS", "500")
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     // The bound ports, from the one stable line the server prints.
     let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
-    let t0 = Instant::now();
     let (http, grpc) = loop {
         let line = lines.next().expect("the server stopped").unwrap();
         if let Some(rest) = line.strip_prefix("aad-server listening: ") {
@@ -57,12 +81,14 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm() {
             let g = it.next().unwrap().trim_start_matches("grpc=").to_string();
             break (h, g);
         }
-        assert!(t0.elapsed() < Duration::from_secs(60));
     };
     std::thread::spawn(move || for _ in lines {}); // keep draining stderr
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let c = client::Client::http(&format!("http://{http}"));
+        let t0 = std::time::Instant::now();
+        // Readiness is a condition to poll (seeding, the warm-up); the guard only catches a
+        // hang.
         while c
             .raw("GET", "/readyz", None)
             .await
@@ -70,7 +96,7 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm() {
             .unwrap_or(0)
             != 200
         {
-            assert!(t0.elapsed() < Duration::from_secs(120), "not ready");
+            assert!(t0.elapsed() < HANG_GUARD, "hang guard: never ready");
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
         let stats = c.stats().await.unwrap();
@@ -78,7 +104,11 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm() {
         let g = client::Client::grpc(&format!("http://{grpc}")).unwrap();
         assert_eq!(g.stats().await.unwrap()["index"]["entries"], 2);
     });
-    // SIGTERM: a clean exit.
+    // A client that sends half a request and then nothing.
+    let mut half = std::net::TcpStream::connect(&http).unwrap();
+    half.write_all(b"POST /v1/plan HTTP/1.1\r\nhost: t\r\ncontent-length: 100\r\n")
+        .unwrap();
+    // SIGTERM: a clean exit, after at most the grace period for that client.
     let pid = child.id().to_string();
     assert!(
         Command::new("kill")
@@ -87,16 +117,17 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm() {
             .unwrap()
             .success()
     );
-    let t1 = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            assert!(status.success(), "{status}");
-            break;
-        }
-        assert!(
-            t1.elapsed() < Duration::from_secs(30),
-            "no exit after SIGTERM"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(child.wait());
+    });
+    let status = rx
+        .recv_timeout(HANG_GUARD)
+        .expect("hang guard: no exit after SIGTERM")
+        .unwrap();
+    assert!(status.success(), "{status}");
+    // The held connection was closed.
+    let mut buf = [0u8; 16];
+    use std::io::Read;
+    assert!(matches!(half.read(&mut buf), Ok(0) | Err(_)));
 }

@@ -17,8 +17,18 @@ use scene::{Scenario, random_scene};
 use store::{GoalPose, NewEntry, Source, SourceKind, Store, TrajectoryRecord};
 
 fn templates() -> Vec<NewEntry> {
-    let sc = Scenario::from_file(&Scenario::default_path()).expect("scenario");
-    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let sc = Scenario::from_assets(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets"
+    )))
+    .expect("scenario");
+    let robot = Arc::new(
+        Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .expect("robot"),
+    );
     let home = robot.named_pose("home").expect("home").to_vec();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     (0..64)

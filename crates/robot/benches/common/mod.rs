@@ -62,7 +62,13 @@ pub type Setup = (Arc<Robot>, CollisionWorld, Vec<Vec<f64>>, Vec<Vec<f64>>);
 /// The HIRO robot in [`scene`], 4,000 seeded random configurations, and the first 256 of them
 /// that are free.
 pub fn setup() -> Setup {
-    let robot = Arc::new(Robot::hiro().expect("robot"));
+    let robot = Arc::new(
+        Robot::hiro(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets"
+        )))
+        .expect("robot"),
+    );
     let world = CollisionWorld::new(robot.clone(), &scene()).expect("world");
     let mut rng = ChaCha8Rng::seed_from_u64(42);
     let all: Vec<Vec<f64>> = (0..4000)
