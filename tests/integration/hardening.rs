@@ -152,13 +152,35 @@ async fn short_timeouts(name: &str, t: server::serve::Timeouts) -> Running {
     start(&fresh_dir(name), config).await
 }
 
+/// Timeouts short enough for a test and long enough for any client on a loaded machine.
 fn quick() -> server::serve::Timeouts {
     server::serve::Timeouts {
-        header: Duration::from_millis(300),
-        body: Duration::from_millis(300),
-        idle: Duration::from_millis(600),
+        header: Duration::from_millis(1500),
+        body: Duration::from_millis(1500),
+        idle: Duration::from_millis(3000),
         grace: Duration::from_millis(300),
         ..server::serve::Timeouts::default()
+    }
+}
+
+/// Connections the server has closed for `reason` so far.
+fn closed(s: &Running, reason: &str) -> u64 {
+    s.state.metrics.summary()["connections"]["closed"][reason]
+        .as_u64()
+        .unwrap_or(0)
+}
+
+/// Waits until the server has counted one more connection closed for `reason` than `before`
+/// (the count follows the close by a moment; the guard only catches a hang).
+async fn counted(s: &Running, reason: &str, before: u64) {
+    let t0 = std::time::Instant::now();
+    while closed(s, reason) <= before {
+        assert!(
+            t0.elapsed() < HANG_GUARD,
+            "hang guard: no close for {reason}: {}",
+            s.state.metrics.summary()["connections"]
+        );
+        tokio::time::sleep(Duration::from_millis(5)).await;
     }
 }
 
@@ -166,7 +188,14 @@ fn quick() -> server::serve::Timeouts {
 fn bad_json_bodies_get_4xx_naming_the_field_and_never_a_panic() {
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let s = short_timeouts("hard-json", server::serve::Timeouts::default()).await;
+        // (A generous deadline: the plans from scratch below must not time out on a loaded
+        // machine.)
+        let config = server::Config {
+            seed_entries: 1,
+            deadline: Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = start(&fresh_dir("hard-json"), config).await;
         let req = example_request();
         let valid = serde_json::to_vec(&req).unwrap();
         let mut c = Raw::connect(s.http_addr).await;
@@ -422,14 +451,19 @@ fn oversized_slow_and_idle_connections_are_answered_or_closed() {
         assert_eq!(a.header("connection"), Some("close"));
         assert!(c.closed_by_server().await);
         // 6. Nothing sent at all: closed after the header timeout.
+        let before = closed(&s, "header_timeout");
         let mut c = Raw::connect(s.http_addr).await;
         assert!(c.closed_by_server().await);
+        counted(&s, "header_timeout", before).await;
         // An incomplete head.
+        let before = closed(&s, "header_timeout");
         let mut c = Raw::connect(s.http_addr).await;
         c.send(b"POST /v1/plan HTTP/1.1\r\nhost: t\r\n").await;
         assert!(c.closed_by_server().await);
+        counted(&s, "header_timeout", before).await;
         // A head sent one byte at a time (slowloris), never finished: the head's deadline runs
         // from its first byte; the writer stops when the server has closed.
+        let before = closed(&s, "header_timeout");
         let mut c = Raw::connect(s.http_addr).await;
         let (mut rd, mut wr) = c.s.split();
         let drip = async {
@@ -441,17 +475,18 @@ fn oversized_slow_and_idle_connections_are_answered_or_closed() {
                 tokio::time::sleep(Duration::from_millis(20)).await;
             }
         };
-        let closed = async {
+        let gone = async {
             let mut sink = [0u8; 64];
             while rd.read(&mut sink).await.is_ok_and(|n| n > 0) {}
         };
         guard("slowloris", async {
             tokio::select! {
                 _ = drip => {}
-                _ = closed => {}
+                _ = gone => {}
             }
         })
         .await;
+        counted(&s, "header_timeout", before).await;
         // An incomplete body: 408, then closed.
         let mut c = Raw::connect(s.http_addr).await;
         let mut req = post("/v1/plan", &valid, JSON, "");
@@ -462,36 +497,33 @@ fn oversized_slow_and_idle_connections_are_answered_or_closed() {
         assert_eq!(a.json()["error"]["code"], "request_timeout");
         assert!(c.closed_by_server().await);
         // An idle keep-alive connection: closed after the idle timeout.
+        let before = closed(&s, "idle");
         let mut c = Raw::connect(s.http_addr).await;
         c.send(&get("/healthz", "")).await;
         assert_eq!(c.answer().await.unwrap().status, 200);
         assert!(c.closed_by_server().await);
+        counted(&s, "idle", before).await;
         // The gRPC port: a connection that sends nothing, and one that stops in its preface.
-        let mut c = Raw::connect(s.grpc_addr).await;
-        assert!(c.closed_by_server().await);
-        let mut c = Raw::connect(s.grpc_addr).await;
-        c.send(b"PRI * HTTP/2.0\r\n").await;
-        assert!(c.closed_by_server().await);
-        // An idle HTTP/2 connection after a call.
-        let closed_idle = s.state.metrics.summary()["connections"]["closed"]["idle"]
-            .as_u64()
-            .unwrap_or(0);
+        for bytes in [&b""[..], b"PRI * HTTP/2.0\r\n"] {
+            let before = closed(&s, "header_timeout");
+            let mut c = Raw::connect(s.grpc_addr).await;
+            c.send(bytes).await;
+            assert!(c.closed_by_server().await);
+            counted(&s, "header_timeout", before).await;
+        }
+        // An idle HTTP/2 connection after a call gets a GOAWAY; the channel reconnects.
+        let before = closed(&s, "idle");
         let g = Client::grpc(&s.grpc).unwrap();
         g.stats().await.unwrap();
-        let t0 = std::time::Instant::now();
-        while s.state.metrics.summary()["connections"]["closed"]["idle"]
-            .as_u64()
-            .unwrap_or(0)
-            == closed_idle
-        {
-            assert!(t0.elapsed() < HANG_GUARD, "hang guard: the idle h2 connection");
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
-        // The channel reconnects by itself.
+        counted(&s, "idle", before).await;
         g.stats().await.unwrap();
-        let m = s.state.metrics.summary();
-        println!("connections: {}", m["connections"]);
-        assert!(m["connections"]["closed"]["header_timeout"].as_u64().unwrap() >= 4);
+        // A gRPC request whose body stalls: DEADLINE_EXCEEDED, not a held stream; one whose
+        // message frame is cut short: INVALID_ARGUMENT (both answered in the headers).
+        let (status, _) = grpc_raw(s.grpc_addr, "/aad.v1.Planner/Plan", &[0, 0, 0, 0, 9, 0x0a], true).await;
+        assert_eq!(status.as_deref(), Some("4"), "stalled body");
+        let (status, message) =
+            grpc_raw(s.grpc_addr, "/aad.v1.Planner/Plan", &[0, 0, 0, 0, 9, 0x0a], false).await;
+        assert_eq!(status.as_deref(), Some("3"), "truncated frame: {message:?}");
         let (_, text) = Client::http(&s.http).raw("GET", "/metrics", None).await.unwrap();
         let text = String::from_utf8(text).unwrap();
         for line in [
@@ -504,6 +536,58 @@ fn oversized_slow_and_idle_connections_are_answered_or_closed() {
         }
         s.stop().await;
     });
+}
+
+/// One gRPC call over HTTP/2 with raw body bytes: `stall` keeps the body open after them
+/// (never finished), else it ends there. The answer's `grpc-status` and `grpc-message`.
+async fn grpc_raw(
+    addr: SocketAddr,
+    path: &str,
+    bytes: &[u8],
+    stall: bool,
+) -> (Option<String>, Option<String>) {
+    use http_body_util::BodyExt;
+    let io = hyper_util::rt::TokioIo::new(TcpStream::connect(addr).await.unwrap());
+    let (mut send, conn) =
+        hyper::client::conn::http2::handshake(hyper_util::rt::TokioExecutor::new(), io)
+            .await
+            .unwrap();
+    tokio::spawn(conn);
+    let (tx, rx) = tokio::sync::mpsc::channel::<
+        Result<hyper::body::Frame<bytes::Bytes>, std::convert::Infallible>,
+    >(1);
+    tx.send(Ok(hyper::body::Frame::data(bytes::Bytes::copy_from_slice(
+        bytes,
+    ))))
+    .await
+    .unwrap();
+    let keep = stall.then_some(tx);
+    let body = http_body_util::StreamBody::new(tokio_stream::wrappers::ReceiverStream::new(rx));
+    let req = hyper::Request::post(format!("http://{addr}{path}"))
+        .header("content-type", "application/grpc")
+        .header("te", "trailers")
+        .body(body)
+        .unwrap();
+    let r = guard("a raw grpc call", send.send_request(req))
+        .await
+        .unwrap();
+    let header =
+        |h: &hyper::HeaderMap, k: &str| h.get(k).and_then(|v| v.to_str().ok()).map(str::to_string);
+    let (mut status, mut message) = (
+        header(r.headers(), "grpc-status"),
+        header(r.headers(), "grpc-message"),
+    );
+    if status.is_none() {
+        let collected = guard("the grpc trailers", r.into_body().collect())
+            .await
+            .unwrap();
+        if let Some(t) = collected.trailers() {
+            status = header(t, "grpc-status");
+            message = header(t, "grpc-message");
+        }
+    }
+    drop(keep);
+    (status, message)
 }
 
 #[test]

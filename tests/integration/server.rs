@@ -1045,6 +1045,12 @@ fn shutdown_during_an_upload_finishes_it_and_loses_nothing_acknowledged() {
     rt.block_on(async {
         let config = server::Config {
             seed_entries: 0,
+            // The grace period is a hang guard here: the upload must be answered, however
+            // long its validation takes on a loaded machine.
+            timeouts: server::serve::Timeouts {
+                grace: Duration::from_secs(600),
+                ..server::serve::Timeouts::default()
+            },
             ..server::Config::default()
         };
         let mut s = start(&dir, config).await;

@@ -62,7 +62,19 @@ impl Planner for Service {
         let mut stream = request.into_inner();
         let mut total = rest::UploadResponse::default();
         let mut batch = 0usize;
-        while let Some(msg) = stream.message().await? {
+        // Each batch must arrive within the body timeout (the stream as a whole may be long).
+        let limit = self.state.config.timeouts.body;
+        loop {
+            let next = tokio::time::timeout(limit, stream.message())
+                .await
+                .map_err(|_| {
+                    Status::deadline_exceeded(format!(
+                        "batch[{batch}] did not arrive within {limit:?}"
+                    ))
+                })?;
+            let Some(msg) = next? else {
+                break;
+            };
             // Each message is committed as it arrives; an error names the batch.
             let req = rest::UploadRequest::try_from(msg)
                 .map_err(|e| e.under(&format!("batch[{batch}]")).to_status())?;
@@ -128,8 +140,20 @@ impl Planner for Service {
 }
 
 /// The gRPC services: `aad.v1.Planner`, health, reflection (`v1` and `v1alpha`: many tools —
-/// older grpcurl, grpc_cli, Python's reflection stubs — speak only the latter).
-pub async fn routes(state: Arc<State>) -> tonic::service::Routes {
+/// older grpcurl, grpc_cli, Python's reflection stubs — speak only the latter). A request whose
+/// last message is cut short is the caller's fault: tonic's `INTERNAL` "Unexpected EOF" becomes
+/// `INVALID_ARGUMENT` ([`truncated_is_invalid`]).
+pub async fn routes(
+    state: Arc<State>,
+) -> impl tower::Service<
+    axum::http::Request<crate::serve::IdleBody>,
+    Response = axum::http::Response<tonic::body::Body>,
+    Error = std::convert::Infallible,
+    Future = impl Send,
+> + Clone
++ Send
++ 'static {
+    use tower::ServiceExt;
     let (reporter, health) = tonic_health::server::health_reporter();
     reporter.set_serving::<PlannerServer<Service>>().await;
     let reflection = || {
@@ -147,11 +171,39 @@ pub async fn routes(state: Arc<State>) -> tonic::service::Routes {
     let planner = PlannerServer::new(Service { state })
         .max_decoding_message_size(limit)
         .max_encoding_message_size(limit);
-    tonic::service::Routes::new(health)
+    let routes = tonic::service::Routes::new(health)
         .add_service(v1)
         .add_service(v1alpha)
         .add_service(planner)
-        .prepare()
+        .prepare();
+    ServiceExt::<axum::http::Request<crate::serve::IdleBody>>::map_response(
+        routes,
+        truncated_is_invalid,
+    )
+}
+
+/// tonic answers a request whose message frame ends early with `INTERNAL` "Unexpected EOF
+/// decoding stream."; that is malformed input, `INVALID_ARGUMENT`. (The status of such an early
+/// answer is in the response headers.)
+pub fn truncated_is_invalid(
+    mut r: axum::http::Response<tonic::body::Body>,
+) -> axum::http::Response<tonic::body::Body> {
+    let h = r.headers_mut();
+    let internal = h.get("grpc-status").is_some_and(|v| v == "13");
+    let eof = h
+        .get("grpc-message")
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|m| m.starts_with("Unexpected%20EOF") || m.starts_with("Unexpected EOF"));
+    if internal && eof {
+        h.insert("grpc-status", axum::http::HeaderValue::from_static("3"));
+        h.insert(
+            "grpc-message",
+            axum::http::HeaderValue::from_static(
+                "the%20request%27s%20last%20message%20is%20cut%20short",
+            ),
+        );
+    }
+    r
 }
 
 /// The answer of a handler that panicked: `INTERNAL` with the request id (see `crate::serve`).

@@ -142,9 +142,10 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T, Api
 }
 
 /// A JSON request body for a route that needs role `R`: the size limit (413 before anything is
-/// read when `Content-Length` says so), the body timeout (408), then the token (401/403, after
-/// the body was read, so the connection stays usable), `Content-Type: application/json` (415),
-/// and the schema (400 naming the field; nothing may follow the value).
+/// read when `Content-Length` says so), the token (401/403) and `Content-Type: application/json`
+/// (415) before the body is read (a body of at most 64 KiB is then read and dropped so that the
+/// keep-alive connection stays usable; a larger one closes it), the body timeout (408), and the
+/// schema (400 naming the field; nothing may follow the value).
 pub struct JsonRequest<T, R>(pub T, PhantomData<R>);
 
 impl<T, R> axum::extract::FromRequest<Arc<State>> for JsonRequest<T, R>
@@ -156,14 +157,17 @@ where
 
     async fn from_request(req: Request, state: &Arc<State>) -> Result<Self, HttpError> {
         let limit = state.config.max_body_bytes;
+        let timeout = state.config.timeouts.body;
+        let (parts, body) = req.into_parts();
+        // `Connection: close` only means something to HTTP/1.
+        let http1 = parts.version <= axum::http::Version::HTTP_11;
         let too_large = || HttpError {
             error: ApiError::new(
                 ErrorCode::PayloadTooLarge,
                 format!("the request body is larger than {limit} bytes"),
             ),
-            close: true,
+            close: http1,
         };
-        let (parts, body) = req.into_parts();
         let declared = parts
             .headers
             .get(header::CONTENT_LENGTH)
@@ -172,43 +176,11 @@ where
         if declared.is_some_and(|n| n > limit as u64) {
             return Err(too_large());
         }
-        let timeout = state.config.timeouts.body;
-        let bytes = match tokio::time::timeout(timeout, axum::body::to_bytes(body, limit)).await {
-            Err(_) => {
-                return Err(HttpError {
-                    error: ApiError::new(
-                        ErrorCode::RequestTimeout,
-                        format!("the request body did not arrive within {timeout:?}"),
-                    ),
-                    close: true,
-                });
-            }
-            Ok(Err(e)) => {
-                // Over the limit, or the body failed (a stall, a broken connection).
-                let over = std::error::Error::source(&e)
-                    .is_some_and(|s| s.is::<http_body_util::LengthLimitError>());
-                if over {
-                    return Err(too_large());
-                }
-                let stalled = std::iter::successors(std::error::Error::source(&e), |s| s.source())
-                    .any(|s| s.is::<crate::serve::BodyStalled>());
-                return Err(HttpError {
-                    error: ApiError::new(
-                        if stalled {
-                            ErrorCode::RequestTimeout
-                        } else {
-                            ErrorCode::BadRequest
-                        },
-                        format!("cannot read the request body: {e}"),
-                    ),
-                    close: true,
-                });
-            }
-            Ok(Ok(b)) => b,
-        };
-        authorize(state, &parts.headers, R::ROLE)?;
-        if !is_json(parts.headers.get(header::CONTENT_TYPE)) {
-            return Err(ApiError {
+        // Refused before the body is read (an unknown client makes the server buffer nothing);
+        // a small body is read and dropped so that the connection stays usable, a larger one
+        // ends the connection after the answer.
+        let early = authorize(state, &parts.headers, R::ROLE).err().or_else(|| {
+            (!is_json(parts.headers.get(header::CONTENT_TYPE))).then(|| ApiError {
                 code: ErrorCode::UnsupportedMediaType,
                 field: Some("content-type".into()),
                 message: format!(
@@ -220,12 +192,56 @@ where
                         .map(|v| format!("`{v}`"))
                         .unwrap_or_else(|| "no content-type".into())
                 ),
-            }
-            .into());
+            })
+        });
+        if let Some(error) = early {
+            let drained = declared.is_some_and(|n| n <= DRAIN_BYTES as u64)
+                && tokio::time::timeout(timeout, axum::body::to_bytes(body, DRAIN_BYTES))
+                    .await
+                    .is_ok_and(|r| r.is_ok());
+            return Err(HttpError {
+                error,
+                close: http1 && !drained,
+            });
         }
+        let bytes = match tokio::time::timeout(timeout, axum::body::to_bytes(body, limit)).await {
+            Err(_) => {
+                return Err(HttpError {
+                    error: ApiError::new(
+                        ErrorCode::RequestTimeout,
+                        format!("the request body did not arrive within {timeout:?}"),
+                    ),
+                    close: http1,
+                });
+            }
+            Ok(Err(e)) => {
+                // Over the limit, or the body failed (late, a broken connection).
+                let over = std::error::Error::source(&e)
+                    .is_some_and(|s| s.is::<http_body_util::LengthLimitError>());
+                if over {
+                    return Err(too_large());
+                }
+                let late = std::error::Error::source(&e).is_some_and(crate::serve::is_body_timeout);
+                return Err(HttpError {
+                    error: ApiError::new(
+                        if late {
+                            ErrorCode::RequestTimeout
+                        } else {
+                            ErrorCode::BadRequest
+                        },
+                        format!("cannot read the request body: {e}"),
+                    ),
+                    close: http1,
+                });
+            }
+            Ok(Ok(b)) => b,
+        };
         Ok(JsonRequest(parse_json(&bytes)?, PhantomData))
     }
 }
+
+/// The most body bytes read and dropped to keep a connection usable after an early refusal.
+const DRAIN_BYTES: usize = 64 << 10;
 
 /// A request without a body (GET) for a route that needs role `R`.
 pub struct Authorized<R>(PhantomData<R>);

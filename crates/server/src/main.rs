@@ -177,9 +177,10 @@ async fn serve() -> Result<()> {
         ("--keepalive-interval-ms", cli.keepalive_interval_ms),
         ("--keepalive-timeout-ms", cli.keepalive_timeout_ms),
         ("--deadline-ms", cli.deadline_ms),
+        ("--shutdown-grace-ms", cli.shutdown_grace_ms.max(1)),
     ] {
-        if v == 0 {
-            bail!("{flag}: must be at least 1 millisecond");
+        if v == 0 || v > 86_400_000 {
+            bail!("{flag}: must be 1 millisecond to 1 day, got {v}");
         }
     }
     if cli.max_connections == 0 {

@@ -97,17 +97,19 @@ tokio::task_local! {
     static REQUEST_ID: String;
 }
 
-/// A new request id: the process start time and a counter, so ids of restarts do not repeat.
+/// A new request id: a prefix per process (from the start time in nanoseconds and the process
+/// id, so two runs are unlikely to share it) and a counter (unique within the process).
 fn new_request_id() -> String {
     static NEXT: AtomicU64 = AtomicU64::new(0);
     static BASE: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
     let base = *BASE.get_or_init(|| {
-        std::time::SystemTime::now()
+        let nanos = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.as_secs() & 0xff_ffff)
-            .unwrap_or(0)
+            .map(|d| d.as_nanos() as u64)
+            .unwrap_or(0);
+        nanos ^ (u64::from(std::process::id()) << 40)
     });
-    format!("{base:06x}-{:08x}", NEXT.fetch_add(1, Ordering::Relaxed))
+    format!("{base:016x}-{:x}", NEXT.fetch_add(1, Ordering::Relaxed))
 }
 
 /// The client's `x-request-id` when it is 1–64 printable ASCII characters, else a new one.
@@ -143,7 +145,7 @@ where
         + Send
         + 'static,
     S::Future: Send + 'static,
-    B: Body<Data = Bytes> + Send + 'static,
+    B: Body<Data = Bytes> + Send + Unpin + 'static,
     B::Error: Into<Box<dyn std::error::Error + Send + Sync>>,
 {
     let mut connections = JoinSet::new();
@@ -172,9 +174,11 @@ where
                 let stop = for_connections.clone();
                 connections.spawn(async move {
                     let _permit = permit;
-                    metrics.connection_opened();
+                    // Reports the end however the task ends: returned, panicked, or aborted at
+                    // the end of the grace period (then `Shutdown`).
+                    let mut open = Open::new(metrics.clone());
                     let why = connection(stream, service, protocols, timeouts, &metrics, on_panic, stop).await;
-                    metrics.connection_closed(why);
+                    open.why = why;
                 });
             }
             Some(_) = connections.join_next(), if !connections.is_empty() => {}
@@ -188,19 +192,37 @@ where
     })
     .await;
     if drained.is_err() {
-        let left = connections.len();
         tracing::warn!(
             port,
-            "{left} connections still open after the grace period of {:?}: closed",
+            "connections still open after the grace period of {:?}: closed",
             timeouts.grace
         );
-        for _ in 0..left {
-            metrics.connection_closed(Closed::Shutdown);
-        }
         connections.abort_all();
         while connections.join_next().await.is_some() {}
     }
     Ok(())
+}
+
+/// An open connection in the metrics; its end is reported when dropped.
+struct Open {
+    metrics: Arc<Metrics>,
+    why: Closed,
+}
+
+impl Open {
+    fn new(metrics: Arc<Metrics>) -> Open {
+        metrics.connection_opened();
+        Open {
+            metrics,
+            why: Closed::Shutdown,
+        }
+    }
+}
+
+impl Drop for Open {
+    fn drop(&mut self) {
+        self.metrics.connection_closed(self.why);
+    }
 }
 
 /// Why a connection ended (metrics).
@@ -246,7 +268,7 @@ where
         + Send
         + 'static,
     S::Future: Send + 'static,
-    B: Body<Data = Bytes> + Send + 'static,
+    B: Body<Data = Bytes> + Send + Unpin + 'static,
     B::Error: Into<Box<dyn std::error::Error + Send + Sync>>,
 {
     let track = Arc::new(Track::new(protocols));
@@ -260,12 +282,14 @@ where
         hyper::service::service_fn(move |req: Request<Incoming>| {
             let busy = Busy::begin(&track, &metrics);
             let id = request_id_of(&req);
-            let req = req.map(|b| IdleBody::new(b, timeouts.body));
+            // A body must arrive within the body timeout as a whole, except a stream of upload
+            // batches, whose messages are bounded one by one (`grpc.rs`).
+            let whole = req.uri().path() != STREAMING_UPLOAD;
+            let req = req.map(|b| IdleBody::new(b, timeouts.body, whole));
             let fut = service.clone().oneshot(req);
             let metrics = metrics.clone();
             REQUEST_ID.scope(id.clone(), async move {
                 let r = std::panic::AssertUnwindSafe(fut).catch_unwind().await;
-                drop(busy);
                 let mut response = match r {
                     Ok(Ok(r)) => r,
                     Ok(Err(never)) => match never {},
@@ -283,7 +307,11 @@ where
                 if let Ok(v) = HeaderValue::from_str(&id) {
                     response.headers_mut().insert("x-request-id", v);
                 }
-                Ok::<_, Infallible>(response)
+                // In flight until its body has been sent (or dropped).
+                Ok::<_, Infallible>(response.map(|b| Tracked {
+                    inner: b,
+                    busy: Some(busy),
+                }))
             })
         })
     };
@@ -313,8 +341,11 @@ where
     loop {
         let now = Instant::now();
         let wake = match closing {
-            // Asked to finish: closed for good a little later whatever it does.
+            // Asked to finish: closed for good a little later unless a request is in flight.
             Some((at, _)) => at,
+            // Stopping: asked again now and then (a REST connection that turns out to be
+            // HTTP/2 after the first ask starts a new HTTP/2 state that was never asked).
+            None if stopping => now + Duration::from_millis(100),
             None => track.deadline(&timeouts).unwrap_or(now + timeouts.idle),
         };
         tokio::select! {
@@ -335,7 +366,17 @@ where
             }
             _ = tokio::time::sleep_until(wake) => {
                 if let Some((_, why)) = closing {
-                    return why;
+                    // (A request that arrived after the GOAWAY is answered first; it is
+                    // bounded by the body timeout and its deadline.)
+                    if track.in_flight() == 0 {
+                        return why;
+                    }
+                    closing = Some((Instant::now() + Duration::from_secs(1), why));
+                    continue;
+                }
+                if stopping {
+                    conn.as_mut().graceful_shutdown();
+                    continue;
                 }
                 if let Some(why) = track.expired(Instant::now(), &timeouts) {
                     conn.as_mut().graceful_shutdown();
@@ -410,12 +451,18 @@ impl Track {
             }
         }
         // An HTTP/1.1 head begins with the first byte after an idle stretch. (HTTP/2 frames
-        // arrive while idle too: pings, window updates; its heads are bounded by h2 itself.)
+        // arrive while idle too — pings, window updates —, so there only the first request's
+        // deadline and the idle timeout apply.)
         if t.protocol == Seen::Http1 && t.in_flight == 0 && t.head_since.is_none() {
             t.head_since = Some(Instant::now());
             drop(t);
             self.changed.notify_one();
         }
+    }
+
+    /// Requests in flight (their answers not yet sent).
+    fn in_flight(&self) -> usize {
+        self.lock().in_flight
     }
 
     /// When the next timeout would expire, if none is in flight.
@@ -527,27 +574,39 @@ impl AsyncWrite for Watched {
     }
 }
 
-/// A request body that fails when no frame arrives for a while (a stalled upload).
+/// The gRPC method whose request is a stream of batches (bounded per message instead).
+pub const STREAMING_UPLOAD: &str = "/aad.v1.Planner/UploadActionDataStream";
+
+/// A request body that fails when it does not arrive in time: no frame for the body timeout, or
+/// (`whole`) not complete within it. Its error is a `DEADLINE_EXCEEDED` status, which tonic
+/// answers as such and `http::JsonRequest` as 408.
 pub struct IdleBody {
     inner: Incoming,
     limit: Duration,
-    timer: Option<Pin<Box<tokio::time::Sleep>>>,
+    stall: Option<Pin<Box<tokio::time::Sleep>>>,
+    whole: Option<Pin<Box<tokio::time::Sleep>>>,
+    want_whole: bool,
 }
 
 impl IdleBody {
-    fn new(inner: Incoming, limit: Duration) -> IdleBody {
+    fn new(inner: Incoming, limit: Duration, whole: bool) -> IdleBody {
         IdleBody {
             inner,
             limit,
-            timer: None,
+            stall: None,
+            whole: None,
+            want_whole: whole,
         }
     }
 }
 
-/// The error of a stalled body.
-#[derive(Debug, thiserror::Error)]
-#[error("no request body data for {0:?}")]
-pub struct BodyStalled(Duration);
+/// Whether an error (or one of its sources) is a body that did not arrive in time.
+pub fn is_body_timeout(e: &(dyn std::error::Error + 'static)) -> bool {
+    std::iter::successors(Some(e), |e| e.source()).any(|e| {
+        e.downcast_ref::<tonic::Status>()
+            .is_some_and(|s| s.code() == tonic::Code::DeadlineExceeded)
+    })
+}
 
 impl Body for IdleBody {
     type Data = Bytes;
@@ -558,22 +617,65 @@ impl Body for IdleBody {
         cx: &mut Context<'_>,
     ) -> Poll<Option<Result<Frame<Bytes>, Self::Error>>> {
         let this = &mut *self;
+        let limit = this.limit;
+        if this.want_whole && this.whole.is_none() {
+            this.whole = Some(Box::pin(tokio::time::sleep(limit)));
+        }
         match Pin::new(&mut this.inner).poll_frame(cx) {
             Poll::Ready(r) => {
-                this.timer = None;
+                this.stall = None;
                 Poll::Ready(r.map(|f| f.map_err(Into::into)))
             }
             Poll::Pending => {
-                let limit = this.limit;
-                let timer = this
-                    .timer
+                let stall = this
+                    .stall
                     .get_or_insert_with(|| Box::pin(tokio::time::sleep(limit)));
-                match timer.as_mut().poll(cx) {
-                    Poll::Ready(()) => Poll::Ready(Some(Err(Box::new(BodyStalled(limit))))),
-                    Poll::Pending => Poll::Pending,
+                let late = stall.as_mut().poll(cx).is_ready()
+                    || this
+                        .whole
+                        .as_mut()
+                        .is_some_and(|w| w.as_mut().poll(cx).is_ready());
+                if late {
+                    let s = tonic::Status::deadline_exceeded(format!(
+                        "the request body did not arrive within {limit:?}"
+                    ));
+                    Poll::Ready(Some(Err(Box::new(s))))
+                } else {
+                    Poll::Pending
                 }
             }
         }
+    }
+
+    fn is_end_stream(&self) -> bool {
+        self.inner.is_end_stream()
+    }
+
+    fn size_hint(&self) -> SizeHint {
+        self.inner.size_hint()
+    }
+}
+
+/// A response body that keeps its request in flight (for the idle timeout) until it has been
+/// sent or dropped.
+pub struct Tracked<B> {
+    inner: B,
+    busy: Option<Busy>,
+}
+
+impl<B: Body + Unpin> Body for Tracked<B> {
+    type Data = B::Data;
+    type Error = B::Error;
+
+    fn poll_frame(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+    ) -> Poll<Option<Result<Frame<B::Data>, B::Error>>> {
+        let r = Pin::new(&mut self.inner).poll_frame(cx);
+        if matches!(r, Poll::Ready(None) | Poll::Ready(Some(Err(_)))) {
+            self.busy = None;
+        }
+        r
     }
 
     fn is_end_stream(&self) -> bool {

@@ -104,10 +104,24 @@ fn serves_a_plan_and_exits_cleanly_on_sigterm_with_a_half_sent_request() {
         let g = client::Client::grpc(&format!("http://{grpc}")).unwrap();
         assert_eq!(g.stats().await.unwrap()["index"]["entries"], 2);
     });
-    // A client that sends half a request and then nothing.
+    // A client that sends half a request and then nothing, seen open by the server (so the
+    // SIGTERM below finds it held, not waiting in the listen queue).
     let mut half = std::net::TcpStream::connect(&http).unwrap();
     half.write_all(b"POST /v1/plan HTTP/1.1\r\nhost: t\r\ncontent-length: 100\r\n")
         .unwrap();
+    rt.block_on(async {
+        let c = client::Client::http(&format!("http://{http}"));
+        let t0 = std::time::Instant::now();
+        // Open: this client's connection and the half-sent one.
+        while c.stats().await.unwrap()["requests"]["connections"]["open"]
+            .as_u64()
+            .unwrap_or(0)
+            < 2
+        {
+            assert!(t0.elapsed() < HANG_GUARD, "hang guard: not accepted");
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+    });
     // SIGTERM: a clean exit, after at most the grace period for that client.
     let pid = child.id().to_string();
     assert!(
