@@ -1003,3 +1003,59 @@ fn the_api_reference_exists_and_covers_every_operation_and_code() {
         assert!(api.contains(c.name()), "docs/API.md lacks {}", c.name());
     }
 }
+
+#[test]
+fn an_http2_client_that_stops_answering_pings_is_disconnected() {
+    // HTTP/2 keep-alive: the server PINGs; a peer that no longer answers (its connection is not
+    // polled any more, as with a dead host) is closed after the keep-alive timeout, long before
+    // the idle timeout.
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let s = short_timeouts(
+            "hard-ping",
+            server::serve::Timeouts {
+                // Only the keep-alive may close this connection.
+                header: Duration::from_secs(3600),
+                idle: Duration::from_secs(3600),
+                keepalive_interval: Duration::from_millis(200),
+                keepalive: Duration::from_millis(500),
+                ..server::serve::Timeouts::default()
+            },
+        )
+        .await;
+        let before = closed(&s, "error");
+        // The h2 crate's client leaves the connection to its caller (hyper's would drive it
+        // on a task of its own and keep answering PINGs).
+        let tcp = TcpStream::connect(s.grpc_addr).await.unwrap();
+        let (client, conn) = h2::client::handshake(tcp).await.unwrap();
+        let (stop_tx, stop_rx) = tokio::sync::oneshot::channel::<()>();
+        tokio::spawn(async move {
+            let mut conn = std::pin::pin!(conn);
+            tokio::select! {
+                _ = &mut conn => {}
+                _ = stop_rx => {}
+            }
+            // Held, never polled again: PINGs go unanswered.
+            std::future::pending::<()>().await;
+        });
+        // One call while the client is alive.
+        let mut client = client.ready().await.unwrap();
+        let req = hyper::Request::post(format!(
+            "http://{}/grpc.health.v1.Health/Check",
+            s.grpc_addr
+        ))
+        .header("content-type", "application/grpc")
+        .header("te", "trailers")
+        .body(())
+        .unwrap();
+        let (response, mut body) = client.send_request(req, false).unwrap();
+        body.send_data(bytes::Bytes::from_static(&[0, 0, 0, 0, 0]), true)
+            .unwrap();
+        let r = guard("a health check", response).await.unwrap();
+        assert_eq!(r.status(), 200);
+        drop((r, body, client));
+        stop_tx.send(()).unwrap();
+        counted(&s, "error", before).await;
+        s.stop().await;
+    });
+}
