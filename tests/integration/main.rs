@@ -10,6 +10,7 @@ mod fuzz;
 mod grasping;
 mod hardening;
 mod kinematics;
+mod meshes;
 mod planning;
 mod reference;
 mod retrieval;

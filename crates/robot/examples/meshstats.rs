@@ -50,7 +50,9 @@ fn main() {
         .iter()
         .map(|l| {
             let r = reference.link_id(&l.name).ok()?;
-            let Some(Geometry::Mesh { origin, filename }) = reference.links()[r].collision.first()
+            let Some(Geometry::Mesh {
+                origin, filename, ..
+            }) = reference.links()[r].collision.first()
             else {
                 return None;
             };

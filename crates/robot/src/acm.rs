@@ -252,8 +252,26 @@ impl Acm {
                             radius: shape.bounding_radius(),
                         });
                     }
-                    Geometry::Mesh { .. } => {
+                    Geometry::Mesh { parts, .. } if parts.is_empty() => {
                         return Err(RobotError::MeshCollision(link.name.clone()));
+                    }
+                    Geometry::Mesh { origin, parts, .. } => {
+                        for part in parts {
+                            let centre = part.centre();
+                            let shape =
+                                crate::math::convex_shape(part, centre).ok_or_else(|| {
+                                    RobotError::Model(format!(
+                                        "link `{}`: a convex part of its mesh is degenerate",
+                                        link.name
+                                    ))
+                                })?;
+                            v.push(Col {
+                                name: None,
+                                origin: origin * Iso::translation(centre[0], centre[1], centre[2]),
+                                shape,
+                                radius: part.radius_about(centre),
+                            });
+                        }
                     }
                 }
             }

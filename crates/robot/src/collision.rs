@@ -153,8 +153,35 @@ impl CollisionModel {
                             radius: shape.bounding_radius(),
                         });
                     }
-                    Geometry::Mesh { .. } => {
+                    Geometry::Mesh { parts, .. } if parts.is_empty() => {
                         return Err(RobotError::MeshCollision(link.name.clone()));
+                    }
+                    Geometry::Mesh { origin, parts, .. } => {
+                        // Each convex part rides on its centre; its bounding sphere stands in
+                        // for it where a primitive is needed (cheap rejections, swept voxels):
+                        // always at least as large, so every such use stays conservative.
+                        for part in parts {
+                            let centre = part.centre();
+                            let radius = part.radius_about(centre);
+                            let shape =
+                                crate::math::convex_shape(part, centre).ok_or_else(|| {
+                                    RobotError::Model(format!(
+                                        "link `{}`: a convex part of its mesh is degenerate",
+                                        link.name
+                                    ))
+                                })?;
+                            colliders.push(RobotCollider {
+                                link: l,
+                                part: None,
+                                frame: chain.link_frame(l),
+                                offset: chain.link_offset(l)
+                                    * origin
+                                    * Iso::translation(centre[0], centre[1], centre[2]),
+                                primitive: Primitive::Sphere { radius },
+                                shape,
+                                radius,
+                            });
+                        }
                     }
                 }
             }

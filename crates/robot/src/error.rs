@@ -92,11 +92,20 @@ pub enum RobotError {
         /// What is wrong.
         message: String,
     },
-    /// A link uses mesh collision geometry, which the checker does not accept.
+    /// A link uses mesh collision geometry that was not loaded (load the model with
+    /// `RobotModel::load_meshes` / `Robot::load_with_meshes`).
     #[error(
-        "link `{0}` has mesh collision geometry; only box, sphere, cylinder and capsule are supported"
+        "link `{0}` has mesh collision geometry that was not loaded (load the robot with its meshes)"
     )]
     MeshCollision(String),
+    /// A mesh file cannot be found, read or used.
+    #[error("mesh {file}: {message}")]
+    Mesh {
+        /// The file (or URDF filename).
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A trajectory breaks a rule of [`crate::trajectory`] (order, timing, limits).
     #[error("{field}: {message}")]
     InvalidTrajectory {

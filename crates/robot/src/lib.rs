@@ -21,6 +21,7 @@ pub mod error;
 pub mod ik;
 pub mod kinematics;
 pub mod math;
+pub mod mesh;
 pub mod model;
 pub mod robot;
 pub mod trajectory;

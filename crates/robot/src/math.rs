@@ -175,6 +175,71 @@ pub fn parry_aabb(shape: &parry3d::shape::SharedShape, pose: &Iso) -> (Vector3<f
     )
 }
 
+/// The convex hull of points (parry's, in its `f32`), or `None` when they span no volume.
+pub fn convex_hull(points: &[[f64; 3]]) -> Option<crate::mesh::ConvexPart> {
+    let pts: Vec<parry3d::math::Point<f32>> = points
+        .iter()
+        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect();
+    let (v, t) = parry3d::transformation::try_convex_hull(&pts).ok()?;
+    let part = crate::mesh::ConvexPart {
+        points: v
+            .iter()
+            .map(|p| [f64::from(p.x), f64::from(p.y), f64::from(p.z)])
+            .collect(),
+        triangles: t,
+    };
+    (part.points.len() >= 4 && part.triangles.len() >= 4 && part.volume() > 0.0).then_some(part)
+}
+
+/// A convex decomposition of a triangle mesh by parry's VHACD (at most `max_parts` parts; each
+/// the exact hull of the mesh triangles of its part).
+pub fn convex_decomposition(
+    points: &[[f64; 3]],
+    triangles: &[[u32; 3]],
+    max_parts: u32,
+) -> Vec<crate::mesh::ConvexPart> {
+    use parry3d::transformation::vhacd::{VHACD, VHACDParameters};
+    let pts: Vec<parry3d::math::Point<f32>> = points
+        .iter()
+        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect();
+    let params = VHACDParameters {
+        max_convex_hulls: max_parts.max(1),
+        ..VHACDParameters::default()
+    };
+    let v = VHACD::decompose(&params, &pts, triangles, true);
+    v.compute_exact_convex_hulls(&pts, triangles)
+        .into_iter()
+        .filter_map(|(hp, _)| {
+            convex_hull(
+                &hp.iter()
+                    .map(|p| [f64::from(p.x), f64::from(p.y), f64::from(p.z)])
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect()
+}
+
+/// The parry shape of a convex part, its points relative to `centre`.
+pub fn convex_shape(
+    part: &crate::mesh::ConvexPart,
+    centre: [f64; 3],
+) -> Option<parry3d::shape::SharedShape> {
+    let pts: Vec<parry3d::math::Point<f32>> = part
+        .points
+        .iter()
+        .map(|p| {
+            parry3d::math::Point::new(
+                (p[0] - centre[0]) as f32,
+                (p[1] - centre[1]) as f32,
+                (p[2] - centre[2]) as f32,
+            )
+        })
+        .collect();
+    parry3d::shape::SharedShape::convex_mesh(pts, &part.triangles)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -134,12 +134,17 @@ pub enum Geometry {
         /// The shape.
         shape: Primitive,
     },
-    /// A mesh file (kept so that reference models load for kinematics; the checker rejects it).
+    /// A mesh file: checked as its convex parts once loaded ([`RobotModel::load_meshes`]); a
+    /// model loaded without its meshes serves kinematics only, and the checker refuses it.
     Mesh {
         /// Transform from the link frame to the mesh frame.
         origin: Iso,
         /// The URDF filename attribute.
         filename: String,
+        /// The URDF scale (1 when absent).
+        scale: [f64; 3],
+        /// The convex parts, in the mesh frame (empty until loaded).
+        parts: Vec<crate::mesh::ConvexPart>,
     },
 }
 
@@ -173,6 +178,50 @@ impl RobotModel {
             source,
         })?;
         Self::from_urdf_str(&text)
+    }
+
+    /// Loads a URDF file and the collision meshes it names ([`RobotModel::load_meshes`]).
+    pub fn from_urdf_file_with_meshes(
+        path: &Path,
+        opts: &crate::mesh::MeshOptions,
+    ) -> Result<(Self, Vec<crate::mesh::MeshGeometry>)> {
+        let mut model = Self::from_urdf_file(path)?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let report = model.load_meshes(dir, opts)?;
+        Ok((model, report))
+    }
+
+    /// Loads every collision mesh (filenames relative to `urdf_dir`, `package://` through the
+    /// options' package path) as convex parts; what each one gave, in link order.
+    pub fn load_meshes(
+        &mut self,
+        urdf_dir: &Path,
+        opts: &crate::mesh::MeshOptions,
+    ) -> Result<Vec<crate::mesh::MeshGeometry>> {
+        let mut report = Vec::new();
+        for link in &mut self.links {
+            for g in &mut link.collision {
+                if let Geometry::Mesh {
+                    filename,
+                    scale,
+                    parts,
+                    ..
+                } = g
+                {
+                    let file = opts.package_path.resolve(filename, urdf_dir)?;
+                    let m = crate::mesh::load_mesh(&file, *scale, opts).map_err(|e| match e {
+                        RobotError::Mesh { message, .. } => RobotError::Mesh {
+                            file: format!("{filename} (link `{}`)", link.name),
+                            message,
+                        },
+                        e => e,
+                    })?;
+                    *parts = m.parts.clone();
+                    report.push(m);
+                }
+            }
+        }
+        Ok(report)
     }
 
     /// Parses URDF text.
@@ -472,10 +521,12 @@ fn convert_geometry(
                 length: *length,
             }
         }
-        urdf_rs::Geometry::Mesh { filename, .. } => {
+        urdf_rs::Geometry::Mesh { filename, scale } => {
             return Ok(Geometry::Mesh {
                 origin,
                 filename: filename.clone(),
+                scale: scale.map(|s| s.0).unwrap_or([1.0; 3]),
+                parts: Vec::new(),
             });
         }
     };

@@ -110,6 +110,20 @@ impl Robot {
         Self::from_parts(model, &config, acm)
     }
 
+    /// Loads a robot whose URDF may use mesh collision geometry: the meshes become convex parts
+    /// ([`crate::mesh`]); what each mesh gave comes back beside the robot.
+    pub fn load_with_meshes(
+        config_path: &Path,
+        opts: &crate::mesh::MeshOptions,
+    ) -> Result<(Self, Vec<crate::mesh::MeshGeometry>)> {
+        let config = RobotConfig::from_file(config_path)?;
+        let dir = config_path.parent().unwrap_or(Path::new("."));
+        let (model, report) =
+            RobotModel::from_urdf_file_with_meshes(&dir.join(&config.urdf), opts)?;
+        let acm = Acm::from_file(&dir.join(&config.acm))?;
+        Ok((Self::from_parts(model, &config, acm)?, report))
+    }
+
     /// Builds a robot from its parts; validates that every named joint and link exists.
     pub fn from_parts(model: RobotModel, config: &RobotConfig, acm: Acm) -> Result<Self> {
         acm.validate(&model)?;
