@@ -16,4 +16,5 @@ mod reference;
 mod retrieval;
 mod scenes;
 mod server;
+mod start_states;
 mod voxel;

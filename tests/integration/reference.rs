@@ -112,7 +112,10 @@ fn primitives_enclose_every_reference_mesh_vertex() {
     for link in reference.links() {
         let mine = &ours.links()[ours.link_id(&link.name).unwrap()];
         for g in &link.collision {
-            let Geometry::Mesh { origin, filename } = g else {
+            let Geometry::Mesh {
+                origin, filename, ..
+            } = g
+            else {
                 panic!("reference uses meshes")
             };
             let path =

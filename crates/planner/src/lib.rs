@@ -9,11 +9,13 @@
 //! **Architecture Invariant:** nothing here knows about scenes, voxels or storage: inputs are a
 //! robot, an [`robot::Environment`] and poses; outputs are paths and [`robot::Trajectory`]s.
 
+pub mod escape;
 pub mod grasp;
 pub mod rrt;
 pub mod shortcut;
 pub mod timing;
 
+pub use escape::{Escape, EscapeOptions, StartFix, fix_start};
 pub use grasp::{
     GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspPlannerError,
     GraspStats, SELF_RESOLUTION,

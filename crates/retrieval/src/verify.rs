@@ -43,7 +43,9 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use planner::{GraspOptions, GraspPlanner, GraspPlannerError, TimingOptions};
+use planner::{
+    EscapeOptions, GraspOptions, GraspPlanner, GraspPlannerError, StartFix, TimingOptions,
+};
 use robot::{CollisionWorld, Environment, Iso, Robot, Trajectory};
 use scene::VoxelMap;
 use serde::Serialize;
@@ -73,6 +75,9 @@ pub struct VerifyOptions {
     pub grasp: GraspOptions,
     /// Seed of IK restarts and RRT sampling: the same request and seed give the same answer.
     pub seed: u64,
+    /// A start the transit margin refuses is escaped first ([`planner::escape`]); `None`
+    /// refuses it with the pairs and depths named.
+    pub escape: Option<EscapeOptions>,
 }
 
 impl Default for VerifyOptions {
@@ -84,6 +89,7 @@ impl Default for VerifyOptions {
             deadline: Duration::from_secs(1),
             grasp: GraspOptions::default(),
             seed: 0,
+            escape: Some(EscapeOptions::default()),
         }
     }
 }
@@ -165,11 +171,16 @@ pub enum Failure {
     /// Modes `paper` and `swept`: no stored candidate.
     #[error(transparent)]
     NoUsableSample(NoUsableSample),
-    /// The start state collides (or is within the transit margin of an obstacle).
-    #[error("the start state is in collision (or within {margin} m of an obstacle)")]
+    /// The start state collides (or is within the transit margin of an obstacle) and was not
+    /// escaped.
+    #[error("the start state is in collision (or within {margin} m of an obstacle): {reason}")]
     StartInCollision {
         /// The transit margin (metres).
         margin: f64,
+        /// Why it was not escaped.
+        reason: String,
+        /// The colliding pairs at the start, deepest first, with their depths (metres).
+        pairs: Vec<robot::Penetration>,
     },
     /// Mode `verified`: no candidate was free or repairable, and planning failed.
     #[error("no collision-free trajectory: {reason}")]
@@ -230,9 +241,27 @@ pub struct PlanDiagnostics {
     /// Time parameterization of the answer.
     #[serde(serialize_with = "crate::seconds")]
     pub timing_time: Duration,
+    /// `verified`: the start was moved out of the margin (or a slight penetration) first.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_escape: Option<StartEscape>,
     /// Everything.
     #[serde(serialize_with = "crate::seconds")]
     pub total_time: Duration,
+}
+
+/// An escape motion that moved the start out of the margin before planning.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct StartEscape {
+    /// The start's deepest penetration (metres; 0 when it was only inside the margin).
+    pub penetration: f64,
+    /// The start's clearance to the exact obstacles (metres; 0 when penetrating).
+    pub clearance: f64,
+    /// Joint-space length of the escape (radians).
+    pub length: f64,
+    /// Where it ends (the state planned from).
+    pub to: Vec<f64>,
+    /// Candidates tried.
+    pub tried: usize,
 }
 
 /// The engine: the robot, its `home`, and the timing; stateless between requests, `Sync`.
@@ -335,6 +364,87 @@ impl Engine {
         Ok((result, d))
     }
 
+    /// A start the transit world refuses: escaped ([`planner::fix_start`]) and planned from the
+    /// escape's end, the escape put in front of the answer; or refused with the pairs named.
+    #[allow(clippy::too_many_arguments)]
+    fn escaped(
+        &self,
+        index: &Index,
+        req: &Request<'_>,
+        start: &[f64],
+        opts: &QueryOptions,
+        verify: &VerifyOptions,
+        t0: Instant,
+        d: &mut PlanDiagnostics,
+        margin: f64,
+    ) -> Result<Result<Plan, Failure>, RetrievalError> {
+        let env = req.environment.ok_or_else(|| RetrievalError::Invalid {
+            field: "scene".into(),
+            message: "mode verified needs the scene's obstacles".into(),
+        })?;
+        let Some(eo) = &verify.escape else {
+            let pairs = CollisionWorld::new(self.robot.clone(), env)?.penetrations(start)?;
+            return Ok(Err(Failure::StartInCollision {
+                margin,
+                reason: "the request does not allow an escape (fix_start_state: false)".into(),
+                pairs,
+            }));
+        };
+        let fix = planner::fix_start(
+            &self.robot,
+            env,
+            start,
+            margin,
+            verify.grasp.approach_resolution / 2.0,
+            &EscapeOptions {
+                seed: verify.seed,
+                ..eo.clone()
+            },
+            t0 + verify.deadline,
+        )?;
+        let e = match fix {
+            StartFix::Escaped(e) => e,
+            StartFix::Refused { reason, pairs } => {
+                return Ok(Err(Failure::StartInCollision {
+                    margin,
+                    reason,
+                    pairs,
+                }));
+            }
+            StartFix::Free => {
+                return Err(RetrievalError::Internal(
+                    "the transit world refused a start that the escape found free".into(),
+                ));
+            }
+        };
+        let end = e.path[1].clone();
+        d.start_escape = Some(StartEscape {
+            penetration: e.penetration,
+            clearance: e.clearance,
+            length: e.length,
+            to: end.clone(),
+            tried: e.tried,
+        });
+        // The escape's end is free of the margin: this cannot come back here.
+        let verify = VerifyOptions {
+            escape: None,
+            ..verify.clone()
+        };
+        match self.verified(index, req, &end, opts, &verify, t0, d)? {
+            Err(f) => Ok(Err(f)),
+            Ok(mut plan) => {
+                let mut path = vec![start.to_vec()];
+                path.extend(plan.path.iter().cloned());
+                let tt = Instant::now();
+                plan.trajectory = planner::time_parameterize(&self.robot, &path, &self.timing)
+                    .map_err(|e| RetrievalError::Internal(format!("timing: {e}")))?;
+                d.timing_time += tt.elapsed();
+                plan.path = path;
+                Ok(Ok(plan))
+            }
+        }
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
@@ -398,7 +508,7 @@ impl Engine {
         let planner = match GraspPlanner::new(self.robot.clone(), env, start, grasp) {
             Ok(p) => p,
             Err(GraspPlannerError::StartInCollision { margin }) => {
-                return Ok(Err(Failure::StartInCollision { margin }));
+                return self.escaped(index, req, start, opts, verify, t0, d, margin);
             }
             Err(GraspPlannerError::Input(e)) => return Err(e.into()),
             Err(GraspPlannerError::Options { field, message }) => {

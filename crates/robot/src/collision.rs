@@ -443,6 +443,25 @@ fn distance(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
         .unwrap_or(0.0)
 }
 
+/// How deep a colliding pair interpenetrates.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Penetration {
+    /// The pair.
+    pub contact: Contact,
+    /// The depth, metres (0 when touching).
+    pub depth: f64,
+}
+
+fn depth(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
+    match parry3d::query::contact(&to_parry(p1), s1.as_ref(), &to_parry(p2), s2.as_ref(), 0.0) {
+        Ok(Some(c)) => f64::from(-c.dist).max(0.0),
+        // No contact though the intersection test said so: a touching pair.
+        Ok(None) => 0.0,
+        // Unsupported: never called slight.
+        Err(_) => f64::INFINITY,
+    }
+}
+
 /// What collides with what.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 pub struct Contact {
@@ -673,6 +692,61 @@ impl CollisionWorld {
         Ok(out)
     }
 
+    /// Every colliding pair at `q` with its penetration depth (metres; against the exact
+    /// obstacles, `shape`, not the grown `check_shape`), deepest first. A pair the depth query
+    /// does not support, or a static link in an obstacle, has depth infinity (never "slight").
+    pub fn penetrations(&self, q: &[f64]) -> Result<Vec<Penetration>> {
+        self.robot.validate("joints", q)?;
+        let links = self.robot.model().links();
+        let cm = self.robot.collision_model();
+        let mut pairs = Vec::new();
+        let mut s = self.scratch();
+        self.visit_collisions(q, &mut s, true, |a, b, env| {
+            pairs.push((a, b, env));
+            Visit::Continue
+        });
+        self.robot.chain().frames_into(q, &mut s.frames);
+        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
+        let mut out: Vec<Penetration> = self
+            .static_contacts
+            .iter()
+            .map(|c| Penetration {
+                contact: c.clone(),
+                depth: f64::INFINITY,
+            })
+            .collect();
+        for (a, b, env) in pairs {
+            let ca = &cm.colliders[a];
+            let (depth, bn) = if env {
+                let o = &self.obstacles[b];
+                (
+                    depth(&pose(ca), &ca.shape, &o.pose, &o.shape),
+                    o.name.clone(),
+                )
+            } else {
+                let cb = &cm.colliders[b];
+                (
+                    depth(&pose(ca), &ca.shape, &pose(cb), &cb.shape),
+                    links[cb.link].name.clone(),
+                )
+            };
+            out.push(Penetration {
+                contact: Contact {
+                    a: links[ca.link].name.clone(),
+                    b: bn,
+                    environment: env,
+                },
+                depth,
+            });
+        }
+        out.sort_by(|x, y| {
+            y.depth
+                .total_cmp(&x.depth)
+                .then_with(|| x.contact.cmp(&y.contact))
+        });
+        Ok(out)
+    }
+
     fn visit_collisions(
         &self,
         q: &[f64],
@@ -844,6 +918,15 @@ impl CollisionWorld {
     /// The smallest distance between any checked pair of bodies at `q` (0 when in collision), and
     /// which pair realises it.
     pub fn distance(&self, q: &[f64]) -> Result<DistanceReport> {
+        self.distance_with(q, true)
+    }
+
+    /// [`CollisionWorld::distance`] to the obstacles only (the robot's own pairs left out).
+    pub fn obstacle_distance(&self, q: &[f64]) -> Result<DistanceReport> {
+        self.distance_with(q, false)
+    }
+
+    fn distance_with(&self, q: &[f64], self_pairs: bool) -> Result<DistanceReport> {
         self.robot.validate("joints", q)?;
         let links = self.robot.model().links();
         let cm = self.robot.collision_model();
@@ -880,7 +963,7 @@ impl CollisionWorld {
                 consider(d, &links[col.link].name, &o.name, true, &mut best);
             }
         }
-        for &[i, j] in &cm.self_pairs {
+        for &[i, j] in cm.self_pairs.iter().filter(|_| self_pairs) {
             let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
             let (pa, pb) = (pose(a), pose(b));
             let lower =

@@ -27,7 +27,7 @@ pub mod robot;
 pub mod trajectory;
 
 pub use acm::Acm;
-pub use collision::{CollisionWorld, Contact, DistanceReport, MotionCheck, Scratch};
+pub use collision::{CollisionWorld, Contact, DistanceReport, MotionCheck, Penetration, Scratch};
 pub use environment::{Environment, Obstacle, SolidPrimitive, SolidPrimitiveType};
 pub use error::{Result, RobotError};
 pub use math::{Iso, Pose};

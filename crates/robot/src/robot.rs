@@ -198,6 +198,33 @@ impl Robot {
         check_group_values(&self.group, field, q)
     }
 
+    /// `q` with every value that is outside its joint's limits by at most `tolerance` moved onto
+    /// the limit (MoveIt's bounds fixing: encoders report a hair beyond a limit), and whether any
+    /// was. A value further out, a wrong count or a non-finite value is an error naming `field`.
+    pub fn clamp_to_limits(
+        &self,
+        field: &str,
+        q: &[f64],
+        tolerance: f64,
+    ) -> Result<(Vec<f64>, bool)> {
+        let limits = &self.group.limits;
+        let mut out = q.to_vec();
+        let mut clamped = false;
+        if q.len() == limits.len() {
+            for (v, l) in out.iter_mut().zip(limits) {
+                if v.is_finite() && *v < l.lower && *v >= l.lower - tolerance {
+                    *v = l.lower;
+                    clamped = true;
+                } else if v.is_finite() && *v > l.upper && *v <= l.upper + tolerance {
+                    *v = l.upper;
+                    clamped = true;
+                }
+            }
+        }
+        self.validate(field, &out)?;
+        Ok((out, clamped))
+    }
+
     /// A configuration drawn uniformly within the group's joint limits.
     pub fn random_configuration(&self, rng: &mut impl rand::Rng) -> Vec<f64> {
         self.group

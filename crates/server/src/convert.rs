@@ -35,7 +35,15 @@ pub struct Prepared {
     pub seed: u64,
     /// Points of a point cloud outside the voxel space (ignored).
     pub points_outside: usize,
+    /// Whether a start value a hair outside its joint's limits was moved onto the limit.
+    pub start_clamped: bool,
+    /// Whether a start inside the margin (or in slight penetration) may be escaped.
+    pub fix_start_state: bool,
 }
+
+/// How far outside its joint's limits a start value may be and still be moved onto the limit
+/// (MoveIt's bounds fixing), radians.
+pub const START_LIMIT_TOLERANCE: f64 = 1e-3;
 
 fn finite(field: &str, v: f64) -> Result<f64, ApiError> {
     if v.is_finite() {
@@ -232,11 +240,15 @@ pub fn scene_inputs(
 /// Validates a plan request and builds the engine's inputs.
 pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
     let goal = pose(&r.goal, "goal")?;
-    if let Some(s) = &r.start {
-        robot
-            .validate("start", s)
-            .map_err(|e| robot_error(&e, "start"))?;
-    }
+    let (start, start_clamped) = match &r.start {
+        Some(s) => {
+            let (q, clamped) = robot
+                .clamp_to_limits("start", s, START_LIMIT_TOLERANCE)
+                .map_err(|e| robot_error(&e, "start"))?;
+            (Some(q), clamped)
+        }
+        None => (None, false),
+    };
     let (map, mut environment, points_outside) = scene_inputs(sc, &r.scene, "scene")?;
     if let Some(g) = &r.goal_object {
         environment
@@ -252,10 +264,12 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         map,
         environment,
         goal,
-        start: r.start.clone(),
+        start,
         mode,
         seed: r.seed.unwrap_or(0),
         points_outside,
+        start_clamped,
+        fix_start_state: r.fix_start_state.unwrap_or(true),
     })
 }
 
@@ -530,5 +544,6 @@ pub fn plan_request(
         start: None,
         seed: None,
         deadline: None,
+        fix_start_state: None,
     })
 }

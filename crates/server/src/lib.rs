@@ -291,6 +291,7 @@ fn empty_scene_request(goal: &robot::Iso) -> wire::rest::PlanRequest {
         start: None,
         seed: None,
         deadline: None,
+        fix_start_state: None,
     }
 }
 

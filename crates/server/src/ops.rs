@@ -154,10 +154,12 @@ pub fn plan_blocking(
         mode: p.mode,
         ..QueryOptions::default()
     };
+    let defaults = VerifyOptions::default();
     let verify = VerifyOptions {
         seed: p.seed,
         deadline,
-        ..VerifyOptions::default()
+        escape: defaults.escape.clone().filter(|_| p.fix_start_state),
+        ..defaults
     };
     let request = Request {
         map: &p.map,
@@ -179,6 +181,9 @@ pub fn plan_blocking(
     let mut response = crate::convert::response(r, &d);
     if p.points_outside > 0 {
         response.diagnostics["points_outside_voxel_space"] = p.points_outside.into();
+    }
+    if p.start_clamped {
+        response.diagnostics["start_clamped"] = true.into();
     }
     Ok(response)
 }

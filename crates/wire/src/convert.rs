@@ -157,6 +157,7 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
             start: (!r.start.is_empty()).then_some(r.start),
             seed: Some(r.seed),
             deadline: (r.deadline != 0.0).then_some(r.deadline),
+            fix_start_state: r.fix_start_state,
         })
     }
 }
@@ -176,6 +177,7 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
             start: r.start.unwrap_or_default(),
             seed: r.seed.unwrap_or(0),
             deadline: r.deadline.unwrap_or(0.0),
+            fix_start_state: r.fix_start_state,
         }
     }
 }

@@ -141,6 +141,11 @@ pub struct PlanRequest {
     /// Deadline of the request, seconds (default: the server's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub deadline: Option<f64>,
+    /// Mode `verified`: a start inside the planner's margin, or in slight penetration (at most
+    /// 2 mm into an obstacle), is moved out first by a checked escape motion (default true, as
+    /// MoveIt's start-state fixing); false refuses it with the pairs and depths named.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fix_start_state: Option<bool>,
 }
 
 /// trajectory_msgs/JointTrajectoryPoint.

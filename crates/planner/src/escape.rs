@@ -1,0 +1,222 @@
+//! Real start states (in the role of MoveIt's start-state fixing). A robot's current state may
+//! sit inside the planner's transit margin (it has just put something down), or even a hair into
+//! an obstacle (sensor and model error). Instead of refusing such a start, [`fix_start`] finds a
+//! nearby state outside the margin and a straight escape motion to it:
+//!
+//! - **Inside the margin, free in the exact model** (clearance `c > 0`): the escape is checked
+//!   against the obstacles grown by `g = min(approach margin, c / 2)` at resolution `2 g`, so
+//!   every intermediate state is free of the exact obstacles (the planner's own rule), and for
+//!   self-collision at [`crate::SELF_RESOLUTION`].
+//! - **In slight penetration** (every penetrating pair an obstacle, deepest at most
+//!   [`EscapeOptions::max_penetration`]; self-collision and static links are never escaped): the
+//!   escape is sampled every [`ESCAPE_RESOLUTION`] and no sampled state may be deeper than the
+//!   one before it — the motion only ever leaves the obstacle (between two samples a point moves
+//!   at most the resolution, so it is never more than half of it deeper than the start) — and
+//!   it ends free of the margin; self-collision as above.
+//!
+//! Candidates are drawn around the start in growing joint-space boxes (seeded, reproducible) and
+//! the nearest acceptable one is taken. The caller plans from the escape's end and prepends the
+//! escape to whatever it returns.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use robot::{CollisionWorld, Environment, Penetration, Robot, RobotError};
+
+/// Sampling step (metres of Cartesian travel) of an escape out of a penetration.
+pub const ESCAPE_RESOLUTION: f64 = 0.0005;
+
+/// How [`fix_start`] searches.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EscapeOptions {
+    /// Deepest penetration still escaped (metres); deeper is refused.
+    pub max_penetration: f64,
+    /// Half-widths of the joint-space boxes searched, radians, in order.
+    pub radii: Vec<f64>,
+    /// Candidates drawn per box.
+    pub samples: usize,
+    /// Seed of the draws.
+    pub seed: u64,
+}
+
+impl Default for EscapeOptions {
+    fn default() -> Self {
+        EscapeOptions {
+            max_penetration: 0.002,
+            radii: vec![0.005, 0.01, 0.02, 0.05, 0.1, 0.2],
+            samples: 48,
+            seed: 0,
+        }
+    }
+}
+
+/// What [`fix_start`] decided.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StartFix {
+    /// The start is outside the transit margin already.
+    Free,
+    /// A straight escape `path = [start, end]`; plan from `end`.
+    Escaped(Escape),
+    /// The start cannot be escaped: why, and the penetrating pairs with their depths.
+    Refused {
+        /// Why.
+        reason: String,
+        /// The colliding pairs at the start (empty when it only lies inside the margin).
+        pairs: Vec<Penetration>,
+    },
+}
+
+/// An escape motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Escape {
+    /// `[start, end]`.
+    pub path: Vec<Vec<f64>>,
+    /// The start's deepest penetration (0 when it was only inside the margin).
+    pub penetration: f64,
+    /// The start's clearance to the exact obstacles (0 when penetrating).
+    pub clearance: f64,
+    /// Joint-space length of the escape (radians).
+    pub length: f64,
+    /// Candidates tried.
+    pub tried: usize,
+}
+
+/// Decides what to do with `start` when the transit world (obstacles grown by
+/// `transit_margin`) refuses it; `approach_margin` is the approach's smaller margin. Gives up at
+/// `deadline`.
+pub fn fix_start(
+    robot: &Arc<Robot>,
+    env: &Environment,
+    start: &[f64],
+    transit_margin: f64,
+    approach_margin: f64,
+    opts: &EscapeOptions,
+    deadline: Instant,
+) -> Result<StartFix, RobotError> {
+    let all = |_: &str| true;
+    let transit = CollisionWorld::with_margin(robot.clone(), env, transit_margin, all)?;
+    if transit.is_valid(start)? {
+        return Ok(StartFix::Free);
+    }
+    let exact = CollisionWorld::new(robot.clone(), env)?;
+    let alone = CollisionWorld::new(robot.clone(), &Environment::default())?;
+    let pairs = exact.penetrations(start)?;
+    if let Some(p) = pairs.iter().find(|p| !p.contact.environment) {
+        return Ok(StartFix::Refused {
+            reason: format!(
+                "the start is in self-collision ({} with {}): not escaped",
+                p.contact.a, p.contact.b
+            ),
+            pairs,
+        });
+    }
+    let deepest = pairs.first().map_or(0.0, |p| p.depth);
+    if deepest > opts.max_penetration {
+        return Ok(StartFix::Refused {
+            reason: format!(
+                "the start penetrates {} by {:.1} mm (escaped up to {:.1} mm)",
+                pairs[0].contact.b,
+                deepest * 1e3,
+                opts.max_penetration * 1e3
+            ),
+            pairs,
+        });
+    }
+    // (The robot's own pairs are not grown by any margin: only the obstacles count here.)
+    let clearance = if pairs.is_empty() {
+        exact.obstacle_distance(start)?.distance
+    } else {
+        0.0
+    };
+    // The world an escape from a free start is checked in (see the module doc).
+    let grown = (clearance > 0.0).then(|| {
+        let g = approach_margin.min(clearance / 2.0);
+        CollisionWorld::with_margin(robot.clone(), env, g, all).map(|w| (w, 2.0 * g))
+    });
+    let grown = grown.transpose()?;
+    let limits = &robot.group().limits;
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let mut tried = 0;
+    let mut frames = Vec::new();
+    for &r in &opts.radii {
+        let mut candidates: Vec<(f64, Vec<f64>)> = (0..opts.samples)
+            .map(|_| {
+                let q: Vec<f64> = start
+                    .iter()
+                    .zip(limits)
+                    .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
+                    .collect();
+                let d = q
+                    .iter()
+                    .zip(start)
+                    .map(|(a, b)| (a - b).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                (d, q)
+            })
+            .collect();
+        candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (length, q) in candidates {
+            if Instant::now() >= deadline {
+                return Ok(StartFix::Refused {
+                    reason: "no escape found before the deadline".into(),
+                    pairs,
+                });
+            }
+            tried += 1;
+            if !transit.is_valid(&q)? {
+                continue;
+            }
+            let out_of_it = match &grown {
+                Some((world, resolution)) => world.check_motion_with(start, &q, *resolution)?.valid,
+                None => leaves_monotonically(robot, &exact, start, &q, deepest, &mut frames)?,
+            };
+            if out_of_it
+                && alone
+                    .check_motion_with(start, &q, crate::SELF_RESOLUTION)?
+                    .valid
+            {
+                return Ok(StartFix::Escaped(Escape {
+                    path: vec![start.to_vec(), q],
+                    penetration: deepest,
+                    clearance,
+                    length,
+                    tried,
+                }));
+            }
+        }
+    }
+    Ok(StartFix::Refused {
+        reason: format!("no escape found among {tried} nearby states"),
+        pairs,
+    })
+}
+
+/// Whether the straight motion `a → b` never goes deeper into any obstacle than it was at the
+/// previous sample (every [`ESCAPE_RESOLUTION`]), starting from depth `start_depth`.
+fn leaves_monotonically(
+    robot: &Arc<Robot>,
+    exact: &CollisionWorld,
+    a: &[f64],
+    b: &[f64],
+    start_depth: f64,
+    frames: &mut Vec<robot::Iso>,
+) -> Result<bool, RobotError> {
+    let n = robot::collision::motion_steps(robot, a, b, ESCAPE_RESOLUTION, frames).max(1);
+    let mut previous = start_depth;
+    let mut q = vec![0.0; a.len()];
+    for k in 1..=n {
+        let t = k as f64 / n as f64;
+        for (i, v) in q.iter_mut().enumerate() {
+            *v = a[i] + t * (b[i] - a[i]);
+        }
+        let deepest = exact.penetrations(&q)?.first().map_or(0.0, |p| p.depth);
+        if deepest > previous + 1e-6 {
+            return Ok(false);
+        }
+        previous = deepest;
+    }
+    Ok(previous == 0.0)
+}

@@ -1,0 +1,232 @@
+//! Real start states (issue 14, part 5): a start a hair outside a joint limit is clamped; a start
+//! free in the exact model but inside the planner's transit margin, or in slight penetration,
+//! is moved out by a checked escape motion and then planned from; deeper penetration, or a
+//! request that forbids the escape, is refused with the pairs and depths named. Every returned
+//! trajectory is re-checked here against the request's exact scene.
+
+use std::sync::Arc;
+
+use client::Client;
+use robot::{CollisionWorld, Robot};
+use wire::rest::{self, PlanRequest};
+
+use crate::server::{example_request, fresh_dir, start};
+
+/// The request's exact obstacles (table, scene objects, goal object), as the server builds them.
+fn exact_world(robot: &Arc<Robot>, req: &PlanRequest) -> CollisionWorld {
+    let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let p = server::convert::prepare(&sc, robot, req).unwrap();
+    CollisionWorld::new(robot.clone(), &p.environment).unwrap()
+}
+
+/// A sphere of radius `r` beside the hand at `q`, its surface `gap` metres from the robot
+/// (negative: that deep into it), found by bisection along +y from the hand.
+fn sphere_at_gap(
+    robot: &Arc<Robot>,
+    req: &PlanRequest,
+    q: &[f64],
+    r: f64,
+    gap: f64,
+) -> rest::SceneObject {
+    let hand = robot.model().link_id("LARM_JOINT5_Link").unwrap();
+    let p = robot.fk(q).unwrap()[hand].translation.vector;
+    let object = |y: f64| rest::SceneObject {
+        name: "sphere".into(),
+        shape: rest::SolidPrimitive {
+            kind: rest::PrimitiveType::Sphere,
+            dimensions: vec![r],
+        },
+        pose: rest::Pose {
+            position: rest::Vector3 { x: p.x, y, z: p.z },
+            orientation: rest::Quaternion::default(),
+        },
+    };
+    let signed = |y: f64| {
+        let mut with = req.clone();
+        if let rest::Scene::Objects(o) = &mut with.scene {
+            o.push(object(y));
+        }
+        let w = exact_world(robot, &with);
+        let deep = w.penetrations(q).unwrap();
+        match deep.iter().find(|d| d.contact.b == "sphere") {
+            Some(d) => -d.depth,
+            None => w.obstacle_distance(q).unwrap().distance,
+        }
+    };
+    let (mut lo, mut hi) = (p.y, p.y + 0.3);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if signed(mid) < gap {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let o = object(hi);
+    let got = signed(hi);
+    assert!((got - gap).abs() < 2e-4, "wanted {gap}, got {got}");
+    o
+}
+
+fn with_object(req: &PlanRequest, o: rest::SceneObject) -> PlanRequest {
+    let mut r = req.clone();
+    if let rest::Scene::Objects(list) = &mut r.scene {
+        list.push(o);
+    }
+    r
+}
+
+/// Every segment of `t` free in `world` at 1 mm, from segment `from` on.
+fn free_from(world: &CollisionWorld, t: &rest::JointTrajectory, from: usize) -> bool {
+    t.points.windows(2).skip(from).all(|w| {
+        world
+            .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
+            .unwrap()
+            .valid
+    })
+}
+
+#[test]
+fn starts_a_hair_out_of_limits_inside_the_margin_or_slightly_in_an_obstacle_are_planned_from() {
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let req = PlanRequest {
+        start: Some(home.clone()),
+        ..example_request()
+    };
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 1,
+            // Generous: a loaded machine must not turn an escape into a timeout.
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = start(&fresh_dir("starts"), config).await;
+        let http = Client::http(&s.http);
+        // Limits: 0.5 mrad beyond is clamped onto the limit, 2 mrad beyond is bad input.
+        let limits = robot.group().limits.clone();
+        let mut q = home.clone();
+        q[3] = limits[3].upper + 5e-4;
+        let r = http
+            .plan(&PlanRequest {
+                start: Some(q.clone()),
+                ..req.clone()
+            })
+            .await
+            .unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        assert_eq!(r.diagnostics["start_clamped"], true);
+        let first = &r.trajectory.unwrap().points[0].positions;
+        assert_eq!(first[3], limits[3].upper);
+        q[3] = limits[3].upper + 2e-3;
+        let e = http
+            .plan(&PlanRequest {
+                start: Some(q),
+                ..req.clone()
+            })
+            .await
+            .unwrap_err();
+        let e = e.api().unwrap();
+        assert_eq!(e.field.as_deref(), Some("start[3]"), "{e}");
+        // Inside the 5 mm transit margin (3 mm from a sphere), free in the exact model.
+        let near = with_object(&req, sphere_at_gap(&robot, &req, &home, 0.03, 0.003));
+        let world = exact_world(&robot, &near);
+        assert!(world.is_valid(&home).unwrap());
+        let r = http.plan(&near).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let esc = &r.diagnostics["start_escape"];
+        println!(
+            "3 mm from a sphere: {} via {esc}",
+            r.provenance.as_deref().unwrap_or("-")
+        );
+        assert!(esc.is_object(), "{}", r.diagnostics);
+        assert_eq!(esc["penetration"], 0.0);
+        assert!(
+            (esc["clearance"].as_f64().unwrap() - 0.003).abs() < 5e-4,
+            "{esc}"
+        );
+        let t = r.trajectory.unwrap();
+        assert_eq!(t.points[0].positions, home, "it starts where the robot is");
+        assert!(
+            free_from(&world, &t, 0),
+            "every segment free of the exact scene at 1 mm"
+        );
+        // Refused when the request forbids the escape.
+        let r = http
+            .plan(&PlanRequest {
+                fix_start_state: Some(false),
+                ..near.clone()
+            })
+            .await
+            .unwrap();
+        assert_eq!(r.outcome.name, "START_STATE_IN_COLLISION");
+        assert!(
+            r.outcome.message.contains("fix_start_state"),
+            "{:?}",
+            r.outcome
+        );
+        // 1 mm into the sphere: escaped, never deeper on the way out, then free.
+        let into = with_object(&req, sphere_at_gap(&robot, &req, &home, 0.03, -0.001));
+        let world = exact_world(&robot, &into);
+        let r = http.plan(&into).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let esc = &r.diagnostics["start_escape"];
+        println!(
+            "1 mm into a sphere: {} via {esc}",
+            r.provenance.as_deref().unwrap_or("-")
+        );
+        assert!(
+            (esc["penetration"].as_f64().unwrap() - 0.001).abs() < 3e-4,
+            "{esc}"
+        );
+        let t = r.trajectory.unwrap();
+        assert_eq!(t.points[0].positions, home);
+        // The trajectory passes through the escape's end (timing follows the path exactly).
+        let to: Vec<f64> = serde_json::from_value(esc["to"].clone()).unwrap();
+        let k = t
+            .points
+            .iter()
+            .position(|p| {
+                p.positions
+                    .iter()
+                    .zip(&to)
+                    .all(|(a, b)| (a - b).abs() < 1e-9)
+            })
+            .expect("the escape's end is a point of the trajectory");
+        let mut deepest = f64::INFINITY;
+        for w in t.points[..=k].windows(2) {
+            let (a, b) = (&w[0].positions, &w[1].positions);
+            for i in 0..=50 {
+                let f = f64::from(i) / 50.0;
+                let q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + f * (y - x)).collect();
+                let d = world
+                    .penetrations(&q)
+                    .unwrap()
+                    .first()
+                    .map_or(0.0, |p| p.depth);
+                assert!(
+                    d <= deepest + 3e-4,
+                    "deeper on the way out: {d} after {deepest}"
+                );
+                deepest = d;
+            }
+        }
+        assert_eq!(deepest, 0.0);
+        assert!(
+            free_from(&world, &t, k),
+            "after the escape every segment is free"
+        );
+        // 5 mm in: refused, the pair and its depth named.
+        let deep = with_object(&req, sphere_at_gap(&robot, &req, &home, 0.03, -0.005));
+        let r = http.plan(&deep).await.unwrap();
+        assert_eq!(r.outcome.name, "START_STATE_IN_COLLISION");
+        println!("5 mm into a sphere: {}", r.outcome.message);
+        assert!(
+            r.outcome.message.contains("sphere") && r.outcome.message.contains("mm"),
+            "{:?}",
+            r.outcome
+        );
+        s.stop().await;
+    });
+}
