@@ -11,6 +11,17 @@ use std::sync::Arc;
 use robot::mesh::{MeshOptions, PackagePath, load_mesh};
 use robot::{Acm, CollisionWorld, Environment, Robot, RobotModel};
 
+/// The 6 faces of a box as outward counter-clockwise quads of its corners (corner bits: x=1,
+/// y=2, z=4).
+const BOX_FACES: [[usize; 4]; 6] = [
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
+];
+
 /// A binary STL of the box `[lo, hi]`.
 fn stl_box(lo: [f32; 3], hi: [f32; 3]) -> Vec<u8> {
     let c = |i: usize| -> [f32; 3] {
@@ -20,18 +31,9 @@ fn stl_box(lo: [f32; 3], hi: [f32; 3]) -> Vec<u8> {
             if i & 4 == 0 { lo[2] } else { hi[2] },
         ]
     };
-    // Outward counter-clockwise triangles of the 6 faces (corner bits: x=1, y=2, z=4).
-    let faces: [[usize; 4]; 6] = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
     let mut out = vec![0u8; 80];
     out.extend_from_slice(&12u32.to_le_bytes());
-    for f in faces {
+    for f in BOX_FACES {
         for tri in [[f[0], f[1], f[2]], [f[0], f[2], f[3]]] {
             out.extend_from_slice(&[0u8; 12]); // normal (recomputed by readers)
             for v in tri {
@@ -74,16 +76,8 @@ fn dae_box(lo: [f64; 3], hi: [f64; 3]) -> String {
         pos.push(if i & 2 == 0 { lo[1] } else { hi[1] });
         pos.push(if i & 4 == 0 { lo[2] } else { hi[2] });
     }
-    let faces: [[usize; 4]; 6] = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
     let mut p = Vec::new();
-    for f in faces {
+    for f in BOX_FACES {
         p.extend([f[0], f[1], f[2], f[0], f[2], f[3]]);
     }
     let pos: Vec<String> = pos.iter().map(|v| v.to_string()).collect();

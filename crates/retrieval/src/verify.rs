@@ -108,6 +108,16 @@ pub struct Request<'a> {
     pub start: Option<&'a [f64]>,
 }
 
+impl Request<'_> {
+    /// The exact obstacles, which mode `verified` needs.
+    fn exact_obstacles(&self) -> Result<&Environment, RetrievalError> {
+        self.environment.ok_or_else(|| RetrievalError::Invalid {
+            field: "scene".into(),
+            message: "mode verified needs the scene's obstacles".into(),
+        })
+    }
+}
+
 /// Where an answer came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -378,10 +388,7 @@ impl Engine {
         d: &mut PlanDiagnostics,
         margin: f64,
     ) -> Result<Result<Plan, Failure>, RetrievalError> {
-        let env = req.environment.ok_or_else(|| RetrievalError::Invalid {
-            field: "scene".into(),
-            message: "mode verified needs the scene's obstacles".into(),
-        })?;
+        let env = req.exact_obstacles()?;
         let Some(eo) = &verify.escape else {
             let pairs = CollisionWorld::new(self.robot.clone(), env)?.penetrations(start)?;
             return Ok(Err(Failure::StartInCollision {
@@ -498,10 +505,7 @@ impl Engine {
         t0: Instant,
         d: &mut PlanDiagnostics,
     ) -> Result<Result<Plan, Failure>, RetrievalError> {
-        let env = req.environment.ok_or_else(|| RetrievalError::Invalid {
-            field: "scene".into(),
-            message: "mode verified needs the scene's obstacles".into(),
-        })?;
+        let env = req.exact_obstacles()?;
         let deadline = t0 + verify.deadline;
         let mut grasp = verify.grasp.clone();
         grasp.plan.timeout = verify.deadline;

@@ -257,19 +257,13 @@ impl Acm {
                     }
                     Geometry::Mesh { origin, parts, .. } => {
                         for part in parts {
-                            let centre = part.centre();
-                            let shape =
-                                crate::math::convex_shape(part, centre).ok_or_else(|| {
-                                    RobotError::Model(format!(
-                                        "link `{}`: a convex part of its mesh is degenerate",
-                                        link.name
-                                    ))
-                                })?;
+                            let (at, shape, radius) =
+                                crate::math::convex_part_collider(part, &link.name)?;
                             v.push(Col {
                                 name: None,
-                                origin: origin * Iso::translation(centre[0], centre[1], centre[2]),
+                                origin: origin * at,
                                 shape,
-                                radius: part.radius_about(centre),
+                                radius,
                             });
                         }
                     }

@@ -161,22 +161,13 @@ impl CollisionModel {
                         // for it where a primitive is needed (cheap rejections, swept voxels):
                         // always at least as large, so every such use stays conservative.
                         for part in parts {
-                            let centre = part.centre();
-                            let radius = part.radius_about(centre);
-                            let shape =
-                                crate::math::convex_shape(part, centre).ok_or_else(|| {
-                                    RobotError::Model(format!(
-                                        "link `{}`: a convex part of its mesh is degenerate",
-                                        link.name
-                                    ))
-                                })?;
+                            let (at, shape, radius) =
+                                crate::math::convex_part_collider(part, &link.name)?;
                             colliders.push(RobotCollider {
                                 link: l,
                                 part: None,
                                 frame: chain.link_frame(l),
-                                offset: chain.link_offset(l)
-                                    * origin
-                                    * Iso::translation(centre[0], centre[1], centre[2]),
+                                offset: chain.link_offset(l) * origin * at,
                                 primitive: Primitive::Sphere { radius },
                                 shape,
                                 radius,

@@ -221,6 +221,25 @@ pub fn convex_decomposition(
         .collect()
 }
 
+/// A convex part as a collider of link `link`: its pose in the mesh frame (at its centre), its
+/// parry shape about that centre, and its bounding radius.
+pub fn convex_part_collider(
+    part: &crate::mesh::ConvexPart,
+    link: &str,
+) -> crate::Result<(Iso, parry3d::shape::SharedShape, f64)> {
+    let centre = part.centre();
+    let shape = convex_shape(part, centre).ok_or_else(|| {
+        crate::RobotError::Model(format!(
+            "link `{link}`: a convex part of its mesh is degenerate"
+        ))
+    })?;
+    Ok((
+        Iso::translation(centre[0], centre[1], centre[2]),
+        shape,
+        part.radius_about(centre),
+    ))
+}
+
 /// The parry shape of a convex part, its points relative to `centre`.
 pub fn convex_shape(
     part: &crate::mesh::ConvexPart,
