@@ -424,3 +424,54 @@ fn the_reference_hiro_meshes_become_parts_that_enclose_every_vertex() {
     let (acm, _) = Acm::generate(&model, 500, 3).unwrap();
     assert!(!acm.is_empty());
 }
+
+#[test]
+fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
+    // Issue 14, part 2: `aad-server --urdf …/HiroNX.urdf --package-path …` (here in-process):
+    // the reference description with its COLLADA meshes as the robot, an allowed-collision
+    // matrix generated for it and cached, the README's example request planned and re-checked
+    // against the meshes' parts at 1 mm.
+    let Some(shared) = aad_tests::shared_dir("the_server_plans_on_the_reference_hiro") else {
+        return;
+    };
+    let req = crate::server::example_request();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            urdf: Some(aad_tests::reference_urdf(&shared)),
+            package_path: PackagePath::new(vec![shared.join("reference/hiro/rtmros_hironx")]),
+            // (Fewer samples than the shipped matrix's 100,000, to keep the test short.)
+            acm_samples: 20_000,
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let t0 = std::time::Instant::now();
+        let s = crate::server::start(&crate::server::fresh_dir("reference-robot"), config).await;
+        println!("server on the reference meshes ready in {:?}", t0.elapsed());
+        let robot = s.state.robot.clone();
+        assert_eq!(robot.model().name(), "HiroNX");
+        let r = client::Client::http(&s.http).plan(&req).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let t = r.trajectory.unwrap();
+        let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
+        let p = server::convert::prepare(&sc, &robot, &req).unwrap();
+        let world = CollisionWorld::new(robot.clone(), &p.environment).unwrap();
+        for w in t.points.windows(2) {
+            let m = world
+                .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
+                .unwrap();
+            assert!(
+                m.valid,
+                "a segment touches the reference meshes or the scene"
+            );
+        }
+        println!(
+            "{} from scratch in {:?} s, {} points",
+            r.provenance.unwrap_or_default(),
+            r.diagnostics["total_time"],
+            t.points.len()
+        );
+        s.stop().await;
+    });
+}

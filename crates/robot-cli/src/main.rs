@@ -31,6 +31,16 @@ struct Cli {
     /// The robot configuration (robot.toml; default: `hiro/robot.toml` of the assets directory).
     #[arg(long, env = "AAD_ROBOT_CONFIG", global = true)]
     config: Option<PathBuf>,
+    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
+    /// reference HiroNX.urdf (fk, ik, check).
+    #[arg(long, env = "AAD_URDF", global = true)]
+    urdf: Option<PathBuf>,
+    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
+    #[arg(long, env = "AAD_PACKAGE_PATH", global = true)]
+    package_path: Option<String>,
+    /// Where mesh parts (and a generated allowed-collision matrix) are cached.
+    #[arg(long, env = "AAD_MESH_CACHE", global = true)]
+    mesh_cache: Option<PathBuf>,
     #[command(subcommand)]
     command: Command,
 }
@@ -129,6 +139,26 @@ fn joints_arg(robot: &Robot, arg: &str) -> Result<Vec<f64>> {
     Ok(q)
 }
 
+/// The robot the flags describe.
+fn load_robot(cli: &Cli, config: &std::path::Path) -> Result<Robot> {
+    let spec = robot::RobotSpec {
+        config: config.to_path_buf(),
+        urdf: cli.urdf.clone(),
+        meshes: robot::mesh::MeshOptions {
+            package_path: robot::mesh::PackagePath::parse(
+                &cli.package_path
+                    .clone()
+                    .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
+                    .unwrap_or_default(),
+            ),
+            cache_dir: cli.mesh_cache.clone(),
+            ..robot::mesh::MeshOptions::default()
+        },
+        acm_samples: 100_000,
+    };
+    Ok(Robot::from_spec(&spec)?.0)
+}
+
 fn run() -> Result<()> {
     let cli = Cli::parse();
     let config = config_path(&cli);
@@ -139,7 +169,7 @@ fn run() -> Result<()> {
             write,
         } => return acm(&config, *samples, *seed, *write),
         Command::Fk { joints, all_links } => {
-            let robot = Robot::load(&config)?;
+            let robot = load_robot(&cli, &config)?;
             let q = joints_arg(&robot, joints)?;
             let poses = robot.fk(&q)?;
             let grasp = Pose::from_iso(&poses[robot.group().tip_link]);
@@ -163,7 +193,7 @@ fn run() -> Result<()> {
             attempts,
             scene,
         } => {
-            let robot = Arc::new(Robot::load(&config)?);
+            let robot = Arc::new(load_robot(&cli, &config)?);
             let pose: Pose = serde_json::from_str(&json_arg(pose)?).context(
                 "pose: expected {\"position\": [x, y, z], \"orientation\": [x, y, z, w]}",
             )?;
@@ -190,7 +220,7 @@ fn run() -> Result<()> {
             return Ok(());
         }
         Command::Check { joints, scene } => {
-            let robot = Arc::new(Robot::load(&config)?);
+            let robot = Arc::new(load_robot(&cli, &config)?);
             let q = joints_arg(&robot, joints)?;
             let world = CollisionWorld::new(robot, &scene_arg(scene.as_deref())?)?;
             let contacts = world.contacts(&q)?;

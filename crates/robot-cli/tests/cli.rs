@@ -145,3 +145,54 @@ fn an_unreachable_pose_exits_1_with_no_solutions() {
     assert_eq!(code, 1, "{out}");
     assert_eq!(out["found"], false);
 }
+
+#[test]
+fn the_reference_urdf_with_its_meshes_is_checked() {
+    // `aad-robot --urdf HiroNX.urdf --package-path …`: the reference description with its own
+    // COLLADA meshes (skipped with a reason when ../shared is absent).
+    let shared = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared"));
+    let hiro = shared.join("reference/hiro/rtmros_hironx");
+    if !hiro.is_dir() {
+        println!(
+            "skipping the_reference_urdf_with_its_meshes_is_checked: {} not found",
+            hiro.display()
+        );
+        return;
+    }
+    let urdf = hiro.join("hironx_moveit_config/models/HiroNX.urdf");
+    let cache = std::env::temp_dir().join(format!("aad-robot-mesh-cache-{}", std::process::id()));
+    let flags = [
+        "--urdf",
+        urdf.to_str().unwrap(),
+        "--package-path",
+        hiro.to_str().unwrap(),
+        "--mesh-cache",
+        cache.to_str().unwrap(),
+    ];
+    let mut args: Vec<&str> = flags.to_vec();
+    args.extend(["check", "--joints", "home"]);
+    let (code, out) = run(&args);
+    assert_eq!(code, 0, "{out}");
+    assert_eq!(out["valid"], true, "{out}");
+    let mut args: Vec<&str> = flags.to_vec();
+    args.extend(["fk", "--joints", "home"]);
+    let (code, fk) = run(&args);
+    assert_eq!(
+        (code, fk["grasp_link"].as_str()),
+        (0, Some("LARM_GRASP_Link")),
+        "{fk}"
+    );
+    // Without the package path the mesh is not found, and the error says where to look.
+    let (code, out) = run(&[
+        "--urdf",
+        urdf.to_str().unwrap(),
+        "check",
+        "--joints",
+        "home",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        out["error"].as_str().unwrap().contains("package path"),
+        "{out}"
+    );
+}

@@ -32,5 +32,5 @@ pub use environment::{Environment, Obstacle, SolidPrimitive, SolidPrimitiveType}
 pub use error::{Result, RobotError};
 pub use math::{Iso, Pose};
 pub use model::RobotModel;
-pub use robot::{PlanningGroup, Robot, RobotConfig};
+pub use robot::{PlanningGroup, Robot, RobotConfig, RobotSpec};
 pub use trajectory::{Trajectory, TrajectoryPoint};

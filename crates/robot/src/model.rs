@@ -224,6 +224,43 @@ impl RobotModel {
         Ok(report)
     }
 
+    /// Adds the frames of `other` that this model lacks: links without collision geometry,
+    /// fixed to a link both models have (tool and grasp frames, which a planning description
+    /// adds to a robot's URDF the way an SRDF names an end effector). Their names, in order.
+    pub fn adopt_frames(&mut self, other: &RobotModel) -> Vec<String> {
+        let mut added = Vec::new();
+        for j in &other.joints {
+            let child = &other.links[j.child];
+            let parent = &other.links[j.parent].name;
+            if j.kind != JointKind::Fixed
+                || !child.collision.is_empty()
+                || self.link_index.contains_key(&child.name)
+                || self.joint_index.contains_key(&j.name)
+            {
+                continue;
+            }
+            let Some(&p) = self.link_index.get(parent) else {
+                continue;
+            };
+            let c = self.links.len();
+            self.links.push(Link {
+                name: child.name.clone(),
+                parent_joint: Some(self.joints.len()),
+                collision: Vec::new(),
+            });
+            self.link_index.insert(child.name.clone(), c);
+            self.joint_index.insert(j.name.clone(), self.joints.len());
+            self.joints.push(Joint {
+                parent: p,
+                child: c,
+                variable: None,
+                ..j.clone()
+            });
+            added.push(child.name.clone());
+        }
+        added
+    }
+
     /// Parses URDF text.
     pub fn from_urdf_str(text: &str) -> Result<Self> {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| RobotError::Urdf(e.to_string()))?;

@@ -62,6 +62,72 @@ impl RobotConfig {
     }
 }
 
+/// Where a robot comes from (the binaries' `--urdf`, `--package-path`): its `robot.toml`
+/// (planning group, fixed pose, named poses, acceleration limits), optionally another URDF with
+/// the same joints — such as the reference HiroNX.urdf with its meshes; the frames our URDF adds
+/// and it lacks (the grasp frames) are adopted from ours — and how meshes are found and cached. With another URDF the config's allowed-collision matrix does not apply
+/// (it names our primitives): one is generated from `acm_samples` random configurations and
+/// cached beside the mesh parts, keyed by the URDF's text and the sample count.
+#[derive(Clone, Debug)]
+pub struct RobotSpec {
+    /// The `robot.toml`.
+    pub config: PathBuf,
+    /// Another URDF instead of the config's.
+    pub urdf: Option<PathBuf>,
+    /// How meshes are found and cached.
+    pub meshes: crate::mesh::MeshOptions,
+    /// Samples of a generated allowed-collision matrix (the shipped one used 100,000).
+    pub acm_samples: usize,
+}
+
+impl RobotSpec {
+    /// The robot of `config` as it is.
+    pub fn new(config: PathBuf) -> RobotSpec {
+        RobotSpec {
+            config,
+            urdf: None,
+            meshes: crate::mesh::MeshOptions::default(),
+            acm_samples: 100_000,
+        }
+    }
+}
+
+/// The allowed-collision matrix of a URDF given instead of the config's: from the cache, or
+/// generated (seed 7, as the shipped one) and cached.
+fn generated_acm(model: &RobotModel, urdf: &Path, spec: &RobotSpec) -> Result<Acm> {
+    let text = std::fs::read(urdf).map_err(|source| RobotError::Io {
+        path: urdf.to_path_buf(),
+        source,
+    })?;
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in text.iter().chain(&(spec.acm_samples as u64).to_le_bytes()) {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    let cached = spec
+        .meshes
+        .cache_dir
+        .as_ref()
+        .map(|d| d.join(format!("acm-{h:016x}.toml")));
+    if let Some(f) = &cached
+        && f.is_file()
+        && let Ok(acm) = Acm::from_file(f)
+    {
+        return Ok(acm);
+    }
+    let (acm, _) = Acm::generate(model, spec.acm_samples, 7)?;
+    if let Some(f) = &cached {
+        if let Some(d) = f.parent() {
+            let _ = std::fs::create_dir_all(d);
+        }
+        let tmp = f.with_extension(format!("tmp{}", std::process::id()));
+        if std::fs::write(&tmp, acm.to_toml(model.name())).is_ok() {
+            let _ = std::fs::rename(&tmp, f);
+        }
+    }
+    Ok(acm)
+}
+
 /// A planning group resolved against a model.
 #[derive(Clone, Debug)]
 pub struct PlanningGroup {
@@ -121,6 +187,30 @@ impl Robot {
         let (model, report) =
             RobotModel::from_urdf_file_with_meshes(&dir.join(&config.urdf), opts)?;
         let acm = Acm::from_file(&dir.join(&config.acm))?;
+        Ok((Self::from_parts(model, &config, acm)?, report))
+    }
+
+    /// Loads the robot a [`RobotSpec`] describes (see there); what each mesh gave comes back
+    /// beside it.
+    pub fn from_spec(spec: &RobotSpec) -> Result<(Self, Vec<crate::mesh::MeshGeometry>)> {
+        let mut config = RobotConfig::from_file(&spec.config)?;
+        let dir = spec.config.parent().unwrap_or(Path::new("."));
+        let urdf = match &spec.urdf {
+            Some(u) => u.clone(),
+            None => dir.join(&config.urdf),
+        };
+        let ours = dir.join(&config.urdf);
+        config.urdf = urdf.clone();
+        let (mut model, report) = RobotModel::from_urdf_file_with_meshes(&urdf, &spec.meshes)?;
+        if spec.urdf.is_some() {
+            // The grasp frames our URDF adds (the other one need not have them).
+            model.adopt_frames(&RobotModel::from_urdf_file(&ours)?);
+        }
+        let acm = if spec.urdf.is_none() {
+            Acm::from_file(&dir.join(&config.acm))?
+        } else {
+            generated_acm(&model, &urdf, spec)?
+        };
         Ok((Self::from_parts(model, &config, acm)?, report))
     }
 

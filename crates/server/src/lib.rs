@@ -38,6 +38,13 @@ pub struct Config {
     pub data_dir: PathBuf,
     /// The assets: the robot (`hiro/robot.toml`) and the scenario (`scenario.toml`).
     pub assets_dir: PathBuf,
+    /// Another URDF for the robot of `hiro/robot.toml` (e.g. the reference HiroNX.urdf with
+    /// its meshes); its meshes are cached in `<data_dir>/mesh-cache`.
+    pub urdf: Option<PathBuf>,
+    /// Where `package://` mesh URIs are looked up.
+    pub package_path: robot::mesh::PackagePath,
+    /// Samples of the allowed-collision matrix generated for another URDF.
+    pub acm_samples: usize,
     /// Entries to generate when the database is empty (0: none).
     pub seed_entries: u64,
     /// Largest request body or gRPC message, bytes.
@@ -59,6 +66,9 @@ impl Default for Config {
         Config {
             data_dir: PathBuf::from("data"),
             assets_dir: PathBuf::from("assets"),
+            urdf: None,
+            package_path: robot::mesh::PackagePath::default(),
+            acm_samples: 100_000,
             seed_entries: 200,
             max_body_bytes: 8 << 20,
             max_in_flight: 64,
@@ -74,6 +84,20 @@ impl Config {
     /// The database file.
     pub fn database(&self) -> PathBuf {
         self.data_dir.join("aad.sqlite")
+    }
+
+    /// The robot: `hiro/robot.toml` of the assets, with [`Config::urdf`] when given.
+    pub fn robot_spec(&self) -> robot::RobotSpec {
+        robot::RobotSpec {
+            config: self.assets_dir.join("hiro/robot.toml"),
+            urdf: self.urdf.clone(),
+            meshes: robot::mesh::MeshOptions {
+                package_path: self.package_path.clone(),
+                cache_dir: Some(self.data_dir.join("mesh-cache")),
+                ..robot::mesh::MeshOptions::default()
+            },
+            acm_samples: self.acm_samples,
+        }
     }
 }
 
@@ -158,7 +182,16 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
     std::fs::create_dir_all(&config.data_dir)
         .map_err(|e| ServerError::Startup(format!("{}: {e}", config.data_dir.display())))?;
     let scenario = Scenario::from_assets(&config.assets_dir).map_err(|e| err(&e))?;
-    let robot = Arc::new(Robot::hiro(&config.assets_dir).map_err(|e| err(&e))?);
+    let (robot, meshes) = Robot::from_spec(&config.robot_spec()).map_err(|e| err(&e))?;
+    if !meshes.is_empty() {
+        tracing::info!(
+            "robot meshes: {} files, {} convex parts ({} from the cache)",
+            meshes.len(),
+            meshes.iter().map(|m| m.parts.len()).sum::<usize>(),
+            meshes.iter().filter(|m| m.cached).count()
+        );
+    }
+    let robot = Arc::new(robot);
     // Creates the file and applies the migrations before the follower opens it.
     let db = store::Store::open(&config.database()).map_err(|e| err(&e))?;
     let index = ingest::index::new_index(&scenario, &robot).map_err(|e| err(&e))?;

@@ -25,6 +25,16 @@ struct Cli {
     /// The assets directory: the robot (`hiro/robot.toml`) and the scenario (`scenario.toml`).
     #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets")]
     assets_dir: PathBuf,
+    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
+    /// reference HiroNX.urdf; its meshes are cached in `<data-dir>/mesh-cache`.
+    #[arg(long, env = "AAD_URDF")]
+    urdf: Option<PathBuf>,
+    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
+    #[arg(long, env = "AAD_PACKAGE_PATH")]
+    package_path: Option<String>,
+    /// Samples of the allowed-collision matrix generated for `--urdf` (cached).
+    #[arg(long, env = "AAD_ACM_SAMPLES", default_value_t = 100_000)]
+    acm_samples: usize,
     /// REST address.
     #[arg(long, env = "AAD_HTTP_ADDR", default_value = "127.0.0.1:8080")]
     http_addr: SocketAddr,
@@ -190,6 +200,13 @@ async fn serve() -> Result<()> {
     let config = server::Config {
         data_dir: cli.data_dir,
         assets_dir: cli.assets_dir,
+        urdf: cli.urdf,
+        package_path: robot::mesh::PackagePath::parse(
+            &cli.package_path
+                .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
+                .unwrap_or_default(),
+        ),
+        acm_samples: cli.acm_samples,
         seed_entries: cli.seed_entries,
         max_body_bytes: cli.max_body_bytes,
         max_in_flight: cli.max_in_flight,
