@@ -446,9 +446,13 @@ fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
             deadline: std::time::Duration::from_secs(30),
             ..server::Config::default()
         };
+        let dir = crate::server::fresh_dir("reference-robot");
         let t0 = std::time::Instant::now();
-        let s = crate::server::start(&crate::server::fresh_dir("reference-robot"), config).await;
-        println!("server on the reference meshes ready in {:?}", t0.elapsed());
+        let s = crate::server::start(&dir, config.clone()).await;
+        println!(
+            "server on the reference meshes ready in {:?} (cold)",
+            t0.elapsed()
+        );
         let robot = s.state.robot.clone();
         assert_eq!(robot.model().name(), "HiroNX");
         let r = client::Client::http(&s.http).plan(&req).await.unwrap();
@@ -473,5 +477,15 @@ fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
             t.points.len()
         );
         s.stop().await;
+        // A restart reads the parts and the matrix from <data-dir>/mesh-cache.
+        let t1 = std::time::Instant::now();
+        let again = crate::server::start(&dir, config).await;
+        println!("restarted in {:?} (from the cache)", t1.elapsed());
+        let cached = std::fs::read_dir(dir.join("mesh-cache")).unwrap().count();
+        assert!(
+            cached >= 25,
+            "{cached} cache files: 24 meshes and the matrix"
+        );
+        again.stop().await;
     });
 }
