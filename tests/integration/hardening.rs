@@ -1053,9 +1053,12 @@ fn an_http2_client_that_stops_answering_pings_is_disconnected() {
             .unwrap();
         let r = guard("a health check", response).await.unwrap();
         assert_eq!(r.status(), 200);
-        drop((r, body, client));
+        // (The client handle is kept: dropping the last one makes the h2 connection close
+        // itself gracefully, which is not what this test is about.)
+        drop((r, body));
         stop_tx.send(()).unwrap();
         counted(&s, "error", before).await;
+        drop(client);
         s.stop().await;
     });
 }

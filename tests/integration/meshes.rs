@@ -479,13 +479,18 @@ fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
         s.stop().await;
         // A restart reads the parts and the matrix from <data-dir>/mesh-cache.
         let t1 = std::time::Instant::now();
+        let config_again = config.clone();
         let again = crate::server::start(&dir, config).await;
         println!("restarted in {:?} (from the cache)", t1.elapsed());
-        let cached = std::fs::read_dir(dir.join("mesh-cache")).unwrap().count();
-        assert!(
-            cached >= 25,
-            "{cached} cache files: 24 meshes and the matrix"
-        );
         again.stop().await;
+        // What the restart read: every mesh's parts from the cache.
+        let spec = server::Config {
+            data_dir: dir.clone(),
+            assets_dir: aad_tests::assets(),
+            ..config_again
+        }
+        .robot_spec();
+        let (_, report) = Robot::from_spec(&spec).unwrap();
+        assert!(!report.is_empty() && report.iter().all(|m| m.cached));
     });
 }

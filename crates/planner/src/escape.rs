@@ -8,11 +8,14 @@
 //!   every intermediate state is free of the exact obstacles (the planner's own rule), and for
 //!   self-collision at [`crate::SELF_RESOLUTION`].
 //! - **In slight penetration** (every penetrating pair an obstacle, deepest at most
-//!   [`EscapeOptions::max_penetration`]; self-collision and static links are never escaped): the
-//!   escape is sampled every [`ESCAPE_RESOLUTION`] and no sampled state may be deeper than the
-//!   one before it — the motion only ever leaves the obstacle (between two samples a point moves
-//!   at most the resolution, so it is never more than half of it deeper than the start) — and
-//!   it ends free of the margin; self-collision as above.
+//!   [`EscapeOptions::max_penetration`]; self-collision and static links are never escaped), or
+//!   touching (clearance under 0.1 mm): the escape is sampled every [`ESCAPE_RESOLUTION`]; no
+//!   pair (link, obstacle) that did not penetrate at the start, or has come free since, may
+//!   penetrate, none may go deeper than its least depth so far, and the last sample is free —
+//!   the motion only ever leaves what it starts in. Between two samples a point moves at most the
+//!   resolution, so an unsampled state may be up to half of it (0.25 mm) into an obstacle: the
+//!   bound this rule gives, weaker than the planner's (a start already inside an obstacle has no
+//!   grown-world guarantee to keep). It ends free of the margin; self-collision as above.
 //!
 //! Candidates are drawn around the start in growing joint-space boxes (seeded, reproducible) and
 //! the nearest acceptable one is taken. The caller plans from the escape's end and prepends the
@@ -130,8 +133,10 @@ pub fn fix_start(
     } else {
         0.0
     };
-    // The world an escape from a free start is checked in (see the module doc).
-    let grown = (clearance > 0.0).then(|| {
+    // The world an escape from a free start is checked in (see the module doc); a clearance
+    // under 0.1 mm would need millions of states per candidate: such a start is treated like a
+    // touching one (the sampled rule below).
+    let grown = (clearance > MIN_GROWN_CLEARANCE).then(|| {
         let g = approach_margin.min(clearance / 2.0);
         CollisionWorld::with_margin(robot.clone(), env, g, all).map(|w| (w, 2.0 * g))
     });
@@ -171,7 +176,7 @@ pub fn fix_start(
             }
             let out_of_it = match &grown {
                 Some((world, resolution)) => world.check_motion_with(start, &q, *resolution)?.valid,
-                None => leaves_monotonically(robot, &exact, start, &q, deepest, &mut frames)?,
+                None => leaves_monotonically(robot, &exact, start, &q, &pairs, &mut frames)?,
             };
             if out_of_it
                 && alone
@@ -194,29 +199,50 @@ pub fn fix_start(
     })
 }
 
-/// Whether the straight motion `a → b` never goes deeper into any obstacle than it was at the
-/// previous sample (every [`ESCAPE_RESOLUTION`]), starting from depth `start_depth`.
+/// Smallest clearance (metres) escaped in a grown world; below, the sampled rule applies.
+const MIN_GROWN_CLEARANCE: f64 = 1e-4;
+
+/// Whether the straight motion `a → b` only ever leaves the obstacles it starts in: sampled
+/// every [`ESCAPE_RESOLUTION`], no pair (link, obstacle) that was not penetrating at the start,
+/// or that has come free, penetrates again, no pair goes deeper than its least depth so far, and
+/// the last sample is free.
 fn leaves_monotonically(
     robot: &Arc<Robot>,
     exact: &CollisionWorld,
     a: &[f64],
     b: &[f64],
-    start_depth: f64,
+    start_pairs: &[Penetration],
     frames: &mut Vec<robot::Iso>,
 ) -> Result<bool, RobotError> {
+    use std::collections::BTreeMap;
+    // The deepest penetration per pair of names (a link's several colliders count as one).
+    let by_pair = |list: &[Penetration]| {
+        let mut m: BTreeMap<(String, String), f64> = BTreeMap::new();
+        for p in list {
+            let e = m
+                .entry((p.contact.a.clone(), p.contact.b.clone()))
+                .or_insert(0.0);
+            *e = e.max(p.depth);
+        }
+        m
+    };
+    let mut least = by_pair(start_pairs);
     let n = robot::collision::motion_steps(robot, a, b, ESCAPE_RESOLUTION, frames).max(1);
-    let mut previous = start_depth;
     let mut q = vec![0.0; a.len()];
     for k in 1..=n {
         let t = k as f64 / n as f64;
         for (i, v) in q.iter_mut().enumerate() {
             *v = a[i] + t * (b[i] - a[i]);
         }
-        let deepest = exact.penetrations(&q)?.first().map_or(0.0, |p| p.depth);
-        if deepest > previous + 1e-6 {
-            return Ok(false);
+        let now = by_pair(&exact.penetrations(&q)?);
+        for (pair, depth) in &now {
+            match least.get_mut(pair) {
+                None => return Ok(false),
+                Some(m) if *depth > *m + 1e-7 => return Ok(false),
+                Some(m) => *m = m.min(*depth),
+            }
         }
-        previous = deepest;
+        least.retain(|pair, _| now.contains_key(pair));
     }
-    Ok(previous == 0.0)
+    Ok(least.is_empty())
 }

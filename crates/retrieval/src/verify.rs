@@ -280,6 +280,8 @@ pub struct Engine {
     robot: Arc<Robot>,
     home: Vec<f64>,
     timing: TimingOptions,
+    /// See [`Engine::stored_self_checked`].
+    stored_self_checked: bool,
 }
 
 /// What a transit segment is: stored, or a link the engine added.
@@ -310,7 +312,17 @@ impl Engine {
             robot,
             home,
             timing: TimingOptions::default(),
+            stored_self_checked: true,
         })
+    }
+
+    /// Whether the stored paths' self-collision was checked with this robot's geometry (true by
+    /// default: the store holds only paths checked with the robot that serves them). A robot of
+    /// other geometry (another URDF, its meshes) must say false: every stored segment then gets
+    /// the full check, self-collision included.
+    pub fn stored_self_checked(mut self, yes: bool) -> Self {
+        self.stored_self_checked = yes;
+        self
     }
 
     /// The robot.
@@ -443,8 +455,9 @@ impl Engine {
                 let mut path = vec![start.to_vec()];
                 path.extend(plan.path.iter().cloned());
                 let tt = Instant::now();
-                plan.trajectory = planner::time_parameterize(&self.robot, &path, &self.timing)
-                    .map_err(|e| RetrievalError::Internal(format!("timing: {e}")))?;
+                plan.trajectory =
+                    planner::time_parameterize(&self.robot, &path, &verify.grasp.timing)
+                        .map_err(|e| RetrievalError::Internal(format!("timing: {e}")))?;
                 d.timing_time += tt.elapsed();
                 plan.path = path;
                 Ok(Ok(plan))
@@ -659,7 +672,7 @@ impl Engine {
             for (i, w) in stored.windows(2).enumerate() {
                 // Stored: the environment only (the module doc), but a segment that now leaves
                 // the start state instead of the stored first waypoint gets the full check.
-                let full = i == 0 && ip == 0;
+                let full = (i == 0 && ip == 0) || !self.stored_self_checked;
                 if !check_stored(
                     approach_world,
                     &coarse.approach,
@@ -708,7 +721,7 @@ impl Engine {
             // A stored segment's self-collision was checked when it was made (and does not
             // depend on the scene): the environment only. A link, and the first segment (which
             // now leaves the start state), get the full check.
-            let full = kinds[i] == Segment::Link || i == 0;
+            let full = kinds[i] == Segment::Link || i == 0 || !self.stored_self_checked;
             if !check_stored(
                 transit_world,
                 &coarse.transit,

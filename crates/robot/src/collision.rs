@@ -446,10 +446,9 @@ pub struct Penetration {
 fn depth(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
     match parry3d::query::contact(&to_parry(p1), s1.as_ref(), &to_parry(p2), s2.as_ref(), 0.0) {
         Ok(Some(c)) => f64::from(-c.dist).max(0.0),
-        // No contact though the intersection test said so: a touching pair.
-        Ok(None) => 0.0,
-        // Unsupported: never called slight.
-        Err(_) => f64::INFINITY,
+        // No contact though the intersection test said they meet (the depth query failed):
+        // and unsupported pairs: never called slight.
+        Ok(None) | Err(_) => f64::INFINITY,
     }
 }
 

@@ -11,8 +11,8 @@
 //!   far from the mesh — its volume more than [`MeshOptions::decompose_ratio`] times the volume
 //!   the closed mesh encloses — the mesh is decomposed with parry's VHACD into several hulls
 //!   (exact hulls of the mesh's own triangles per part); the decomposition is kept only if every
-//!   mesh vertex lies inside one of its hulls (else the single hull, which always encloses the
-//!   mesh). An open mesh (no enclosed volume) keeps its single hull. Collision checks stay
+//!   mesh vertex, edge midpoint and triangle centroid lies inside one of its hulls (else the single
+//!   hull, which always encloses the mesh). An open mesh (no enclosed volume) keeps its single hull. Collision checks stay
 //!   conservative either way: the parts cover the mesh.
 //! - **The cache.** Decoding a large COLLADA file and computing hulls takes a while; with
 //!   [`MeshOptions::cache_dir`] the parts are written there once, under a key made of the file's
@@ -252,7 +252,26 @@ pub fn load_mesh(path: &Path, scale: [f64; 3], opts: &MeshOptions) -> Result<Mes
     // treated as open.)
     if mesh_volume > 1e-12 && hull_volume > opts.decompose_ratio * mesh_volume {
         let pieces = crate::math::convex_decomposition(&points, &triangles, opts.max_parts);
-        if pieces.len() > 1 && covers(&pieces, &points) {
+        // The parts must hold the whole surface, not only its vertices: the vertices, every
+        // edge's midpoint and every triangle's centroid.
+        let mut surface = points.clone();
+        for t in &triangles {
+            let [a, b, c] = t.map(|i| points[i as usize]);
+            let mid = |p: [f64; 3], q: [f64; 3]| {
+                [
+                    0.5 * (p[0] + q[0]),
+                    0.5 * (p[1] + q[1]),
+                    0.5 * (p[2] + q[2]),
+                ]
+            };
+            surface.extend([mid(a, b), mid(b, c), mid(c, a)]);
+            surface.push([
+                (a[0] + b[0] + c[0]) / 3.0,
+                (a[1] + b[1] + c[1]) / 3.0,
+                (a[2] + b[2] + c[2]) / 3.0,
+            ]);
+        }
+        if pieces.len() > 1 && covers(&pieces, &surface) {
             parts = pieces;
         }
     }
@@ -262,7 +281,7 @@ pub fn load_mesh(path: &Path, scale: [f64; 3], opts: &MeshOptions) -> Result<Mes
         if let Some(dir) = f.parent() {
             let _ = std::fs::create_dir_all(dir);
         }
-        let tmp = f.with_extension(format!("tmp{}", std::process::id()));
+        let tmp = temporary_beside(f);
         let stats = Stats {
             vertex_count: points.len(),
             mesh_volume,
@@ -284,6 +303,14 @@ pub fn load_mesh(path: &Path, scale: [f64; 3], opts: &MeshOptions) -> Result<Mes
 
 /// Vertices and triangles.
 type TriangleMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// A temporary file name beside `f`, unique to this process and call (threads of one process
+/// may write the same cache entry at once; each renames its own complete file into place).
+pub fn temporary_beside(f: &Path) -> PathBuf {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    f.with_extension(format!("tmp{}-{n}", std::process::id()))
+}
 
 /// The mesh's vertices (scaled) and triangles, every sub-mesh merged.
 fn decode(path: &Path, bytes: &[u8], scale: [f64; 3]) -> std::result::Result<TriangleMesh, String> {

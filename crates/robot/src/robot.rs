@@ -92,18 +92,53 @@ impl RobotSpec {
     }
 }
 
+/// Fewest samples of a generated allowed-collision matrix.
+pub const MIN_ACM_SAMPLES: usize = 1_000;
+
+/// Seed of a generated allowed-collision matrix (the shipped one's).
+const ACM_SEED: u64 = 7;
+
 /// The allowed-collision matrix of a URDF given instead of the config's: from the cache, or
-/// generated (seed 7, as the shipped one) and cached.
+/// generated and cached.
 fn generated_acm(model: &RobotModel, urdf: &Path, spec: &RobotSpec) -> Result<Acm> {
     let text = std::fs::read(urdf).map_err(|source| RobotError::Io {
         path: urdf.to_path_buf(),
         source,
     })?;
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in text.iter().chain(&(spec.acm_samples as u64).to_le_bytes()) {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    if spec.acm_samples < MIN_ACM_SAMPLES {
+        return Err(RobotError::Config {
+            path: spec.config.clone(),
+            message: format!(
+                "acm_samples: at least {MIN_ACM_SAMPLES} samples (a pair never seen colliding is \
+                 not checked; too few samples disable real ones), got {}",
+                spec.acm_samples
+            ),
+        });
     }
+    // The key covers everything the matrix depends on: the URDF, the geometry its meshes gave
+    // (every part's vertices), the sample count, the seed and this rule's version.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for &b in bytes {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    eat(&text);
+    for link in model.links() {
+        for g in &link.collision {
+            if let crate::model::Geometry::Mesh { parts, .. } = g {
+                for p in parts {
+                    for v in p.points.iter().flatten() {
+                        eat(&v.to_le_bytes());
+                    }
+                }
+            }
+        }
+    }
+    eat(&(spec.acm_samples as u64).to_le_bytes());
+    eat(&ACM_SEED.to_le_bytes());
+    eat(&1u32.to_le_bytes());
     let cached = spec
         .meshes
         .cache_dir
@@ -115,12 +150,12 @@ fn generated_acm(model: &RobotModel, urdf: &Path, spec: &RobotSpec) -> Result<Ac
     {
         return Ok(acm);
     }
-    let (acm, _) = Acm::generate(model, spec.acm_samples, 7)?;
+    let (acm, _) = Acm::generate(model, spec.acm_samples, ACM_SEED)?;
     if let Some(f) = &cached {
         if let Some(d) = f.parent() {
             let _ = std::fs::create_dir_all(d);
         }
-        let tmp = f.with_extension(format!("tmp{}", std::process::id()));
+        let tmp = crate::mesh::temporary_beside(f);
         if std::fs::write(&tmp, acm.to_toml(model.name())).is_ok() {
             let _ = std::fs::rename(&tmp, f);
         }

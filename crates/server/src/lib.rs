@@ -196,7 +196,10 @@ pub fn open_state(config: Config) -> Result<State, ServerError> {
     let db = store::Store::open(&config.database()).map_err(|e| err(&e))?;
     let index = ingest::index::new_index(&scenario, &robot).map_err(|e| err(&e))?;
     let index = LiveIndex::start(&config.database(), index, config.poll).map_err(|e| err(&e))?;
-    let engine = Engine::new(robot.clone()).map_err(|e| err(&e))?;
+    // Stored paths were self-checked with the shipped robot; another URDF re-checks them all.
+    let engine = Engine::new(robot.clone())
+        .map_err(|e| err(&e))?
+        .stored_self_checked(config.urdf.is_none());
     Ok(State {
         permits: Arc::new(tokio::sync::Semaphore::new(config.max_in_flight.max(1))),
         connections: Arc::new(tokio::sync::Semaphore::new(

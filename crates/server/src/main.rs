@@ -193,6 +193,12 @@ async fn serve() -> Result<()> {
             bail!("{flag}: must be 1 millisecond to 1 day, got {v}");
         }
     }
+    if cli.acm_samples < robot::robot::MIN_ACM_SAMPLES {
+        bail!(
+            "--acm-samples: at least {} (a pair never seen colliding is not checked)",
+            robot::robot::MIN_ACM_SAMPLES
+        );
+    }
     if cli.max_connections == 0 {
         bail!("--max-connections: must be at least 1");
     }
