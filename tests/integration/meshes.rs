@@ -494,3 +494,74 @@ fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
         assert!(!report.is_empty() && report.iter().all(|m| m.cached));
     });
 }
+
+#[test]
+fn a_mesh_description_of_our_own_plans_and_answers_through_the_server() {
+    // A second robot description whose collision geometry is meshes made by the test: our HIRO
+    // URDF with every box primitive replaced by a binary STL of that box (relative filenames),
+    // served with `--urdf` (here in-process); the README's example is planned on it and every
+    // segment re-checked against its mesh parts at 1 mm.
+    let d = dir("own-meshes");
+    let ours = std::fs::read_to_string(aad_tests::assets().join("hiro/hiro.urdf")).unwrap();
+    std::fs::create_dir_all(d.join("meshes")).unwrap();
+    let mut urdf = String::new();
+    let mut rest = ours.as_str();
+    let mut n = 0;
+    while let Some(i) = rest.find("<box size=\"") {
+        urdf.push_str(&rest[..i]);
+        let after = &rest[i + "<box size=\"".len()..];
+        let end = after.find('"').unwrap();
+        let size: Vec<f32> = after[..end]
+            .split_whitespace()
+            .map(|v| v.parse().unwrap())
+            .collect();
+        let half = [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0];
+        let file = format!("meshes/box_{n}.stl");
+        std::fs::write(d.join(&file), stl_box(half.map(|h| -h), half)).unwrap();
+        urdf.push_str(&format!("<mesh filename=\"{file}\"/>"));
+        rest = &after[after.find("/>").unwrap() + 2..];
+        n += 1;
+    }
+    urdf.push_str(rest);
+    assert!(n > 40, "{n} boxes replaced");
+    std::fs::write(d.join("hiro_meshes.urdf"), urdf).unwrap();
+    let req = crate::server::example_request();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            urdf: Some(d.join("hiro_meshes.urdf")),
+            acm_samples: 20_000,
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = crate::server::start(&crate::server::fresh_dir("own-meshes-server"), config).await;
+        let robot = s.state.robot.clone();
+        let meshes = robot
+            .model()
+            .links()
+            .iter()
+            .flat_map(|l| &l.collision)
+            .filter(|g| matches!(g, robot::model::Geometry::Mesh { .. }))
+            .count();
+        assert_eq!(meshes, n, "every box is a mesh now");
+        let r = client::Client::http(&s.http).plan(&req).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let t = r.trajectory.unwrap();
+        let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
+        let p = server::convert::prepare(&sc, &robot, &req).unwrap();
+        let world = CollisionWorld::new(robot.clone(), &p.environment).unwrap();
+        for w in t.points.windows(2) {
+            let m = world
+                .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
+                .unwrap();
+            assert!(m.valid, "a segment touches the mesh robot or the scene");
+        }
+        println!(
+            "{n} box meshes: {} in {:?} s",
+            r.provenance.unwrap_or_default(),
+            r.diagnostics["total_time"]
+        );
+        s.stop().await;
+    });
+}
