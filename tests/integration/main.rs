@@ -14,6 +14,7 @@ mod meshes;
 mod planning;
 mod reference;
 mod retrieval;
+mod robot_state;
 mod scenes;
 mod server;
 mod start_states;

@@ -172,6 +172,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
         seed: None,
         deadline: None,
         fix_start_state: None,
+        robot_state: None,
     };
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
@@ -548,6 +549,7 @@ fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
                 seed: None,
                 deadline: None,
                 fix_start_state: None,
+                robot_state: None,
             };
             std::fs::write(&example, serde_json::to_string_pretty(&req).unwrap() + "\n").unwrap();
         }
@@ -836,6 +838,7 @@ fn uploads_are_validated_idempotent_and_served() {
             seed: None,
             deadline: None,
             fix_start_state: None,
+            robot_state: None,
         };
         s.wait_for_entry(id).await;
         let r = http.plan(&req).await.unwrap();
@@ -1007,6 +1010,7 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
             seed: None,
             deadline: None,
             fix_start_state: None,
+            robot_state: None,
         };
         s.wait_for_entry(entry).await;
         let r = http.plan(&plan).await.unwrap();

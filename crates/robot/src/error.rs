@@ -106,6 +106,14 @@ pub enum RobotError {
         /// What is wrong.
         message: String,
     },
+    /// An input value is not acceptable (an unknown joint, a group joint where none may be).
+    #[error("{field}: {message}")]
+    InvalidValue {
+        /// The field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A trajectory breaks a rule of [`crate::trajectory`] (order, timing, limits).
     #[error("{field}: {message}")]
     InvalidTrajectory {
@@ -131,6 +139,7 @@ impl RobotError {
             | RobotError::OutOfLimits { field, .. }
             | RobotError::NonUnitQuaternion { field, .. }
             | RobotError::InvalidShape { field, .. }
+            | RobotError::InvalidValue { field, .. }
             | RobotError::InvalidTrajectory { field, .. } => Some(field),
             _ => None,
         }

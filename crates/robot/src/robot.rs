@@ -273,6 +273,78 @@ impl Robot {
         Ok(robot)
     }
 
+    /// This robot with joints outside the planning group at other values (a request's robot
+    /// state, as MoveIt's `RobotState`): `(index, joint name, value)`, the index naming the value
+    /// in errors (`field[index]`); the others keep the fixed pose. A value at most `tolerance` outside its joint's limits is moved onto the limit.
+    /// Unknown or fixed joints, group joints (they are the start state's), non-finite values,
+    /// values further out, and states that put two links which no group joint can separate in
+    /// collision are errors naming `field[i]` (or the pair).
+    pub fn with_joint_values(
+        &self,
+        field: &str,
+        values: &[(usize, String, f64)],
+        tolerance: f64,
+    ) -> Result<Robot> {
+        let mut fixed = self.fixed.clone();
+        for (i, name, v) in values {
+            let f = format!("{field}[{i}]");
+            let invalid = |message: String| RobotError::InvalidValue {
+                field: f.clone(),
+                message,
+            };
+            let j = self.model.joint_id(name).map_err(|_| {
+                invalid(format!("`{name}` is not a joint of {}", self.model.name()))
+            })?;
+            let joint = &self.model.joints()[j];
+            let Some(var) = joint.variable else {
+                return Err(invalid(format!("`{name}` is a fixed joint")));
+            };
+            if self.group.joints.contains(&j) {
+                return Err(invalid(format!(
+                    "`{name}` is a joint of the planning group `{}`: it is the start state's",
+                    self.group.name
+                )));
+            }
+            check_finite(&f, *v)?;
+            let l = joint.limits;
+            let v = if *v < l.lower && *v >= l.lower - tolerance {
+                l.lower
+            } else if *v > l.upper && *v <= l.upper + tolerance {
+                l.upper
+            } else {
+                *v
+            };
+            if v < l.lower || v > l.upper {
+                return Err(RobotError::OutOfLimits {
+                    field: f,
+                    joint: name.clone(),
+                    value: v,
+                    lower: l.lower,
+                    upper: l.upper,
+                });
+            }
+            fixed[var] = v;
+        }
+        let chain = GroupChain::new(&self.model, &self.group.joints, &fixed);
+        let collision = CollisionModel::new(&self.model, &chain, &self.acm)?;
+        let robot = Robot {
+            model: self.model.clone(),
+            group: self.group.clone(),
+            fixed,
+            named_poses: self.named_poses.clone(),
+            chain,
+            acm: self.acm.clone(),
+            collision,
+        };
+        robot.collision.check_rigid_pairs(&robot)?;
+        Ok(robot)
+    }
+
+    /// The value of every model variable outside the group (the fixed pose).
+    pub fn fixed_values(&self) -> &[f64] {
+        &self.fixed
+    }
+
     /// The kinematic model.
     pub fn model(&self) -> &RobotModel {
         &self.model

@@ -39,6 +39,9 @@ pub struct Prepared {
     pub start_clamped: bool,
     /// Whether a start inside the margin (or in slight penetration) may be escaped.
     pub fix_start_state: bool,
+    /// Values of joints outside the planning group (`robot_state`): index in the request,
+    /// name, value.
+    pub other_joints: Vec<(usize, String, f64)>,
 }
 
 /// How far outside its joint's limits a start value may be and still be moved onto the limit
@@ -240,11 +243,74 @@ pub fn scene_inputs(
 /// Validates a plan request and builds the engine's inputs.
 pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
     let goal = pose(&r.goal, "goal")?;
-    let (start, start_clamped) = match &r.start {
+    // The robot state: the group's joints are the start (when `start` is absent), the others
+    // the robot's pose for this request.
+    let mut other_joints = Vec::new();
+    let mut state_start = None;
+    if let Some(rs) = &r.robot_state {
+        let js = &rs.joint_state;
+        if js.name.len() != js.position.len() {
+            return Err(ApiError::invalid(
+                "robot_state.joint_state.position",
+                format!(
+                    "one position per name: {} names, {} positions",
+                    js.name.len(),
+                    js.position.len()
+                ),
+            ));
+        }
+        let group = robot.group();
+        let mut in_group = vec![None; group.joint_names.len()];
+        for (i, (name, v)) in js.name.iter().zip(&js.position).enumerate() {
+            if js.name[..i].contains(name) {
+                return Err(ApiError::invalid(
+                    format!("robot_state.joint_state.name[{i}]"),
+                    format!("`{name}` is given twice"),
+                ));
+            }
+            match group.joint_names.iter().position(|g| g == name) {
+                Some(k) if r.start.is_some() => {
+                    return Err(ApiError::invalid(
+                        format!("robot_state.joint_state.name[{i}]"),
+                        format!(
+                            "`{}` is a planning-group joint and `start` is given too",
+                            group.joint_names[k]
+                        ),
+                    ));
+                }
+                Some(k) => in_group[k] = Some(*v),
+                None => other_joints.push((i, name.clone(), *v)),
+            }
+        }
+        if in_group.iter().any(Option::is_some) {
+            let missing: Vec<&str> = in_group
+                .iter()
+                .zip(&group.joint_names)
+                .filter(|(v, _)| v.is_none())
+                .map(|(_, n)| n.as_str())
+                .collect();
+            if !missing.is_empty() {
+                return Err(ApiError::invalid(
+                    "robot_state.joint_state.name",
+                    format!(
+                        "names some planning-group joints but not {missing:?}: give all of them \
+                         (the start state) or none"
+                    ),
+                ));
+            }
+            state_start = Some(in_group.into_iter().flatten().collect::<Vec<f64>>());
+        }
+    }
+    let start_field = if state_start.is_some() {
+        "robot_state.joint_state.position"
+    } else {
+        "start"
+    };
+    let (start, start_clamped) = match r.start.as_ref().or(state_start.as_ref()) {
         Some(s) => {
             let (q, clamped) = robot
-                .clamp_to_limits("start", s, START_LIMIT_TOLERANCE)
-                .map_err(|e| robot_error(&e, "start"))?;
+                .clamp_to_limits(start_field, s, START_LIMIT_TOLERANCE)
+                .map_err(|e| robot_error(&e, start_field))?;
             (Some(q), clamped)
         }
         None => (None, false),
@@ -270,6 +336,7 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         points_outside,
         start_clamped,
         fix_start_state: r.fix_start_state.unwrap_or(true),
+        other_joints,
     })
 }
 
@@ -545,5 +612,6 @@ pub fn plan_request(
         seed: None,
         deadline: None,
         fix_start_state: None,
+        robot_state: None,
     })
 }

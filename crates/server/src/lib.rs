@@ -328,6 +328,7 @@ fn empty_scene_request(goal: &robot::Iso) -> wire::rest::PlanRequest {
         seed: None,
         deadline: None,
         fix_start_state: None,
+        robot_state: None,
     }
 }
 

@@ -167,8 +167,26 @@ pub fn plan_blocking(
         goal: p.goal,
         start: p.start.as_deref(),
     };
-    let (r, d) = st
-        .engine
+    // A robot state with other values for the joints outside the group: this request's robot
+    // (its stored paths were self-checked with the fixed pose: every segment is checked in full).
+    let own;
+    let engine = if p.other_joints.is_empty() {
+        &st.engine
+    } else {
+        let robot = st
+            .robot
+            .with_joint_values(
+                "robot_state.joint_state.name",
+                &p.other_joints,
+                crate::convert::START_LIMIT_TOLERANCE,
+            )
+            .map_err(|e| crate::convert::robot_error(&e, "robot_state.joint_state"))?;
+        own = retrieval::Engine::new(Arc::new(robot))
+            .map_err(|e| ApiError::new(ErrorCode::Internal, e.to_string()))?
+            .stored_self_checked(false);
+        &own
+    };
+    let (r, d) = engine
         .plan(&index, &request, &opts, &verify)
         .map_err(|e| match e {
             retrieval::RetrievalError::Invalid { field, message } => {

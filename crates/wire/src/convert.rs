@@ -158,6 +158,15 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
             seed: Some(r.seed),
             deadline: (r.deadline != 0.0).then_some(r.deadline),
             fix_start_state: r.fix_start_state,
+            robot_state: r.robot_state.map(|s| {
+                let j = s.joint_state.unwrap_or_default();
+                rest::RobotState {
+                    joint_state: rest::JointState {
+                        name: j.name,
+                        position: j.position,
+                    },
+                }
+            }),
         })
     }
 }
@@ -178,6 +187,12 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
             seed: r.seed.unwrap_or(0),
             deadline: r.deadline.unwrap_or(0.0),
             fix_start_state: r.fix_start_state,
+            robot_state: r.robot_state.map(|s| pb::RobotState {
+                joint_state: Some(pb::JointState {
+                    name: s.joint_state.name,
+                    position: s.joint_state.position,
+                }),
+            }),
         }
     }
 }

@@ -146,6 +146,29 @@ pub struct PlanRequest {
     /// MoveIt's start-state fixing); false refuses it with the pairs and depths named.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fix_start_state: Option<bool>,
+    /// The whole robot's joint state (moveit_msgs/RobotState): values for joints outside the
+    /// planning group (the other arm, the head, the fingers) — the rest keep the robot's fixed
+    /// pose —, and, when `start` is absent, the group's joints as the start state.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot_state: Option<RobotState>,
+}
+
+/// sensor_msgs/JointState: joint names and positions (radians or metres), in the same order.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointState {
+    /// Joint names.
+    pub name: Vec<String>,
+    /// Their positions.
+    pub position: Vec<f64>,
+}
+
+/// moveit_msgs/RobotState: the state of the whole robot.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotState {
+    /// Its joints.
+    pub joint_state: JointState,
 }
 
 /// trajectory_msgs/JointTrajectoryPoint.
