@@ -458,18 +458,10 @@ fn the_server_plans_on_the_reference_hiro_with_its_own_meshes() {
         let r = client::Client::http(&s.http).plan(&req).await.unwrap();
         assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
         let t = r.trajectory.unwrap();
-        let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
-        let p = server::convert::prepare(&sc, &robot, &req).unwrap();
-        let world = CollisionWorld::new(robot.clone(), &p.environment).unwrap();
-        for w in t.points.windows(2) {
-            let m = world
-                .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
-                .unwrap();
-            assert!(
-                m.valid,
-                "a segment touches the reference meshes or the scene"
-            );
-        }
+        assert!(
+            crate::server::free_at_1mm(&robot, &req, &t),
+            "a segment touches the reference meshes or the scene"
+        );
         println!(
             "{} from scratch in {:?} s, {} points",
             r.provenance.unwrap_or_default(),
@@ -548,15 +540,10 @@ fn a_mesh_description_of_our_own_plans_and_answers_through_the_server() {
         let r = client::Client::http(&s.http).plan(&req).await.unwrap();
         assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
         let t = r.trajectory.unwrap();
-        let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
-        let p = server::convert::prepare(&sc, &robot, &req).unwrap();
-        let world = CollisionWorld::new(robot.clone(), &p.environment).unwrap();
-        for w in t.points.windows(2) {
-            let m = world
-                .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
-                .unwrap();
-            assert!(m.valid, "a segment touches the mesh robot or the scene");
-        }
+        assert!(
+            crate::server::free_at_1mm(&robot, &req, &t),
+            "a segment touches the mesh robot or the scene"
+        );
         println!(
             "{n} box meshes: {} in {:?} s",
             r.provenance.unwrap_or_default(),

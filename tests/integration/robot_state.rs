@@ -9,6 +9,7 @@ use std::sync::Arc;
 use client::Client;
 use rand::{Rng, SeedableRng};
 use robot::{CollisionWorld, Robot};
+
 use wire::ErrorCode;
 use wire::rest::{self, PlanRequest};
 
@@ -21,19 +22,6 @@ fn state(pairs: &[(&str, f64)]) -> rest::RobotState {
             position: pairs.iter().map(|(_, v)| *v).collect(),
         },
     }
-}
-
-/// Whether every segment of `t` is free at 1 mm for `robot` in the request's scene.
-fn free(robot: &Arc<Robot>, req: &PlanRequest, t: &rest::JointTrajectory) -> bool {
-    let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
-    let p = server::convert::prepare(&sc, robot, req).unwrap();
-    let world = CollisionWorld::new(robot.clone(), &p.environment).unwrap();
-    t.points.windows(2).all(|w| {
-        world
-            .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
-            .unwrap()
-            .valid
-    })
 }
 
 const RARM: [&str; 6] = [
@@ -98,7 +86,7 @@ fn the_other_arm_where_the_request_says_decides_what_is_served() {
                 .iter()
                 .map(|(_, n, v)| (RARM[RARM.iter().position(|r| r == n).unwrap()], *v))
                 .collect();
-            if free(&variant, &req, &stored) {
+            if crate::server::free_at_1mm(&variant, &req, &stored) {
                 harmless.get_or_insert((variant, pairs));
             } else {
                 blocking.get_or_insert((variant, pairs));
@@ -126,7 +114,7 @@ fn the_other_arm_where_the_request_says_decides_what_is_served() {
         );
         if let Some(t) = &r.trajectory {
             assert!(
-                free(&blocker, &req, t),
+                crate::server::free_at_1mm(&blocker, &req, t),
                 "the answer is free with the right arm there"
             );
         }
@@ -139,7 +127,11 @@ fn the_other_arm_where_the_request_says_decides_what_is_served() {
             .await
             .unwrap();
         assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
-        assert!(free(&variant, &req, r.trajectory.as_ref().unwrap()));
+        assert!(crate::server::free_at_1mm(
+            &variant,
+            &req,
+            r.trajectory.as_ref().unwrap()
+        ));
         // The group's joints in the robot state are the start.
         let mut q = home.clone();
         q[0] = 0.1;

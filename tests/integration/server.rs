@@ -119,6 +119,24 @@ pub(crate) async fn start(dir: &std::path::Path, config: server::Config) -> Runn
     }
 }
 
+/// Whether every segment of trajectory `t` is free at 1 mm for `robot` (self-collision
+/// included) in the exact scene of `req` (the table, its objects, its goal object).
+pub(crate) fn free_at_1mm(
+    robot: &Arc<Robot>,
+    req: &PlanRequest,
+    t: &rest::JointTrajectory,
+) -> bool {
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let p = server::convert::prepare(&sc, robot, req).unwrap();
+    let world = robot::CollisionWorld::new(robot.clone(), &p.environment).unwrap();
+    t.points.windows(2).all(|w| {
+        world
+            .check_motion_with(&w[0].positions, &w[1].positions, 0.001)
+            .unwrap()
+            .valid
+    })
+}
+
 /// The REST scene (objects, goal excluded) and goal object of a stored scene.
 pub(crate) fn request_parts(
     sc: &Scenario,
