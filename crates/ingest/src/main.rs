@@ -40,6 +40,24 @@ struct Cli {
     /// The scenario file (default: `scenario.toml` of the assets directory).
     #[arg(long, env = "AAD_SCENARIO", global = true)]
     scenario: Option<PathBuf>,
+    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
+    /// reference HiroNX.urdf.
+    #[arg(long, env = "AAD_URDF", global = true)]
+    urdf: Option<PathBuf>,
+    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
+    #[arg(long, env = "AAD_PACKAGE_PATH", global = true)]
+    package_path: Option<String>,
+    /// Where mesh parts (and the allowed-collision matrix generated for `--urdf`) are cached.
+    #[arg(long, env = "AAD_MESH_CACHE", global = true)]
+    mesh_cache: Option<PathBuf>,
+    /// Samples of the allowed-collision matrix generated for `--urdf`.
+    #[arg(
+        long,
+        env = "AAD_ACM_SAMPLES",
+        default_value_t = 100_000,
+        global = true
+    )]
+    acm_samples: usize,
     #[command(subcommand)]
     command: Command,
 }
@@ -359,7 +377,19 @@ fn run() -> Result<()> {
             .clone()
             .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
     )?;
-    let robot = Arc::new(Robot::hiro(&cli.assets_dir)?);
+    let robot = Arc::new(
+        Robot::from_spec(&robot::RobotSpec::from_flags(
+            &cli.assets_dir,
+            cli.urdf.clone(),
+            &cli.package_path
+                .clone()
+                .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
+                .unwrap_or_default(),
+            cli.mesh_cache.clone(),
+            cli.acm_samples,
+        ))?
+        .0,
+    );
     let out = match cli.command {
         Command::Generate {
             condition,

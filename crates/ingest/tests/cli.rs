@@ -200,3 +200,38 @@ fn query_answers_a_stored_scene_from_the_database_in_every_mode() {
         assert!(text.contains(field), "{all:?}: {text}");
     }
 }
+
+#[test]
+fn plans_on_the_reference_urdf_with_its_meshes() {
+    // `aad-ingest --urdf HiroNX.urdf --package-path …`: the reference description with its own
+    // COLLADA meshes plans a scene (skipped with a reason when ../shared is absent).
+    let shared = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared"));
+    let hiro = shared.join("reference/hiro/rtmros_hironx");
+    if !hiro.is_dir() {
+        println!(
+            "skipping plans_on_the_reference_urdf_with_its_meshes: {} not found",
+            hiro.display()
+        );
+        return;
+    }
+    let urdf = hiro.join("hironx_moveit_config/models/HiroNX.urdf");
+    let cache = std::env::temp_dir().join(format!("aad-ingest-mesh-cache-{}", std::process::id()));
+    let (code, out) = run(&[
+        "--urdf",
+        urdf.to_str().unwrap(),
+        "--package-path",
+        hiro.to_str().unwrap(),
+        "--mesh-cache",
+        cache.to_str().unwrap(),
+        "--acm-samples",
+        "20000",
+        "plan",
+        "--condition",
+        "2",
+        "--seed",
+        "4",
+    ]);
+    assert_eq!(code, 0, "{out}");
+    let v = json(&out);
+    assert!(v["planned"].as_u64().unwrap() >= 1, "{out}");
+}

@@ -81,6 +81,27 @@ pub struct RobotSpec {
 }
 
 impl RobotSpec {
+    /// What the binaries' flags say: `hiro/robot.toml` of `assets_dir`, another URDF, a
+    /// `:`-separated package path, a cache directory, the matrix's samples.
+    pub fn from_flags(
+        assets_dir: &Path,
+        urdf: Option<PathBuf>,
+        package_path: &str,
+        cache_dir: Option<PathBuf>,
+        acm_samples: usize,
+    ) -> RobotSpec {
+        RobotSpec {
+            config: assets_dir.join("hiro/robot.toml"),
+            urdf,
+            meshes: crate::mesh::MeshOptions {
+                package_path: crate::mesh::PackagePath::parse(package_path),
+                cache_dir,
+                ..crate::mesh::MeshOptions::default()
+            },
+            acm_samples,
+        }
+    }
+
     /// The robot of `config` as it is.
     pub fn new(config: PathBuf) -> RobotSpec {
         RobotSpec {
