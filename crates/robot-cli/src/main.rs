@@ -142,19 +142,18 @@ fn joints_arg(robot: &Robot, arg: &str) -> Result<Vec<f64>> {
 /// The robot the flags describe.
 fn load_robot(cli: &Cli, config: &std::path::Path) -> Result<Robot> {
     let spec = robot::RobotSpec {
+        // `--config` may name another robot.toml than the assets'.
         config: config.to_path_buf(),
-        urdf: cli.urdf.clone(),
-        meshes: robot::mesh::MeshOptions {
-            package_path: robot::mesh::PackagePath::parse(
-                &cli.package_path
-                    .clone()
-                    .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                    .unwrap_or_default(),
-            ),
-            cache_dir: cli.mesh_cache.clone(),
-            ..robot::mesh::MeshOptions::default()
-        },
-        acm_samples: 100_000,
+        ..robot::RobotSpec::from_flags(
+            &cli.assets_dir,
+            cli.urdf.clone(),
+            &cli.package_path
+                .clone()
+                .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
+                .unwrap_or_default(),
+            cli.mesh_cache.clone(),
+            100_000,
+        )
     };
     Ok(Robot::from_spec(&spec)?.0)
 }

@@ -233,17 +233,16 @@ impl Robot {
     }
 
     /// Loads a robot whose URDF may use mesh collision geometry: the meshes become convex parts
-    /// ([`crate::mesh`]); what each mesh gave comes back beside the robot.
+    /// ([`crate::mesh`]); what each mesh gave comes back beside the robot. (The config's own
+    /// URDF and allowed-collision matrix: [`Robot::from_spec`] without another URDF.)
     pub fn load_with_meshes(
         config_path: &Path,
         opts: &crate::mesh::MeshOptions,
     ) -> Result<(Self, Vec<crate::mesh::MeshGeometry>)> {
-        let config = RobotConfig::from_file(config_path)?;
-        let dir = config_path.parent().unwrap_or(Path::new("."));
-        let (model, report) =
-            RobotModel::from_urdf_file_with_meshes(&dir.join(&config.urdf), opts)?;
-        let acm = Acm::from_file(&dir.join(&config.acm))?;
-        Ok((Self::from_parts(model, &config, acm)?, report))
+        Self::from_spec(&RobotSpec {
+            meshes: opts.clone(),
+            ..RobotSpec::new(config_path.to_path_buf())
+        })
     }
 
     /// Loads the robot a [`RobotSpec`] describes (see there); what each mesh gave comes back
@@ -359,11 +358,6 @@ impl Robot {
         };
         robot.collision.check_rigid_pairs(&robot)?;
         Ok(robot)
-    }
-
-    /// The value of every model variable outside the group (the fixed pose).
-    pub fn fixed_values(&self) -> &[f64] {
-        &self.fixed
     }
 
     /// The kinematic model.

@@ -91,6 +91,20 @@ fn main() {
     }
 }
 
+/// The robot the flags describe.
+fn robot_spec(cli: &Cli) -> robot::RobotSpec {
+    robot::RobotSpec::from_flags(
+        &cli.assets_dir,
+        cli.urdf.clone(),
+        &cli.package_path
+            .clone()
+            .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
+            .unwrap_or_default(),
+        cli.mesh_cache.clone(),
+        cli.acm_samples,
+    )
+}
+
 fn run() -> Result<()> {
     let cli = Cli::parse();
     let sc = Scenario::from_file(
@@ -98,21 +112,10 @@ fn run() -> Result<()> {
             .clone()
             .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
     )?;
+    let spec = robot_spec(&cli);
     let out = match cli.command {
         Command::Random { condition, seed } => {
-            let robot = Arc::new(
-                Robot::from_spec(&robot::RobotSpec::from_flags(
-                    &cli.assets_dir,
-                    cli.urdf.clone(),
-                    &cli.package_path
-                        .clone()
-                        .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                        .unwrap_or_default(),
-                    cli.mesh_cache.clone(),
-                    cli.acm_samples,
-                ))?
-                .0,
-            );
+            let robot = Arc::new(Robot::from_spec(&spec)?.0);
             serde_json::to_value(random_scene(&sc, &robot, &condition, seed)?)?
         }
         Command::Voxels { scene, with_goal } => {
@@ -138,19 +141,7 @@ fn run() -> Result<()> {
             count,
             seed,
         } => {
-            let robot = Arc::new(
-                Robot::from_spec(&robot::RobotSpec::from_flags(
-                    &cli.assets_dir,
-                    cli.urdf.clone(),
-                    &cli.package_path
-                        .clone()
-                        .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                        .unwrap_or_default(),
-                    cli.mesh_cache.clone(),
-                    cli.acm_samples,
-                ))?
-                .0,
-            );
+            let robot = Arc::new(Robot::from_spec(&spec)?.0);
             let mut sizes = Vec::new();
             let mut voxels = Vec::new();
             for s in seed..seed + count {
