@@ -260,3 +260,85 @@ fn the_committed_allowed_collision_matrix_is_current() {
     assert!(!committed.allows("CHEST_JOINT0_Link", "LARM_JOINT5_Link"));
     assert!(!committed.allows("WAIST", "LHAND_JOINT1_Link"));
 }
+
+/// The right arm's default (HIRO's off pose, robot.toml) clears the table and a box filling the
+/// scenario's voxel space (every object a scene can hold) by 1 cm for every chest angle; the arm
+/// hanging at 0 does not (it swings into the table's near edge).
+#[test]
+fn the_right_arm_default_clears_the_table_for_every_chest_angle() {
+    let robot = hiro();
+    let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let v = &sc.voxels;
+    let t = sc.table.position;
+    assert_eq!(
+        sc.table.yaw, 0.0,
+        "the box below assumes an unrotated table"
+    );
+    let size = [0, 1, 2].map(|i| v.dims[i] as f64 * v.voxel);
+    let centre = [0, 1, 2].map(|i| t[i] + v.origin[i] + size[i] / 2.0);
+    let environment = env(vec![
+        cuboid(
+            "table",
+            sc.table.size,
+            [t[0], t[1], t[2] - sc.table.size[2] / 2.0],
+        ),
+        cuboid("voxel_space", size, centre),
+    ]);
+    let right_arm_hits = |robot: Arc<Robot>| -> usize {
+        let world =
+            CollisionWorld::with_margin(robot.clone(), &environment, 0.01, |_| true).unwrap();
+        let chest = robot.model().joints()[robot.model().joint_id("CHEST_JOINT0").unwrap()].limits;
+        let mut q = robot.named_pose("zero").unwrap().to_vec();
+        (0..=360)
+            .filter(|k| {
+                q[0] = chest.lower + (chest.upper - chest.lower) * *k as f64 / 360.0;
+                world
+                    .contacts(&q)
+                    .unwrap()
+                    .iter()
+                    .any(|c| c.environment && (c.a.starts_with("RARM") || c.a.starts_with("RHAND")))
+            })
+            .count()
+    };
+    assert_eq!(right_arm_hits(robot.clone()), 0);
+    let hanging: Vec<(usize, String, f64)> =
+        (0..6).map(|i| (i, format!("RARM_JOINT{i}"), 0.0)).collect();
+    let hanging = Arc::new(robot.with_joint_values("rarm", &hanging, 0.0).unwrap());
+    let n = right_arm_hits(hanging);
+    println!(
+        "the hanging right arm reaches the table or the voxel space at {n} of 361 chest angles"
+    );
+    assert!(n > 0);
+}
+
+/// `is_clear_by(q, d)` says what `distance(q) >= d` says, on random configurations against a
+/// table scene, for clearances around the ones that occur.
+#[test]
+fn is_clear_by_agrees_with_the_distance_query() {
+    let robot = hiro();
+    let world = CollisionWorld::new(
+        robot.clone(),
+        &env(vec![
+            table(-0.1),
+            cuboid("box", [0.1, 0.1, 0.2], [0.4, 0.2, 0.0]),
+        ]),
+    )
+    .unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut clear, mut near) = (0, 0);
+    for _ in 0..300 {
+        let q = random_q(&robot, &mut rng);
+        let dist = world.distance(&q).unwrap().distance;
+        for d in [0.001, 0.005, 0.01, 0.03] {
+            // Away from the boundary, where f32 GJK and f64 rounding could disagree.
+            if (dist - d).abs() < 1e-4 {
+                continue;
+            }
+            let c = world.is_clear_by(&q, d).unwrap();
+            assert_eq!(c, dist >= d, "q = {q:?}, distance {dist}, d = {d}");
+            if c { clear += 1 } else { near += 1 }
+        }
+    }
+    println!("{clear} clear, {near} not");
+    assert!(clear > 0 && near > 0);
+}

@@ -13,6 +13,7 @@ mod kinematics;
 mod meshes;
 mod planning;
 mod reference;
+mod reference_goals;
 mod retrieval;
 mod robot_state;
 mod scenes;

@@ -3,45 +3,29 @@
 //! pairs the primitives are conservative. Run: `cargo run --release -p robot --example meshstats`.
 
 #![allow(clippy::unwrap_used)]
+
+#[path = "common/reference.rs"]
+mod reference;
+
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use parry3d::math::Point;
 use parry3d::shape::TriMesh;
 use rand::SeedableRng;
-use robot::model::{Geometry, RobotModel};
-
-fn dae_vertices(path: &std::path::Path) -> Vec<[f64; 3]> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut out = Vec::new();
-    let mut rest = text.as_str();
-    while let Some(i) = rest.find("<float_array") {
-        rest = &rest[i..];
-        let head_end = rest.find('>').unwrap();
-        let body_end = rest.find("</float_array>").unwrap();
-        if rest[..head_end].contains("positions-array") {
-            let nums: Vec<f64> = rest[head_end + 1..body_end]
-                .split_whitespace()
-                .map(|v| v.parse().unwrap())
-                .collect();
-            out.extend(nums.chunks(3).map(|c| [c[0], c[1], c[2]]));
-        }
-        rest = &rest[body_end..];
-    }
-    out
-}
+use robot::model::RobotModel;
 
 fn main() {
-    let shared = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
-    let urdf = shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config/models/HiroNX.urdf");
+    let urdf = reference::urdf();
+    if !urdf.exists() {
+        eprintln!(
+            "meshstats: {} is absent; nothing to compare",
+            urdf.display()
+        );
+        std::process::exit(2);
+    }
     let reference = RobotModel::from_urdf_file(&urdf).unwrap();
-    let robot = Arc::new(
-        robot::Robot::hiro(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../assets"
-        )))
-        .unwrap(),
-    );
+    let robot = Arc::new(robot::Robot::hiro(&reference::assets()).unwrap());
     let world = robot::CollisionWorld::new(robot.clone(), &robot::Environment::default()).unwrap();
     let ours = robot.model();
     // One trimesh per link, in the link frame (triangles are consecutive vertex triples).
@@ -49,21 +33,11 @@ fn main() {
         .links()
         .iter()
         .map(|l| {
-            let r = reference.link_id(&l.name).ok()?;
-            let Some(Geometry::Mesh {
-                origin, filename, ..
-            }) = reference.links()[r].collision.first()
-            else {
-                return None;
-            };
-            let path = urdf
-                .parent()
-                .unwrap()
-                .join(filename.trim_start_matches("package://hironx_moveit_config/models/"));
-            let v = dae_vertices(&path);
-            let pts: Vec<Point<f32>> = v
+            let tris = reference::link_triangles(&reference, &l.name)?;
+            let pts: Vec<Point<f32>> = tris
                 .iter()
-                .map(|p| (origin * nalgebra::Point3::new(p[0], p[1], p[2])).cast::<f32>())
+                .flatten()
+                .map(|p| Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
                 .collect();
             let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
                 .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])

@@ -36,6 +36,12 @@ pub enum Reason {
     Always,
     /// In collision in no sample.
     Never,
+    /// In contact at the fixed pose, on two links no group joint can move apart: the contact can
+    /// never change, so checking it decides nothing. Only for a robot of other geometry (its
+    /// convex parts fill a socket another link sits in, as HIRO's chest hull does around the
+    /// shoulders); never in a committed matrix.
+    #[serde(rename = "fixed_pose")]
+    FixedPose,
 }
 
 /// One allowed pair in the file.
@@ -125,6 +131,11 @@ impl Acm {
             || (ap.is_some() && self.pairs.contains_key(&key(a, ap, b, None)))
             || (bp.is_some() && self.pairs.contains_key(&key(a, None, b, bp)))
             || (ap.is_some() && bp.is_some() && self.pairs.contains_key(&key(a, ap, b, bp)))
+    }
+
+    /// Allows the link pair `a`–`b` as a whole.
+    pub fn allow(&mut self, a: &str, b: &str, reason: Reason) {
+        self.pairs.insert(key(a, None, b, None), reason);
     }
 
     /// The reason a link pair is allowed as a whole, if it is.

@@ -404,6 +404,22 @@ impl CollisionModel {
         &self.reach
     }
 
+    /// The link pairs (by index) with primitives that can never move apart and collide at the
+    /// fixed pose.
+    pub(crate) fn rigid_contacts(&self) -> Vec<(usize, usize)> {
+        let mut out: Vec<(usize, usize)> = self
+            .rigid_pairs
+            .iter()
+            .filter_map(|&[i, j]| {
+                let (a, b) = (&self.colliders[i as usize], &self.colliders[j as usize]);
+                intersects(&a.offset, &a.shape, &b.offset, &b.shape).then_some((a.link, b.link))
+            })
+            .collect();
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
     /// Fails if two primitives that can never move apart collide at the fixed pose.
     pub(crate) fn check_rigid_pairs(&self, robot: &Robot) -> Result<()> {
         for &[i, j] in &self.rigid_pairs {
@@ -914,6 +930,54 @@ impl CollisionWorld {
     /// [`CollisionWorld::distance`] to the obstacles only (the robot's own pairs left out).
     pub fn obstacle_distance(&self, q: &[f64]) -> Result<DistanceReport> {
         self.distance_with(q, false)
+    }
+
+    /// Whether every checked pair (obstacles and self) is at least `d` apart at `q`: the
+    /// [`CollisionWorld::distance`] query with every pair whose bounding spheres are `d` apart
+    /// left out, much cheaper on a robot of many parts.
+    pub fn is_clear_by(&self, q: &[f64], d: f64) -> Result<bool> {
+        crate::math::check_finite("d", d)?;
+        self.robot.validate("joints", q)?;
+        let cm = self.robot.collision_model();
+        let mut s = self.scratch();
+        self.robot.chain().frames_into(q, &mut s.frames);
+        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
+        // parry's closest-points query stops as soon as GJK proves the pair `d` apart; a pair it
+        // does not rule out is measured as `distance` measures it (GJK's answer near `d` is
+        // approximate, and parry measures two boxes exactly).
+        let near = |p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape| {
+            !matches!(
+                parry3d::query::closest_points(
+                    &to_parry(p1),
+                    s1.as_ref(),
+                    &to_parry(p2),
+                    s2.as_ref(),
+                    d as f32
+                ),
+                Ok(parry3d::query::ClosestPoints::Disjoint)
+            ) && distance(p1, s1, p2, s2) < d
+        };
+        for col in &cm.colliders {
+            let p = pose(col);
+            for o in &self.obstacles {
+                let lower = sphere_box_sq_distance(&p.translation.vector, &o.aabb_min, &o.aabb_max)
+                    .sqrt()
+                    - col.radius;
+                if lower < d && near(&p, &col.shape, &o.pose, &o.shape) {
+                    return Ok(false);
+                }
+            }
+        }
+        for &[i, j] in &cm.self_pairs {
+            let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
+            let (pa, pb) = (pose(a), pose(b));
+            let lower =
+                (pa.translation.vector - pb.translation.vector).norm() - a.radius - b.radius;
+            if lower < d && near(&pa, &a.shape, &pb, &b.shape) {
+                return Ok(false);
+            }
+        }
+        Ok(self.static_contacts.is_empty())
     }
 
     fn distance_with(&self, q: &[f64], self_pairs: bool) -> Result<DistanceReport> {

@@ -261,16 +261,35 @@ impl Robot {
             // The grasp frames our URDF adds (the other one need not have them).
             model.adopt_frames(&RobotModel::from_urdf_file(&ours)?);
         }
-        let acm = if spec.urdf.is_none() {
-            Acm::from_file(&dir.join(&config.acm))?
-        } else {
-            generated_acm(&model, &urdf, spec)?
-        };
+        if spec.urdf.is_none() {
+            let acm = Acm::from_file(&dir.join(&config.acm))?;
+            return Ok((Self::from_parts(model, &config, acm)?, report));
+        }
+        let mut acm = generated_acm(&model, &urdf, spec)?;
+        // Links of the other geometry that touch at the fixed pose and that no group joint can
+        // move apart (the convex parts of a link fill a socket another sits in) are allowed:
+        // the contact never changes, so checking it decides nothing.
+        let probe = Self::assemble(model.clone(), &config, acm.clone())?;
+        for (a, b) in probe.collision.rigid_contacts() {
+            let links = probe.model.links();
+            acm.allow(
+                &links[a].name,
+                &links[b].name,
+                crate::acm::Reason::FixedPose,
+            );
+        }
         Ok((Self::from_parts(model, &config, acm)?, report))
     }
 
     /// Builds a robot from its parts; validates that every named joint and link exists.
     pub fn from_parts(model: RobotModel, config: &RobotConfig, acm: Acm) -> Result<Self> {
+        let robot = Self::assemble(model, config, acm)?;
+        robot.collision.check_rigid_pairs(&robot)?;
+        Ok(robot)
+    }
+
+    /// [`Robot::from_parts`] without the check of the fixed pose.
+    fn assemble(model: RobotModel, config: &RobotConfig, acm: Acm) -> Result<Self> {
         acm.validate(&model)?;
         let (group, fixed) = resolve_group(&model, config)?;
         let mut named_poses = BTreeMap::new();
@@ -289,7 +308,6 @@ impl Robot {
             acm,
             collision,
         };
-        robot.collision.check_rigid_pairs(&robot)?;
         Ok(robot)
     }
 
