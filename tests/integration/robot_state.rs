@@ -1,5 +1,5 @@
-//! The whole robot state in a request (issue 14, part 4, without the new default right-arm
-//! pose): `robot_state.joint_state` gives the joints outside the planning group (HIRO's right
+//! The whole robot state in a request (issue 14, part 4; the default right-arm pose is tested in
+//! `collision.rs`): `robot_state.joint_state` gives the joints outside the planning group (HIRO's right
 //! arm here) for this request, or the group's joints as the start. The answer is checked with
 //! that state — a stored trajectory the other arm would hit is not served — and every returned
 //! trajectory is re-checked here against the robot in that state (self-collision included).
