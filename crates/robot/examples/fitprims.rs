@@ -18,10 +18,15 @@
 //! Stage 2, by counterexample: `--samples` (3,000) configurations of the group (seed 11, not the
 //! meshstats seed; the other joints at robot.toml's fixed pose) with the mesh contacts of every
 //! non-adjacent link pair computed once. Each round, box pairs that touch where the two links'
-//! meshes do not (pairs touching at the all-zero configuration aside, as MoveIt's "Default"
-//! pairs would be; our generator has no such rule yet) blame their larger box;
-//! the 48 most blamed cells are cut again, up to 64 boxes per link (the checker's masks).
-//! Boxes are rounded outwards to 0.1 mm.
+//! meshes do not blame their larger box; the 48 most blamed cells are cut again (by their best
+//! volume cut), up to 64 boxes per link (the checker's masks). Boxes are rounded outwards to
+//! 0.1 mm.
+//!
+//! `--only A,B` refits these links and leaves the others' primitives as they are;
+//! `--keep-housing` keeps an upper arm's first primitive (the padded shoulder-housing cylinder,
+//! allowed against the chest) and fits boxes to its solid below z = -0.09 only. To try geometry
+//! without touching the repository, copy `assets/` and set `AAD_ASSETS_DIR` (meshstats and
+//! `aad-robot acm --write` read it too).
 
 #![allow(clippy::unwrap_used)]
 
@@ -62,11 +67,24 @@ fn main() {
         .iter()
         .map(|t| t.as_ref().map(|t| Solid { tris: t }))
         .collect();
+    // `--only A,B`: refit these links and leave the others' primitives as they are.
+    let only: Option<Vec<String>> = args
+        .iter()
+        .position(|a| a == "--only")
+        .map(|i| args[i + 1].split(',').map(str::to_string).collect());
+    // `--keep-housing`: an upper arm keeps its first primitive (the shoulder housing, allowed
+    // against the chest) and gets boxes for its solid below the housing only.
+    let keep_housing = args.iter().any(|a| a == "--keep-housing");
+    let housing = |name: &str| keep_housing && name.ends_with("ARM_JOINT1_Link");
     let mut cells: Vec<Vec<Cell>> = solids
         .iter()
-        .map(|s| {
-            s.as_ref()
-                .map_or_else(Vec::new, |s| fit(s, min_gain, max_boxes))
+        .zip(links)
+        .map(|(s, link)| match s {
+            Some(s) if only.as_ref().is_none_or(|o| o.contains(&link.name)) => {
+                let below = housing(&link.name).then_some(HOUSING_Z);
+                fit(s, min_gain, max_boxes, below)
+            }
+            _ => Vec::new(),
         })
         .collect();
     // Stage 2: more boxes where boxes touch and the meshes do not.
@@ -119,7 +137,12 @@ fn main() {
         );
         total += boxes.len();
         let mut xml = String::new();
+        let first = usize::from(housing(&link.name));
+        if first == 1 {
+            xml.push_str(&first_collision(&text, &link.name));
+        }
         for (k, b) in boxes.iter().enumerate() {
+            let k = k + first;
             let c: Vec<String> = (0..3).map(|i| fmt((b.lo[i] + b.hi[i]) / 2.0)).collect();
             let s: Vec<String> = (0..3).map(|i| fmt(b.hi[i] - b.lo[i])).collect();
             xml.push_str(&format!(
@@ -136,6 +159,18 @@ fn main() {
         std::fs::write(&ours_path, text).unwrap();
         println!("wrote {}", ours_path.display());
     }
+}
+
+/// Where an upper arm's shoulder housing ends (`--keep-housing`), in its link frame.
+const HOUSING_Z: f64 = -0.09;
+
+/// The first `<collision>` element of `<link name="link">`, as it is written.
+fn first_collision(text: &str, link: &str) -> String {
+    let head = format!("<link name=\"{link}\">");
+    let start = text.find(&head).unwrap();
+    let i = start + text[start..].find("    <collision").unwrap();
+    let j = i + text[i..].find("</collision>").unwrap() + "</collision>".len();
+    format!("{}\n", &text[i..j])
 }
 
 /// Cells split per refinement round, and the most boxes a link may have (the checker's masks
@@ -161,9 +196,6 @@ struct Refiner {
     pairs: Vec<(usize, usize, bool)>,
     /// Per sample and pair: the meshes intersect.
     mesh_hit: Vec<Vec<bool>>,
-    /// The default configuration's poses (every joint at 0): box pairs touching there are
-    /// allowed by the generated matrix.
-    default_poses: Vec<robot::math::Iso>,
 }
 
 struct FalseContacts {
@@ -225,7 +257,6 @@ impl Refiner {
         };
         let poses: Vec<Vec<robot::math::Iso>> =
             (0..samples).map(|_| poses_of(&vars_at(&mut rng))).collect();
-        let default_poses = poses_of(&vec![0.0; model.variables().len()]);
         let parent = |l: usize| links[l].parent_joint.map(|j| joints[j].parent);
         let mut pairs = Vec::new();
         for a in 0..links.len() {
@@ -284,12 +315,11 @@ impl Refiner {
             poses,
             pairs,
             mesh_hit,
-            default_poses,
         }
     }
 
-    /// Samples in which two boxes touch although their links' meshes do not (box pairs that
-    /// touch at the default configuration aside), and per cell how often it took part.
+    /// Samples in which two boxes touch although their links' meshes do not, and per cell how
+    /// often it took part.
     fn false_contacts(&self, cells: &[Vec<Cell>]) -> FalseContacts {
         let boxes: Vec<Vec<Bx>> = cells
             .iter()
@@ -307,9 +337,7 @@ impl Refiner {
                 }
                 for (ia, ba) in boxes[a].iter().enumerate() {
                     for (ib, bb) in boxes[b].iter().enumerate() {
-                        if touch(&p[a], ba, &p[b], bb)
-                            && !touch(&self.default_poses[a], ba, &self.default_poses[b], bb)
-                        {
+                        if touch(&p[a], ba, &p[b], bb) {
                             bad = true;
                             // Blame the larger box of the pair.
                             let key = if ba.volume() >= bb.volume() {
@@ -448,7 +476,8 @@ fn ray_hits(p: [f64; 3], d: [f64; 3], t: &[[f64; 3]; 3]) -> bool {
 /// faces' own boundary inside the solid ends at surface crossings or at corners). So the union
 /// of the boxes encloses the whole solid, and a concave part (the chest's shoulder sockets) is
 /// carved out instead of filled.
-fn fit(solid: &Solid, min_gain: f64, max_boxes: usize) -> Vec<Cell> {
+/// With `below`, only the part of the solid at z ≤ `below` (one first cut there).
+fn fit(solid: &Solid, min_gain: f64, max_boxes: usize, below: Option<f64>) -> Vec<Cell> {
     let tris = solid.tris;
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
@@ -462,6 +491,11 @@ fn fit(solid: &Solid, min_gain: f64, max_boxes: usize) -> Vec<Cell> {
     }
     let all: Vec<usize> = (0..tris.len()).collect();
     let mut cells = vec![cell(solid, lo, hi, all)];
+    if let Some(z) = below {
+        let c = cells.remove(0);
+        let (a, _) = cut(solid, &c, 2, z);
+        cells.extend(a.bx.is_some().then_some(a));
+    }
     loop {
         for c in cells.iter_mut().filter(|c| c.best.is_none()) {
             c.best = Some(best_cut(solid, c));

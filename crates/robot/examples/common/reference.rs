@@ -13,9 +13,11 @@ pub fn urdf() -> PathBuf {
     )
 }
 
-/// The repository's `assets/`.
+/// The repository's `assets/`, or `AAD_ASSETS_DIR` when set (to try geometry in a copy).
 pub fn assets() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"))
+    std::env::var_os("AAD_ASSETS_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets")))
 }
 
 /// Every `positions-array` of a COLLADA file, as points (the reference meshes do not share
