@@ -30,6 +30,7 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
     let tip = ours.model().link_id("LARM_GRASP_Link").unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_201);
     let mut requests = Vec::new();
+    let mut drawn_at = Vec::new();
     let mut drawn = 0;
     for seed in 14_200..14_210u64 {
         let s = scene::random_scene(&sc, &ours, "2", seed).unwrap();
@@ -53,6 +54,7 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
                 continue;
             }
             found += 1;
+            drawn_at.push((q.clone(), env.clone()));
             requests.push(PlanRequest {
                 scene: rest::Scene::Objects(objects.clone()),
                 goal: server::convert::rest_pose(&robot::Pose::from_iso(&pose)),
@@ -93,6 +95,29 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
         s.stop().await;
         out
     });
+    // Why a goal failed: is the reference's own configuration for it in collision in our model,
+    // and on which pairs?
+    let mut why = std::collections::BTreeMap::<(String, String), usize>::new();
+    for (o, (q, env)) in outcomes.iter().zip(&drawn_at) {
+        if o == "SUCCESS" {
+            continue;
+        }
+        let contacts = CollisionWorld::new(ours.clone(), env)
+            .unwrap()
+            .contacts(q)
+            .unwrap();
+        let pairs = if contacts.is_empty() {
+            "free in our model".to_string()
+        } else {
+            let names: Vec<String> = contacts
+                .iter()
+                .map(|c| format!("{}/{}", c.a, c.b))
+                .collect();
+            names.join(" + ")
+        };
+        *why.entry((o.clone(), pairs)).or_default() += 1;
+    }
+    println!("the reference's own configuration of each goal that failed, in our model: {why:#?}");
     let mut counts = std::collections::BTreeMap::<String, usize>::new();
     for o in &outcomes {
         *counts.entry(o.clone()).or_default() += 1;
