@@ -13,7 +13,11 @@
 //! corners inside the solid (ray parity). The boundary of solid ∩ cell is the clipped surface
 //! plus the cell faces inside the solid, whose own boundary ends at surface crossings or
 //! corners; so the union of the boxes encloses the whole solid, not only its vertices, and a
-//! concave part (the chest's shoulder sockets) is carved out instead of filled.
+//! concave part (the chest's shoulder sockets) is carved out instead of filled. That holds for
+//! a closed mesh; the HIRO meshes are not closed (three skewed rays disagree on parity for about
+//! half of the points in a link's box, and the generalised winding number is not near 0 or 1
+//! either), so "inside" is taken as "any of three rays says so" and `--surface-only` leaves the
+//! corners out (boxes enclose the surface).
 //!
 //! Stage 2, by counterexample: `--samples` (3,000) configurations of the group (seed 11, not the
 //! meshstats seed; the other joints at robot.toml's fixed pose) with the mesh contacts of every
@@ -42,6 +46,8 @@ fn main() {
             .unwrap_or(default)
     };
     let write = args.iter().any(|a| a == "--write");
+    // `--surface-only`: boxes enclose the clipped surface, not the cell corners inside it.
+    let surface_only = args.iter().any(|a| a == "--surface-only");
     let min_gain = value("--min-gain", 1.0) * 1e-6;
     let max_boxes = value("--max-boxes", 16.0) as usize;
     let samples = value("--samples", 3000.0) as usize;
@@ -65,7 +71,12 @@ fn main() {
         .collect();
     let solids: Vec<Option<Solid>> = tris
         .iter()
-        .map(|t| t.as_ref().map(|t| Solid { tris: t }))
+        .map(|t| {
+            t.as_ref().map(|t| Solid {
+                tris: t,
+                corners: !surface_only,
+            })
+        })
         .collect();
     // `--only A,B`: refit these links and leave the others' primitives as they are.
     let only: Option<Vec<String>> = args
@@ -422,6 +433,8 @@ struct Cell {
 /// The link's solid: its triangles, and a point-in-solid test by ray parity.
 struct Solid<'a> {
     tris: &'a [[[f64; 3]; 3]],
+    /// Count cell corners inside the solid (off: boxes enclose the surface only).
+    corners: bool,
 }
 
 impl Solid<'_> {
@@ -541,7 +554,7 @@ fn cell(solid: &Solid, lo: [f64; 3], hi: [f64; 3], cand: Vec<usize>) -> Cell {
             pts.extend(poly);
         }
     }
-    for k in 0..8 {
+    for k in (0..8).filter(|_| solid.corners) {
         let p = [0, 1, 2].map(|i| if k & (1 << i) == 0 { lo[i] } else { hi[i] });
         if solid.contains(p) {
             pts.push(p);
