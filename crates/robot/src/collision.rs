@@ -15,6 +15,7 @@
 //! bounds overlap. Full primitive poses are computed only for those pairs. See
 //! `docs/PERFORMANCE.md` for measured times.
 
+use std::ops::ControlFlow;
 use std::sync::Arc;
 
 use nalgebra::{Point3, Vector3};
@@ -435,6 +436,18 @@ impl CollisionModel {
         }
         Ok(())
     }
+}
+
+/// A pair [`CollisionWorld::visit_near_pairs`] visits: a robot primitive and an obstacle or
+/// another robot primitive, placed.
+struct NearPair<'a> {
+    pose_a: &'a Iso,
+    shape_a: &'a SharedShape,
+    link_a: usize,
+    pose_b: &'a Iso,
+    shape_b: &'a SharedShape,
+    name_b: &'a str,
+    environment: bool,
 }
 
 fn intersects(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> bool {
@@ -937,11 +950,6 @@ impl CollisionWorld {
     /// left out, much cheaper on a robot of many parts.
     pub fn is_clear_by(&self, q: &[f64], d: f64) -> Result<bool> {
         crate::math::check_finite("d", d)?;
-        self.robot.validate("joints", q)?;
-        let cm = self.robot.collision_model();
-        let mut s = self.scratch();
-        self.robot.chain().frames_into(q, &mut s.frames);
-        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
         // parry's closest-points query stops as soon as GJK proves the pair `d` apart; a pair it
         // does not rule out is measured as `distance` measures it (GJK's answer near `d` is
         // approximate, and parry measures two boxes exactly).
@@ -957,64 +965,84 @@ impl CollisionWorld {
                 Ok(parry3d::query::ClosestPoints::Disjoint)
             ) && distance(p1, s1, p2, s2) < d
         };
-        for col in &cm.colliders {
-            let p = pose(col);
-            for o in &self.obstacles {
-                let lower = sphere_box_sq_distance(&p.translation.vector, &o.aabb_min, &o.aabb_max)
-                    .sqrt()
-                    - col.radius;
-                if lower < d && near(&p, &col.shape, &o.pose, &o.shape) {
-                    return Ok(false);
-                }
+        let clear = self.visit_near_pairs(q, true, d, |pair| {
+            if near(pair.pose_a, pair.shape_a, pair.pose_b, pair.shape_b) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(d)
             }
-        }
-        for &[i, j] in &cm.self_pairs {
-            let (a, b) = (&cm.colliders[i as usize], &cm.colliders[j as usize]);
-            let (pa, pb) = (pose(a), pose(b));
-            let lower =
-                (pa.translation.vector - pb.translation.vector).norm() - a.radius - b.radius;
-            if lower < d && near(&pa, &a.shape, &pb, &b.shape) {
-                return Ok(false);
-            }
-        }
-        Ok(self.static_contacts.is_empty())
+        })?;
+        Ok(clear && self.static_contacts.is_empty())
     }
 
     fn distance_with(&self, q: &[f64], self_pairs: bool) -> Result<DistanceReport> {
-        self.robot.validate("joints", q)?;
         let links = self.robot.model().links();
-        let cm = self.robot.collision_model();
-        let chain = self.robot.chain();
-        let mut s = self.scratch();
-        chain.frames_into(q, &mut s.frames);
-        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
         let mut best = DistanceReport {
             distance: f64::INFINITY,
             a: String::new(),
             b: String::new(),
             environment: false,
         };
-        let consider = |d: f64, a: &str, b: &str, env: bool, best: &mut DistanceReport| {
+        self.visit_near_pairs(q, self_pairs, f64::INFINITY, |pair| {
+            let d = distance(pair.pose_a, pair.shape_a, pair.pose_b, pair.shape_b);
             if d < best.distance {
-                *best = DistanceReport {
+                best = DistanceReport {
                     distance: d.max(0.0),
-                    a: a.to_string(),
-                    b: b.to_string(),
-                    environment: env,
+                    a: links[pair.link_a].name.clone(),
+                    b: pair.name_b.to_string(),
+                    environment: pair.environment,
                 };
             }
+            ControlFlow::Continue(best.distance)
+        })?;
+        Ok(best)
+    }
+
+    /// Visits every checked pair at `q` — the robot's primitives against the obstacles, then
+    /// (with `self_pairs`) against each other — whose bounding spheres are closer than the bound:
+    /// `bound` at first, then whatever the visitor last returned. `false` when the visitor
+    /// stopped.
+    fn visit_near_pairs(
+        &self,
+        q: &[f64],
+        self_pairs: bool,
+        mut bound: f64,
+        mut visit: impl FnMut(NearPair<'_>) -> ControlFlow<(), f64>,
+    ) -> Result<bool> {
+        self.robot.validate("joints", q)?;
+        let links = self.robot.model().links();
+        let cm = self.robot.collision_model();
+        let mut s = self.scratch();
+        self.robot.chain().frames_into(q, &mut s.frames);
+        let pose = |c: &RobotCollider| s.frames[c.frame] * c.offset;
+        let mut step = |pair: NearPair<'_>, bound: &mut f64| match visit(pair) {
+            ControlFlow::Continue(b) => {
+                *bound = b;
+                true
+            }
+            ControlFlow::Break(()) => false,
         };
         for col in &cm.colliders {
             let p = pose(col);
-            let centre = p.translation.vector;
             for o in &self.obstacles {
-                let lower =
-                    sphere_box_sq_distance(&centre, &o.aabb_min, &o.aabb_max).sqrt() - col.radius;
-                if lower >= best.distance {
+                let lower = sphere_box_sq_distance(&p.translation.vector, &o.aabb_min, &o.aabb_max)
+                    .sqrt()
+                    - col.radius;
+                if lower >= bound {
                     continue;
                 }
-                let d = distance(&p, &col.shape, &o.pose, &o.shape);
-                consider(d, &links[col.link].name, &o.name, true, &mut best);
+                let pair = NearPair {
+                    pose_a: &p,
+                    shape_a: &col.shape,
+                    link_a: col.link,
+                    pose_b: &o.pose,
+                    shape_b: &o.shape,
+                    name_b: &o.name,
+                    environment: true,
+                };
+                if !step(pair, &mut bound) {
+                    return Ok(false);
+                }
             }
         }
         for &[i, j] in cm.self_pairs.iter().filter(|_| self_pairs) {
@@ -1022,19 +1050,23 @@ impl CollisionWorld {
             let (pa, pb) = (pose(a), pose(b));
             let lower =
                 (pa.translation.vector - pb.translation.vector).norm() - a.radius - b.radius;
-            if lower >= best.distance {
+            if lower >= bound {
                 continue;
             }
-            let d = distance(&pa, &a.shape, &pb, &b.shape);
-            consider(
-                d,
-                &links[a.link].name,
-                &links[b.link].name,
-                false,
-                &mut best,
-            );
+            let pair = NearPair {
+                pose_a: &pa,
+                shape_a: &a.shape,
+                link_a: a.link,
+                pose_b: &pb,
+                shape_b: &b.shape,
+                name_b: &links[b.link].name,
+                environment: false,
+            };
+            if !step(pair, &mut bound) {
+                return Ok(false);
+            }
         }
-        Ok(best)
+        Ok(true)
     }
 
     /// Validates the straight joint-space segment from `qa` to `qb` at [`DEFAULT_MOTION_RESOLUTION`].
