@@ -38,13 +38,8 @@ struct Cli {
     /// The scenario file (default: `scenario.toml` of the assets directory).
     #[arg(long, env = "AAD_SCENARIO", global = true)]
     scenario: Option<PathBuf>,
-    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
-    /// reference HiroNX.urdf.
-    #[arg(long, env = "AAD_URDF", global = true)]
-    urdf: Option<PathBuf>,
-    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
-    #[arg(long, env = "AAD_PACKAGE_PATH", global = true)]
-    package_path: Option<String>,
+    #[command(flatten)]
+    robot: robot_flags::RobotFlags,
     /// Where mesh parts (and the allowed-collision matrix generated for `--urdf`) are cached.
     #[arg(long, env = "AAD_MESH_CACHE", global = true)]
     mesh_cache: Option<PathBuf>,
@@ -245,13 +240,8 @@ fn run() -> Result<()> {
                     .context("--threads")?;
             }
             let robot = Arc::new(
-                Robot::from_spec(&robot::RobotSpec::from_flags(
+                Robot::from_spec(&cli.robot.spec(
                     &cli.assets_dir,
-                    cli.urdf.clone(),
-                    &cli.package_path
-                        .clone()
-                        .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                        .unwrap_or_default(),
                     cli.mesh_cache.clone(),
                     cli.acm_samples,
                 ))?

@@ -31,13 +31,9 @@ struct Cli {
     /// The robot configuration (robot.toml; default: `hiro/robot.toml` of the assets directory).
     #[arg(long, env = "AAD_ROBOT_CONFIG", global = true)]
     config: Option<PathBuf>,
-    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
-    /// reference HiroNX.urdf (fk, ik, check).
-    #[arg(long, env = "AAD_URDF", global = true)]
-    urdf: Option<PathBuf>,
-    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
-    #[arg(long, env = "AAD_PACKAGE_PATH", global = true)]
-    package_path: Option<String>,
+    /// `--urdf` (for fk, ik, check), `--package-path`.
+    #[command(flatten)]
+    robot: robot_flags::RobotFlags,
     /// Where mesh parts (and a generated allowed-collision matrix) are cached.
     #[arg(long, env = "AAD_MESH_CACHE", global = true)]
     mesh_cache: Option<PathBuf>,
@@ -144,16 +140,9 @@ fn load_robot(cli: &Cli, config: &std::path::Path) -> Result<Robot> {
     let spec = robot::RobotSpec {
         // `--config` may name another robot.toml than the assets'.
         config: config.to_path_buf(),
-        ..robot::RobotSpec::from_flags(
-            &cli.assets_dir,
-            cli.urdf.clone(),
-            &cli.package_path
-                .clone()
-                .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                .unwrap_or_default(),
-            cli.mesh_cache.clone(),
-            100_000,
-        )
+        ..cli
+            .robot
+            .spec(&cli.assets_dir, cli.mesh_cache.clone(), 100_000)
     };
     Ok(Robot::from_spec(&spec)?.0)
 }

@@ -19,19 +19,15 @@ use clap::{Parser, Subcommand};
 #[derive(Parser)]
 #[command(version)]
 struct Cli {
-    /// Directory of the database (`aad.sqlite`), created if missing.
+    /// Directory of the database (`aad.sqlite`) and, with `--urdf`, of the mesh cache
+    /// (`mesh-cache/`), created if missing.
     #[arg(long, env = "AAD_DATA_DIR", default_value = "data")]
     data_dir: PathBuf,
     /// The assets directory: the robot (`hiro/robot.toml`) and the scenario (`scenario.toml`).
     #[arg(long, env = "AAD_ASSETS_DIR", default_value = "assets")]
     assets_dir: PathBuf,
-    /// Another URDF for the robot (same joints; mesh collision geometry allowed), e.g. the
-    /// reference HiroNX.urdf; its meshes are cached in `<data-dir>/mesh-cache`.
-    #[arg(long, env = "AAD_URDF")]
-    urdf: Option<PathBuf>,
-    /// Where `package://` mesh URIs are looked up, `:`-separated (default: ROS_PACKAGE_PATH).
-    #[arg(long, env = "AAD_PACKAGE_PATH")]
-    package_path: Option<String>,
+    #[command(flatten)]
+    robot: robot_flags::RobotFlags,
     /// Samples of the allowed-collision matrix generated for `--urdf` (cached).
     #[arg(long, env = "AAD_ACM_SAMPLES", default_value_t = 100_000)]
     acm_samples: usize,
@@ -206,12 +202,8 @@ async fn serve() -> Result<()> {
     let config = server::Config {
         data_dir: cli.data_dir,
         assets_dir: cli.assets_dir,
-        urdf: cli.urdf,
-        package_path: robot::mesh::PackagePath::parse(
-            &cli.package_path
-                .or_else(|| std::env::var("ROS_PACKAGE_PATH").ok())
-                .unwrap_or_default(),
-        ),
+        package_path: cli.robot.package_search_path(),
+        urdf: cli.robot.urdf,
         acm_samples: cli.acm_samples,
         seed_entries: cli.seed_entries,
         max_body_bytes: cli.max_body_bytes,
