@@ -56,15 +56,12 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
             found += 1;
             drawn_at.push((q.clone(), env.clone()));
             requests.push(PlanRequest {
-                scene: rest::Scene::Objects(objects.clone()),
-                goal: server::convert::rest_pose(&robot::Pose::from_iso(&pose)),
-                goal_object: None,
-                mode: None,
-                start: None,
                 seed: Some(seed),
                 deadline: Some(10.0),
-                fix_start_state: None,
-                robot_state: None,
+                ..PlanRequest::new(
+                    rest::Scene::Objects(objects.clone()),
+                    server::convert::rest_pose(&robot::Pose::from_iso(&pose)),
+                )
             });
         }
     }

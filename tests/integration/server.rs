@@ -182,15 +182,11 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
     let scene: Scene = serde_json::from_str(entry.scene.as_deref().unwrap()).unwrap();
     let (objects, goal_object) = request_parts(&sc, &scene);
     let request = PlanRequest {
-        scene: rest::Scene::Objects(objects),
-        goal: rest_pose(&entry.trajectories[0].goal),
         goal_object: Some(goal_object),
-        mode: None,
-        start: None,
-        seed: None,
-        deadline: None,
-        fix_start_state: None,
-        robot_state: None,
+        ..PlanRequest::new(
+            rest::Scene::Objects(objects),
+            rest_pose(&entry.trajectories[0].goal),
+        )
     };
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
@@ -559,15 +555,12 @@ fn an_empty_database_is_seeded_and_the_readme_example_request_is_answered() {
             let scene: Scene = serde_json::from_str(first.scene.as_deref().unwrap()).unwrap();
             let (objects, goal_object) = request_parts(&sc, &scene);
             let req = PlanRequest {
-                scene: rest::Scene::Objects(objects),
-                goal: rest_pose(&first.trajectories[0].goal),
                 goal_object: Some(goal_object),
                 mode: Some(rest::Mode::Verified),
-                start: None,
-                seed: None,
-                deadline: None,
-                fix_start_state: None,
-                robot_state: None,
+                ..PlanRequest::new(
+                    rest::Scene::Objects(objects),
+                    rest_pose(&first.trajectories[0].goal),
+                )
             };
             std::fs::write(&example, serde_json::to_string_pretty(&req).unwrap() + "\n").unwrap();
         }
@@ -848,15 +841,8 @@ fn uploads_are_validated_idempotent_and_served() {
         assert_eq!(stats["store"]["entries"], 3, "{stats}");
         // The uploaded entry is served.
         let req = PlanRequest {
-            scene: rest::Scene::Objects(uploads[0].0.clone()),
-            goal: uploads[0].2,
             goal_object: Some(uploads[0].1.clone()),
-            mode: None,
-            start: None,
-            seed: None,
-            deadline: None,
-            fix_start_state: None,
-            robot_state: None,
+            ..PlanRequest::new(rest::Scene::Objects(uploads[0].0.clone()), uploads[0].2)
         };
         s.wait_for_entry(id).await;
         let r = http.plan(&req).await.unwrap();
@@ -1020,15 +1006,11 @@ fn a_submitted_scene_is_planned_by_the_worker_and_its_entry_served() {
         let e = stored.iter().find(|e| e.id == entry).unwrap();
         let (objects, goal_object) = request_parts(&sc, &scene);
         let plan = PlanRequest {
-            scene: rest::Scene::Objects(objects),
-            goal: rest_pose(&e.trajectories[0].goal),
             goal_object: Some(goal_object),
-            mode: None,
-            start: None,
-            seed: None,
-            deadline: None,
-            fix_start_state: None,
-            robot_state: None,
+            ..PlanRequest::new(
+                rest::Scene::Objects(objects),
+                rest_pose(&e.trajectories[0].goal),
+            )
         };
         s.wait_for_entry(entry).await;
         let r = http.plan(&plan).await.unwrap();

@@ -99,8 +99,10 @@ fn main() {
         })
         .collect();
     // Stage 2: more boxes where boxes touch and the meshes do not.
-    let refiner = Refiner::new(model, &config, &tris, samples);
+    // (The samples' mesh contacts are the expensive part: only computed when refining.)
+    let refiner = (rounds > 0).then(|| Refiner::new(model, &config, &tris, samples));
     for round in 0..rounds {
+        let Some(refiner) = &refiner else { break };
         let report = refiner.false_contacts(&cells);
         let n: usize = cells.iter().map(Vec::len).sum();
         println!(

@@ -604,14 +604,10 @@ pub fn plan_request(
         }
     }
     Ok(PlanRequest {
-        scene: rest::Scene::Objects(objects),
-        goal: rest_pose(&Pose::from_iso(goal)),
         goal_object: Some(goal_object),
-        mode: None,
-        start: None,
-        seed: None,
-        deadline: None,
-        fix_start_state: None,
-        robot_state: None,
+        ..PlanRequest::new(
+            rest::Scene::Objects(objects),
+            rest_pose(&Pose::from_iso(goal)),
+        )
     })
 }

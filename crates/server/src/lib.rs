@@ -319,17 +319,10 @@ fn warm_up(state: &State, st: &store::Store) {
 }
 
 fn empty_scene_request(goal: &robot::Iso) -> wire::rest::PlanRequest {
-    wire::rest::PlanRequest {
-        scene: wire::rest::Scene::Objects(Vec::new()),
-        goal: convert::rest_pose(&robot::Pose::from_iso(goal)),
-        goal_object: None,
-        mode: None,
-        start: None,
-        seed: None,
-        deadline: None,
-        fix_start_state: None,
-        robot_state: None,
-    }
+    wire::rest::PlanRequest::new(
+        wire::rest::Scene::Objects(Vec::new()),
+        convert::rest_pose(&robot::Pose::from_iso(goal)),
+    )
 }
 
 /// Serves REST on `listeners.http` and gRPC on `listeners.grpc` until `shutdown` completes, then

@@ -153,6 +153,23 @@ pub struct PlanRequest {
     pub robot_state: Option<RobotState>,
 }
 
+impl PlanRequest {
+    /// A request for `goal` in `scene` with every optional field absent (server defaults).
+    pub fn new(scene: Scene, goal: Pose) -> PlanRequest {
+        PlanRequest {
+            scene,
+            goal,
+            goal_object: None,
+            mode: None,
+            start: None,
+            seed: None,
+            deadline: None,
+            fix_start_state: None,
+            robot_state: None,
+        }
+    }
+}
+
 /// sensor_msgs/JointState: joint names and positions (radians or metres), in the same order.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
