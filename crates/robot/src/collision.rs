@@ -81,13 +81,20 @@ struct GroupPair {
     link_pairs: std::ops::Range<usize>,
 }
 
+/// One bit per collider of a link: a link has at most [`MAX_COLLIDERS_PER_LINK`] colliders.
+/// (`u128` doubles the limit for about 10 % more time per check: docs/PERFORMANCE.md.)
+type ColliderMask = u64;
+
+/// The most collision primitives (or convex mesh parts) one link may have.
+pub const MAX_COLLIDERS_PER_LINK: usize = ColliderMask::BITS as usize;
+
 #[derive(Clone, Debug)]
 struct LinkPair {
     a: u32,
     b: u32,
     /// For the `k`-th collider of link `a`: bit `m` set when it is tested against the `m`-th
     /// collider of link `b`.
-    enabled: Vec<u64>,
+    enabled: Vec<ColliderMask>,
 }
 
 /// The robot's collision geometry and the pairs to test.
@@ -226,7 +233,7 @@ impl CollisionModel {
                     }
                 }
                 if self_pairs.len() > start {
-                    let mut enabled = vec![0u64; ba.colliders.len()];
+                    let mut enabled: Vec<ColliderMask> = vec![0; ba.colliders.len()];
                     for &[i, j] in &self_pairs[start..] {
                         let (i, j) = (
                             i as usize - ba.colliders.start,
@@ -331,9 +338,12 @@ impl CollisionModel {
                 groups.len()
             )));
         }
-        if let Some(b) = bounds.iter().find(|b| b.colliders.len() > 64) {
+        if let Some(b) = bounds
+            .iter()
+            .find(|b| b.colliders.len() > MAX_COLLIDERS_PER_LINK)
+        {
             return Err(RobotError::Model(format!(
-                "link `{}` has more than 64 collision primitives",
+                "link `{}` has more than {MAX_COLLIDERS_PER_LINK} collision primitives",
                 model.links()[colliders[b.colliders.start].link].name
             )));
         }
@@ -872,17 +882,18 @@ impl CollisionWorld {
                 }
                 ensure(cm, s, ia);
                 ensure(cm, s, ib);
-                // Colliders of each link that reach the other link's sphere (links have at most 64).
-                let near = |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> u64 {
-                    let mut mask = 0u64;
-                    for (k, c) in own.colliders.clone().enumerate() {
-                        let r = cm.col_r[c] + other_r;
-                        if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
-                            mask |= 1 << k;
+                // Colliders of each link that reach the other link's sphere.
+                let near =
+                    |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> ColliderMask {
+                        let mut mask: ColliderMask = 0;
+                        for (k, c) in own.colliders.clone().enumerate() {
+                            let r = cm.col_r[c] + other_r;
+                            if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
+                                mask |= 1 << k;
+                            }
                         }
-                    }
-                    mask
-                };
+                        mask
+                    };
                 let (ma, mb) = (near(s, ba, ib, bb.radius), near(s, bb, ia, ba.radius));
                 if ma == 0 || mb == 0 {
                     continue;
