@@ -1,10 +1,11 @@
-//! Development aid: fits collision boxes to the reference HIRO meshes (`../shared`) and, with
-//! `--write`, puts them into `assets/hiro/hiro.urdf` (only the resulting numbers would be
+//! Development aid: fits collision primitives to the reference HIRO meshes (`../shared`) and,
+//! with `--write`, puts them into `assets/hiro/hiro.urdf` (only the resulting numbers would be
 //! committed: sizes and offsets we measured, nothing of the meshes themselves). Not adopted yet:
 //! see "How conservative is it?" in `assets/hiro/README.md` for what it gave.
 //!
 //! Run: `cargo run --release -p robot --example fitprims -- [--write] [--min-gain CM3]
-//! [--max-boxes N] [--samples N] [--rounds N]`.
+//! [--max-boxes N] [--samples N] [--rounds N] [--only A,B] [--surface-only] [--keep-housing |
+//! --exact-housing] [--bosses] [--shoulder-boxes N] [--blame-both]`.
 //!
 //! Stage 1, by volume: a link's bounding box is cut into cells (a k-d tree, greedily: the cell
 //! whose best cut — 15 positions along each axis — removes the most box volume first) until no
@@ -21,16 +22,26 @@
 //!
 //! Stage 2, by counterexample: `--samples` (3,000) configurations of the group (seed 11, not the
 //! meshstats seed; the other joints at robot.toml's fixed pose) with the mesh contacts of every
-//! non-adjacent link pair computed once. Each round, box pairs that touch where the two links'
-//! meshes do not blame their larger box; the 48 most blamed cells are cut again (by their best
-//! volume cut), up to 64 boxes per link (the checker's masks). Boxes are rounded outwards to
+//! non-adjacent link pair computed once. Each round, primitive pairs that touch where the two
+//! links' meshes do not blame their larger box (`--blame-both`: both boxes; a fitted cylinder is
+//! never blamed); the 48 most blamed cells are cut again (by their best volume cut), up to
+//! `robot::collision::MAX_COLLIDERS_PER_LINK` primitives per link. Boxes are rounded outwards to
 //! 0.1 mm.
 //!
-//! `--only A,B` refits these links and leaves the others' primitives as they are;
-//! `--keep-housing` keeps an upper arm's first primitive (the padded shoulder-housing cylinder,
-//! allowed against the chest) and fits boxes to its solid below z = -0.09 only. To try geometry
-//! without touching the repository, copy `assets/` and set `AAD_ASSETS_DIR` (meshstats and
-//! `aad-robot acm --write` read it too).
+//! Shapes other than k-d boxes, for the shoulder (measured on the meshes, `meshgap`):
+//! - `--bosses`: the chest's column under each shoulder-yaw link is a cylinder coaxial with that
+//!   joint (its vertices lie 34.6–36.7 mm from the axis); its triangles become one cylinder.
+//! - `--shoulder-boxes N`: the chest around each shoulder (±7.5 cm about the yaw axis, 14 cm
+//!   below the joint) is fitted with N boxes of its own in the joint's frame, tilted 15° like the
+//!   socket, instead of in the chest's frame; stage 2 refines them with the rest.
+//! - `--keep-housing` keeps an upper arm's first primitive (the padded shoulder-housing
+//!   cylinder, allowed against the chest) and fits boxes to its solid below z = -0.09 only;
+//!   `--exact-housing` makes the housing (the mesh above that cut, clipped) cylinders about the
+//!   pitch axis instead, one per 4 mm slice of its flared inner end and one for the rest.
+//!
+//! `--only A,B` refits these links and leaves the others' primitives as they are. To try
+//! geometry without touching the repository, copy `assets/` and set `AAD_ASSETS_DIR` (meshstats,
+//! pairdiag and `aad-robot acm --write` read it too).
 
 #![allow(clippy::unwrap_used)]
 
@@ -65,45 +76,99 @@ fn main() {
     let model = &reference;
     let links = model.links();
     // Stage 1: every link by volume.
-    let tris: Vec<Option<Vec<[[f64; 3]; 3]>>> = links
+    let mut tris: Vec<Option<Vec<Tri>>> = links
         .iter()
         .map(|l| reference::link_triangles(model, &l.name))
         .collect();
-    let solids: Vec<Option<Solid>> = tris
+    // The refiner's mesh contacts are those of the whole meshes.
+    let full_tris = tris.clone();
+    let only: Option<Vec<String>> = args
         .iter()
-        .map(|t| {
-            t.as_ref().map(|t| Solid {
+        .position(|a| a == "--only")
+        .map(|i| args[i + 1].split(',').map(str::to_string).collect());
+    let refit = |name: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == name));
+    // Primitives that are not boxes of a k-d cell: fitted once, never split.
+    let mut fixed: Vec<Vec<Fixed>> = vec![Vec::new(); links.len()];
+    // `--bosses`: the chest's two shoulder bosses become cylinders about the shoulder-yaw axes.
+    if args.iter().any(|a| a == "--bosses") {
+        for b in carve_bosses(model, &mut tris) {
+            fixed[b.link].push(b.fixed());
+        }
+    }
+    // `--keep-housing`: an upper arm keeps its first primitive (the shoulder housing, allowed
+    // against the chest) and gets boxes for its solid below the housing only;
+    // `--exact-housing`: the same cut, with the housing as cylinders fitted to the mesh above it.
+    let exact_housing = args.iter().any(|a| a == "--exact-housing");
+    let keep_housing = exact_housing || args.iter().any(|a| a == "--keep-housing");
+    let housing = |name: &str| keep_housing && name.ends_with("ARM_JOINT1_Link") && refit(name);
+    for (l, link) in links.iter().enumerate() {
+        if exact_housing && housing(&link.name) {
+            fixed[l].extend(housing_cylinders(tris[l].as_ref().unwrap()));
+        }
+    }
+    // Pieces fitted on their own: each link (in its frame), then with `--shoulder-boxes N` the
+    // chest around each shoulder, in that shoulder-yaw joint's frame (tilted 15°), N boxes each.
+    let shoulder_boxes = value("--shoulder-boxes", 0.0) as usize;
+    let mut pieces: Vec<Piece> = (0..links.len())
+        .map(|l| Piece {
+            owner: l,
+            frame: robot::Iso::identity(),
+            tris: tris[l].clone(),
+            max_boxes,
+        })
+        .collect();
+    if shoulder_boxes > 0 {
+        let chest = model.link_id("CHEST_JOINT0_Link").unwrap();
+        let mut rest = pieces[chest].tris.take().unwrap();
+        for (frame, inside) in split_shoulders(model, &mut rest) {
+            pieces.push(Piece {
+                owner: chest,
+                frame,
+                tris: Some(inside),
+                max_boxes: shoulder_boxes,
+            });
+        }
+        pieces[chest].tris = Some(rest);
+    }
+    let solids: Vec<Option<Solid>> = pieces
+        .iter()
+        .map(|p| {
+            p.tris.as_ref().map(|t| Solid {
                 tris: t,
                 corners: !surface_only,
             })
         })
         .collect();
-    // `--only A,B`: refit these links and leave the others' primitives as they are.
-    let only: Option<Vec<String>> = args
-        .iter()
-        .position(|a| a == "--only")
-        .map(|i| args[i + 1].split(',').map(str::to_string).collect());
-    // `--keep-housing`: an upper arm keeps its first primitive (the shoulder housing, allowed
-    // against the chest) and gets boxes for its solid below the housing only.
-    let keep_housing = args.iter().any(|a| a == "--keep-housing");
-    let housing = |name: &str| keep_housing && name.ends_with("ARM_JOINT1_Link");
     let mut cells: Vec<Vec<Cell>> = solids
         .iter()
-        .zip(links)
-        .map(|(s, link)| match s {
-            Some(s) if only.as_ref().is_none_or(|o| o.contains(&link.name)) => {
-                let below = housing(&link.name).then_some(HOUSING_Z);
-                fit(s, min_gain, max_boxes, below)
+        .zip(&pieces)
+        .map(|(s, p)| match s {
+            Some(s) if refit(&links[p.owner].name) => {
+                let below = (p.frame == robot::Iso::identity() && housing(&links[p.owner].name))
+                    .then_some(HOUSING_Z);
+                fit(s, min_gain, p.max_boxes, below)
             }
             _ => Vec::new(),
         })
         .collect();
+    let owner_count = |cells: &[Vec<Cell>], owner: usize| -> usize {
+        fixed[owner].len()
+            + pieces
+                .iter()
+                .zip(cells)
+                .filter(|(p, _)| p.owner == owner)
+                .map(|(_, c)| c.len())
+                .sum::<usize>()
+    };
     // Stage 2: more boxes where boxes touch and the meshes do not.
     // (The samples' mesh contacts are the expensive part: only computed when refining.)
-    let refiner = (rounds > 0).then(|| Refiner::new(model, &config, &tris, samples));
+    let refiner = (rounds > 0).then(|| Refiner {
+        blame_both: args.iter().any(|a| a == "--blame-both"),
+        ..Refiner::new(model, &config, &full_tris, samples)
+    });
     for round in 0..rounds {
         let Some(refiner) = &refiner else { break };
-        let report = refiner.false_contacts(&cells);
+        let report = refiner.false_contacts(&pieces, &cells, &fixed);
         let n: usize = cells.iter().map(Vec::len).sum();
         println!(
             "round {round}: {n} boxes, {} of {} samples with a box contact the meshes do not have",
@@ -116,12 +181,11 @@ fn main() {
             .into_iter()
             .take(SPLITS_PER_ROUND)
             .map(|b| b.0)
-            .filter(|&(l, _)| cells[l].len() < MAX_BOXES_PER_LINK)
             .collect();
         chosen.sort_by_key(|&(l, c)| std::cmp::Reverse((l, c)));
         let mut split = 0;
         for (l, c) in chosen {
-            if cells[l].len() < MAX_BOXES_PER_LINK
+            if owner_count(&cells, pieces[l].owner) < MAX_BOXES_PER_LINK
                 && refine(solids[l].as_ref().unwrap(), &mut cells[l], c)
             {
                 split += 1;
@@ -133,45 +197,323 @@ fn main() {
     }
     let mut total = 0;
     for (l, link) in links.iter().enumerate() {
-        if cells[l].is_empty() {
+        let mine: Vec<usize> = (0..pieces.len())
+            .filter(|&p| pieces[p].owner == l && !cells[p].is_empty())
+            .collect();
+        if mine.is_empty() && fixed[l].is_empty() {
             continue;
         }
-        let boxes: Vec<Bx> = cells[l]
-            .iter()
-            .filter_map(|c| c.bx.clone())
-            .map(rounded)
-            .collect();
-        let vol: f64 = boxes.iter().map(Bx::volume).sum();
+        let mut xml = String::new();
+        let mut k = 0;
+        if housing(&link.name) && !exact_housing {
+            xml.push_str(&first_collision(&text, &link.name));
+            k += 1;
+        }
+        for f in &fixed[l] {
+            xml.push_str(&f.xml.replace("part#", &format!("part{k}")));
+            k += 1;
+        }
+        let mut vol = 0.0;
+        for &p in &mine {
+            let frame = pieces[p].frame;
+            let (r, pi, y) = frame.rotation.euler_angles();
+            for b in cells[p].iter().filter_map(|c| c.bx.clone()).map(rounded) {
+                vol += b.volume();
+                let c = frame * nalgebra::Point3::from(b.centre());
+                let s: Vec<String> = (0..3).map(|i| fmt(b.hi[i] - b.lo[i])).collect();
+                xml.push_str(&format!(
+                    "    <collision name=\"part{k}\">\n      <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n      \
+                     <geometry><box size=\"{}\"/></geometry>\n    </collision>\n",
+                    fmt(c.x),
+                    fmt(c.y),
+                    fmt(c.z),
+                    fmt(r),
+                    fmt(pi),
+                    fmt(y),
+                    s.join(" ")
+                ));
+                k += 1;
+            }
+        }
         println!(
-            "{:20} {:3} boxes, {:8.1} cm³",
+            "{:20} {:3} primitives ({} boxes, {:8.1} cm³)",
             link.name,
-            boxes.len(),
+            k,
+            k - fixed[l].len(),
             vol * 1e6
         );
-        total += boxes.len();
-        let mut xml = String::new();
-        let first = usize::from(housing(&link.name));
-        if first == 1 {
-            xml.push_str(&first_collision(&text, &link.name));
-        }
-        for (k, b) in boxes.iter().enumerate() {
-            let k = k + first;
-            let c: Vec<String> = (0..3).map(|i| fmt((b.lo[i] + b.hi[i]) / 2.0)).collect();
-            let s: Vec<String> = (0..3).map(|i| fmt(b.hi[i] - b.lo[i])).collect();
-            xml.push_str(&format!(
-                "    <collision name=\"part{k}\">\n      <origin xyz=\"{}\" rpy=\"0 0 0\"/>\n      \
-                 <geometry><box size=\"{}\"/></geometry>\n    </collision>\n",
-                c.join(" "),
-                s.join(" ")
-            ));
-        }
+        total += k;
         text = replace_collisions(&text, &link.name, &xml);
     }
-    println!("{total} boxes in all");
+    println!("{total} primitives in all");
     if write {
         std::fs::write(&ours_path, text).unwrap();
         println!("wrote {}", ours_path.display());
     }
+}
+
+type Tri = [[f64; 3]; 3];
+
+/// A part of a link fitted on its own, in its own frame (relative to the link's).
+struct Piece {
+    owner: usize,
+    frame: robot::Iso,
+    tris: Option<Vec<Tri>>,
+    max_boxes: usize,
+}
+
+/// A primitive that is not a k-d cell's box: its pose in the link frame, its shape, the radius
+/// of a sphere about its origin enclosing it, and its `<collision>` element (named `part#`).
+#[derive(Clone)]
+struct Fixed {
+    pose: robot::Iso,
+    shape: parry3d::shape::SharedShape,
+    radius: f64,
+    xml: String,
+}
+
+/// A cylinder along the z axis of `frame` (a `Fixed`).
+fn fixed_cylinder(frame: robot::Iso, radius: f64, length: f64) -> Fixed {
+    let o = frame.translation.vector;
+    let (r, p, y) = frame.rotation.euler_angles();
+    let (shape, local) =
+        robot::math::parry_shape(&robot::model::Primitive::Cylinder { radius, length });
+    Fixed {
+        pose: frame * local,
+        shape,
+        radius: radius.hypot(length / 2.0),
+        xml: format!(
+            "    <collision name=\"part#\">\n      <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n      \
+             <geometry><cylinder radius=\"{}\" length=\"{}\"/></geometry>\n    </collision>\n",
+            fmt(o.x),
+            fmt(o.y),
+            fmt(o.z),
+            fmt(r),
+            fmt(p),
+            fmt(y),
+            fmt(radius),
+            fmt(length)
+        ),
+    }
+}
+
+/// A shoulder boss of the chest: the round column under a shoulder-yaw link, coaxial with its
+/// joint, as a cylinder whose radius and ends are those of the mesh vertices it replaces.
+struct Boss {
+    link: usize,
+    /// The shoulder-yaw joint's origin in the chest frame (the cylinder's axis is its z).
+    frame: robot::Iso,
+    radius: f64,
+    z: [f64; 2],
+}
+
+impl Boss {
+    fn fixed(&self) -> Fixed {
+        let up = |v: f64| (v * 1e4).ceil() / 1e4;
+        let zc = (self.z[0] + self.z[1]) / 2.0;
+        fixed_cylinder(
+            self.frame * nalgebra::Translation3::new(0.0, 0.0, zc),
+            up(self.radius),
+            up(self.z[1] - self.z[0]),
+        )
+    }
+}
+
+/// Boss search window, in the shoulder-yaw frame: vertices within `BOSS_R` of the axis between
+/// these heights (measured: the column's vertices lie at 34.6–36.7 mm, everything else around
+/// it at 40 mm or more).
+const BOSS_R: f64 = 0.037;
+const BOSS_Z: [f64; 2] = [-0.13, -0.04];
+
+/// The chest's shoulder-yaw joints: (chest link, joint origin in the chest frame, child name).
+fn shoulder_joints(model: &robot::model::RobotModel) -> Vec<(usize, robot::Iso, String)> {
+    model
+        .joints()
+        .iter()
+        .filter(|j| {
+            model.links()[j.parent].name == "CHEST_JOINT0_Link"
+                && model.links()[j.child].name.ends_with("ARM_JOINT0_Link")
+        })
+        .map(|j| (j.parent, j.origin, model.links()[j.child].name.clone()))
+        .collect()
+}
+
+/// Takes the triangles of the chest's shoulder bosses out of its mesh (every vertex in the
+/// window) and returns a cylinder for each.
+fn carve_bosses(model: &robot::model::RobotModel, tris: &mut [Option<Vec<Tri>>]) -> Vec<Boss> {
+    let mut out = Vec::new();
+    for (chest, origin, child) in shoulder_joints(model) {
+        let Some(t) = tris[chest].as_mut() else {
+            continue;
+        };
+        let inv = origin.inverse();
+        let local = |p: &[f64; 3]| inv * nalgebra::Point3::new(p[0], p[1], p[2]);
+        let inside = |p: &nalgebra::Point3<f64>| {
+            p.x.hypot(p.y) <= BOSS_R && p.z >= BOSS_Z[0] && p.z <= BOSS_Z[1]
+        };
+        let (mut radius, mut z) = (0.0f64, [f64::INFINITY, f64::NEG_INFINITY]);
+        let before = t.len();
+        t.retain(|tri| {
+            let l: Vec<_> = tri.iter().map(local).collect();
+            if !l.iter().all(inside) {
+                return true;
+            }
+            for p in &l {
+                radius = radius.max(p.x.hypot(p.y));
+                z = [z[0].min(p.z), z[1].max(p.z)];
+            }
+            false
+        });
+        println!(
+            "boss under {child}: {} triangles, radius {radius:.4}, z {:.4}..{:.4}",
+            before - t.len(),
+            z[0],
+            z[1]
+        );
+        out.push(Boss {
+            link: chest,
+            frame: origin,
+            radius,
+            z,
+        });
+    }
+    out
+}
+
+/// The chest's shoulder regions, in each shoulder-yaw joint's frame: |x|, |y| ≤ 7.5 cm about
+/// the axis, z from -14 cm to the joint.
+const SHOULDER_HALF: f64 = 0.075;
+const SHOULDER_Z: [f64; 2] = [-0.14, 0.0];
+
+/// Cuts the chest's triangles at its two shoulder regions: the parts inside each region are
+/// returned in that joint's frame (with the frame), the rest stay in `tris` (convex pieces of
+/// each triangle, fanned back into triangles).
+fn split_shoulders(
+    model: &robot::model::RobotModel,
+    tris: &mut Vec<Tri>,
+) -> Vec<(robot::Iso, Vec<Tri>)> {
+    let fan = |poly: &[[f64; 3]], to: &mut Vec<Tri>| {
+        for k in 1..poly.len().saturating_sub(1) {
+            to.push([poly[0], poly[k], poly[k + 1]]);
+        }
+    };
+    let planes = [
+        (0, -SHOULDER_HALF, true),
+        (0, SHOULDER_HALF, false),
+        (1, -SHOULDER_HALF, true),
+        (1, SHOULDER_HALF, false),
+        (2, SHOULDER_Z[0], true),
+        (2, SHOULDER_Z[1], false),
+    ];
+    let mut out = Vec::new();
+    for (_, origin, child) in shoulder_joints(model) {
+        let inv = origin.inverse();
+        let map = |f: &robot::Iso, p: &[f64; 3]| {
+            let q = f * nalgebra::Point3::new(p[0], p[1], p[2]);
+            [q.x, q.y, q.z]
+        };
+        let (mut inside, mut rest) = (Vec::new(), Vec::new());
+        for tri in tris.iter() {
+            // Piece k: inside planes 0..k and outside plane k; what is left is inside them all.
+            let mut poly: Vec<[f64; 3]> = tri.iter().map(|p| map(&inv, p)).collect();
+            for &(axis, at, keep_above) in &planes {
+                let outside: Vec<[f64; 3]> = clip_half(&poly, axis, at, !keep_above)
+                    .iter()
+                    .map(|p| map(&origin, p))
+                    .collect();
+                fan(&outside, &mut rest);
+                poly = clip_half(&poly, axis, at, keep_above);
+                if poly.is_empty() {
+                    break;
+                }
+            }
+            fan(&poly, &mut inside);
+        }
+        println!(
+            "shoulder under {child}: {} triangles inside, {} outside",
+            inside.len(),
+            rest.len()
+        );
+        *tris = rest;
+        out.push((origin, inside));
+    }
+    out
+}
+
+/// The shoulder housing (an upper arm's mesh above `HOUSING_Z`, clipped there) as cylinders
+/// along the link's y (the pitch axis): one per slice of `HOUSING_SLICES` from the chest
+/// outwards and one for the rest, each about the centre that needs the smallest radius. Every
+/// clipped piece of a triangle lies inside one of them (a cylinder is convex), so their union
+/// encloses the housing's surface.
+fn housing_cylinders(tris: &[Tri]) -> Vec<Fixed> {
+    let n = HOUSING_SLICES.len();
+    let mut groups: Vec<Vec<[f64; 3]>> = vec![Vec::new(); n + 1];
+    for t in tris {
+        let mut poly = clip_half(t, 2, HOUSING_Z, true);
+        let side = if t.iter().map(|p| p[1]).sum::<f64>() < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        for (g, &y) in HOUSING_SLICES.iter().enumerate() {
+            groups[g].extend(clip_half(&poly, 1, side * y, side < 0.0));
+            poly = clip_half(&poly, 1, side * y, side > 0.0);
+        }
+        groups[n].extend(poly);
+    }
+    let mut out = Vec::new();
+    for pts in groups.iter().filter(|g| !g.is_empty()) {
+        let r_about = |cx: f64, cz: f64| {
+            pts.iter()
+                .map(|p| (p[0] - cx).hypot(p[2] - cz))
+                .fold(0.0, f64::max)
+        };
+        // A grid search of the centre, 0.5 mm steps over ±4 cm.
+        let mut best = (f64::INFINITY, 0.0, 0.0);
+        for i in -80..=80 {
+            for k in -80..=80 {
+                let (x, z) = (f64::from(i) * 5e-4, f64::from(k) * 5e-4);
+                let r = r_about(x, z);
+                if r < best.0 {
+                    best = (r, x, z);
+                }
+            }
+        }
+        let (r, cx, cz) = best;
+        let r = (r * 1e4).ceil() / 1e4;
+        let y0 = (pts.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min) * 1e4).floor() / 1e4;
+        let y1 = (pts.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max) * 1e4).ceil() / 1e4;
+        println!("housing cylinder: centre ({cx:.4}, {cz:.4}), radius {r:.4}, y {y0:.4}..{y1:.4}");
+        // Our cylinders are along z: turn z onto the link's y.
+        let frame = robot::Iso::from_parts(
+            nalgebra::Translation3::new(cx, (y0 + y1) / 2.0, cz),
+            nalgebra::UnitQuaternion::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+        );
+        out.push(fixed_cylinder(frame, r, y1 - y0));
+    }
+    out
+}
+
+/// Where the housing's slices end (|y| in the upper arm's frame): its inner end flares from a
+/// 37 mm disc at 40 mm to about 70 mm at 60 mm.
+const HOUSING_SLICES: [f64; 5] = [0.044, 0.048, 0.052, 0.056, 0.060];
+
+/// The part of a convex polygon on one side of the plane `p[axis] = at` (`above`: ≥), as the
+/// vertices of the clipped polygon (Sutherland–Hodgman).
+fn clip_half(poly: &[[f64; 3]], axis: usize, at: f64, above: bool) -> Vec<[f64; 3]> {
+    let keep = |p: &[f64; 3]| (p[axis] >= at) == above;
+    let mut out = Vec::new();
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        if keep(&a) {
+            out.push(a);
+        }
+        if keep(&a) != keep(&b) {
+            let f = (at - a[axis]) / (b[axis] - a[axis]);
+            out.push(std::array::from_fn(|k| a[k] + f * (b[k] - a[k])));
+        }
+    }
+    out
 }
 
 /// Where an upper arm's shoulder housing ends (`--keep-housing`), in its link frame.
@@ -189,7 +531,7 @@ fn first_collision(text: &str, link: &str) -> String {
 /// Cells split per refinement round, and the most boxes a link may have (the checker's masks
 /// hold 64).
 const SPLITS_PER_ROUND: usize = 48;
-const MAX_BOXES_PER_LINK: usize = 64;
+const MAX_BOXES_PER_LINK: usize = robot::collision::MAX_COLLIDERS_PER_LINK;
 
 /// A box rounded outwards to 0.1 mm, at least 0.1 mm thick.
 fn rounded(b: Bx) -> Bx {
@@ -209,40 +551,67 @@ struct Refiner {
     pairs: Vec<(usize, usize, bool)>,
     /// Per sample and pair: the meshes intersect.
     mesh_hit: Vec<Vec<bool>>,
+    /// Blame both boxes of a false contact (`--blame-both`), not only the larger.
+    blame_both: bool,
 }
 
 struct FalseContacts {
     configs: usize,
+    /// (piece, cell) → samples in which its box took part in a false contact.
     blame: std::collections::BTreeMap<(usize, usize), usize>,
 }
 
-fn cuboid_at(
-    p: &robot::math::Iso,
-    b: &Bx,
-) -> (parry3d::math::Isometry<f32>, parry3d::shape::Cuboid) {
-    let h = [0, 1, 2].map(|i| ((b.hi[i] - b.lo[i]) / 2.0) as f32);
-    let c = nalgebra::Vector3::new(
-        (b.lo[0] + b.hi[0]) / 2.0,
-        (b.lo[1] + b.hi[1]) / 2.0,
-        (b.lo[2] + b.hi[2]) / 2.0,
-    );
-    (
-        robot::math::to_parry(&(p * nalgebra::Translation3::from(c))),
-        parry3d::shape::Cuboid::new(parry3d::math::Vector::new(h[0], h[1], h[2])),
-    )
+/// A primitive of a piece, posed in its link's frame: its cell (`None` for a fixed one), pose,
+/// shape, enclosing radius and volume.
+struct Item {
+    cell: Option<usize>,
+    pose: robot::Iso,
+    shape: parry3d::shape::SharedShape,
+    radius: f64,
+    volume: f64,
 }
 
-fn touch(pa: &robot::math::Iso, a: &Bx, pb: &robot::math::Iso, b: &Bx) -> bool {
-    let ((ia, sa), (ib, sb)) = (cuboid_at(pa, a), cuboid_at(pb, b));
-    ((ia.translation.vector - ib.translation.vector).norm() as f64) <= a.radius() + b.radius()
-        && parry3d::query::intersection_test(&ia, &sa, &ib, &sb).unwrap_or(true)
+/// Every primitive of every piece (a link's fixed primitives go with its own piece).
+fn items(pieces: &[Piece], cells: &[Vec<Cell>], fixed: &[Vec<Fixed>]) -> Vec<Vec<Item>> {
+    pieces
+        .iter()
+        .enumerate()
+        .map(|(p, piece)| {
+            let mut out: Vec<Item> = cells[p]
+                .iter()
+                .enumerate()
+                .filter_map(|(c, cell)| {
+                    let b = rounded(cell.bx.clone()?);
+                    let h = [0, 1, 2].map(|i| ((b.hi[i] - b.lo[i]) / 2.0) as f32);
+                    Some(Item {
+                        cell: Some(c),
+                        pose: piece.frame
+                            * nalgebra::Translation3::from(nalgebra::Vector3::from(b.centre())),
+                        shape: parry3d::shape::SharedShape::cuboid(h[0], h[1], h[2]),
+                        radius: b.radius(),
+                        volume: b.volume(),
+                    })
+                })
+                .collect();
+            if piece.frame == robot::Iso::identity() {
+                out.extend(fixed[piece.owner].iter().map(|f| Item {
+                    cell: None,
+                    pose: f.pose,
+                    shape: f.shape.clone(),
+                    radius: f.radius,
+                    volume: 0.0,
+                }));
+            }
+            out
+        })
+        .collect()
 }
 
 impl Refiner {
     fn new(
         model: &robot::model::RobotModel,
         config: &robot::robot::RobotConfig,
-        tris: &[Option<Vec<[[f64; 3]; 3]>>],
+        tris: &[Option<Vec<Tri>>],
         samples: usize,
     ) -> Refiner {
         use rand::{Rng, SeedableRng};
@@ -328,16 +697,20 @@ impl Refiner {
             poses,
             pairs,
             mesh_hit,
+            blame_both: false,
         }
     }
 
-    /// Samples in which two boxes touch although their links' meshes do not, and per cell how
-    /// often it took part.
-    fn false_contacts(&self, cells: &[Vec<Cell>]) -> FalseContacts {
-        let boxes: Vec<Vec<Bx>> = cells
-            .iter()
-            .map(|c| c.iter().map(|c| rounded(c.bx.clone().unwrap())).collect())
-            .collect();
+    /// Samples in which two primitives touch although their links' meshes do not, and per cell
+    /// how often it took part (of a pair of boxes, the larger is blamed; of a box and a fixed
+    /// primitive, the box).
+    fn false_contacts(
+        &self,
+        pieces: &[Piece],
+        cells: &[Vec<Cell>],
+        fixed: &[Vec<Fixed>],
+    ) -> FalseContacts {
+        let items = items(pieces, cells, fixed);
         let mut out = FalseContacts {
             configs: 0,
             blame: Default::default(),
@@ -348,17 +721,38 @@ impl Refiner {
                 if (rigid && k > 0) || self.mesh_hit[k][pi] {
                     continue;
                 }
-                for (ia, ba) in boxes[a].iter().enumerate() {
-                    for (ib, bb) in boxes[b].iter().enumerate() {
-                        if touch(&p[a], ba, &p[b], bb) {
-                            bad = true;
-                            // Blame the larger box of the pair.
-                            let key = if ba.volume() >= bb.volume() {
-                                (a, ia)
-                            } else {
-                                (b, ib)
-                            };
-                            *out.blame.entry(key).or_default() += 1;
+                for (qa, _) in pieces.iter().enumerate().filter(|x| x.1.owner == a) {
+                    for (qb, _) in pieces.iter().enumerate().filter(|x| x.1.owner == b) {
+                        for ia in &items[qa] {
+                            let wa = p[a] * ia.pose;
+                            for ib in &items[qb] {
+                                let wb = p[b] * ib.pose;
+                                if (wa.translation.vector - wb.translation.vector).norm()
+                                    > ia.radius + ib.radius
+                                    || !parry3d::query::intersection_test(
+                                        &robot::math::to_parry(&wa),
+                                        ia.shape.as_ref(),
+                                        &robot::math::to_parry(&wb),
+                                        ib.shape.as_ref(),
+                                    )
+                                    .unwrap_or(true)
+                                {
+                                    continue;
+                                }
+                                bad = true;
+                                let blamed: &[(usize, usize)] = match (ia.cell, ib.cell) {
+                                    (Some(ca), Some(cb)) if self.blame_both => {
+                                        &[(qa, ca), (qb, cb)]
+                                    }
+                                    (Some(ca), Some(_)) if ia.volume >= ib.volume => &[(qa, ca)],
+                                    (_, Some(cb)) => &[(qb, cb)],
+                                    (Some(ca), None) => &[(qa, ca)],
+                                    (None, None) => &[],
+                                };
+                                for &key in blamed {
+                                    *out.blame.entry(key).or_default() += 1;
+                                }
+                            }
                         }
                     }
                 }
@@ -411,6 +805,10 @@ struct Bx {
 }
 
 impl Bx {
+    fn centre(&self) -> [f64; 3] {
+        std::array::from_fn(|i| (self.lo[i] + self.hi[i]) / 2.0)
+    }
+
     fn volume(&self) -> f64 {
         (0..3).map(|i| (self.hi[i] - self.lo[i]).max(0.0)).product()
     }

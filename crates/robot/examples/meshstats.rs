@@ -10,7 +10,6 @@ mod reference;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-use parry3d::math::Point;
 use parry3d::shape::TriMesh;
 use rand::SeedableRng;
 use robot::model::RobotModel;
@@ -32,18 +31,7 @@ fn main() {
     let meshes: Vec<Option<TriMesh>> = ours
         .links()
         .iter()
-        .map(|l| {
-            let tris = reference::link_triangles(&reference, &l.name)?;
-            let pts: Vec<Point<f32>> = tris
-                .iter()
-                .flatten()
-                .map(|p| Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
-                .collect();
-            let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
-                .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
-                .collect();
-            TriMesh::new(pts, idx).ok()
-        })
+        .map(|l| reference::trimesh(&reference, &l.name))
         .collect();
     let names: Vec<&str> = ours.links().iter().map(|l| l.name.as_str()).collect();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);

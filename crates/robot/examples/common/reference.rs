@@ -66,3 +66,18 @@ pub fn link_triangles(reference: &RobotModel, link: &str) -> Option<Vec<[[f64; 3
         .collect();
     Some(p.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect())
 }
+
+/// The reference collision mesh of `link` as a parry trimesh in the link frame (triangles as
+/// they are in the file, not closed), or `None` when the reference has no mesh for it.
+pub fn trimesh(reference: &RobotModel, link: &str) -> Option<parry3d::shape::TriMesh> {
+    let tris = link_triangles(reference, link)?;
+    let pts: Vec<parry3d::math::Point<f32>> = tris
+        .iter()
+        .flatten()
+        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect();
+    let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
+        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+        .collect();
+    parry3d::shape::TriMesh::new(pts, idx).ok()
+}

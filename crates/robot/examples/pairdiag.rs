@@ -1,0 +1,110 @@
+//! Development aid: which primitives of two links touch where the reference meshes (`../shared`)
+//! do not, over meshstats' 2,000 random configurations (seed 1), ignoring the allowed-collision
+//! matrix: per primitive pair, in how many configurations, and the largest mesh gap among them.
+//! Run: `cargo run --release -p robot --example pairdiag -- LINK_A LINK_B` (`AAD_ASSETS_DIR`
+//! names another copy of `assets/`).
+
+#![allow(clippy::unwrap_used)]
+
+#[path = "common/reference.rs"]
+mod reference;
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use parry3d::shape::SharedShape;
+use rand::SeedableRng;
+use robot::model::{Geometry, RobotModel};
+
+/// The primitives of `link`: name, pose in the link frame, shape.
+fn prims(model: &RobotModel, link: &str) -> Vec<(String, robot::math::Iso32, SharedShape)> {
+    let l = &model.links()[model.link_id(link).unwrap()];
+    l.collision
+        .iter()
+        .enumerate()
+        .filter_map(|(i, g)| match g {
+            Geometry::Primitive {
+                name,
+                origin,
+                shape,
+            } => {
+                let (s, local) = robot::math::parry_shape(shape);
+                let name = name.clone().unwrap_or(format!("#{i}"));
+                Some((name, robot::math::to_parry(&(origin * local)), s))
+            }
+            Geometry::Mesh { .. } => None,
+        })
+        .collect()
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [an, bn] = [0, 1].map(|i| args.get(i).cloned());
+    let (Some(an), Some(bn)) = (an, bn) else {
+        eprintln!("usage: pairdiag LINK_A LINK_B");
+        std::process::exit(2);
+    };
+    let urdf = reference::urdf();
+    if !urdf.exists() {
+        eprintln!("pairdiag: {} is absent; nothing to compare", urdf.display());
+        std::process::exit(2);
+    }
+    let reference = RobotModel::from_urdf_file(&urdf).unwrap();
+    let robot = Arc::new(robot::Robot::hiro(&reference::assets()).unwrap());
+    let model = robot.model();
+    let (ia, ib) = (model.link_id(&an).unwrap(), model.link_id(&bn).unwrap());
+    let (ma, mb) = (
+        reference::trimesh(&reference, &an).unwrap(),
+        reference::trimesh(&reference, &bn).unwrap(),
+    );
+    let (pa_, pb_) = (prims(model, &an), prims(model, &bn));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let mut by: BTreeMap<(String, String), (usize, f32)> = BTreeMap::new();
+    let (mut false_cfg, mut miss) = (0, 0);
+    let mut gaps = Vec::new();
+    for _ in 0..2000 {
+        let q = robot.random_configuration(&mut rng);
+        let poses = robot.fk(&q).unwrap();
+        let (pa, pb) = (poses[ia].cast::<f32>(), poses[ib].cast::<f32>());
+        let mesh_hit = parry3d::query::intersection_test(&pa, &ma, &pb, &mb).unwrap();
+        let mut any = false;
+        for (na, oa, sa) in &pa_ {
+            for (nb, ob, sb) in &pb_ {
+                if parry3d::query::intersection_test(
+                    &(pa * oa),
+                    sa.as_ref(),
+                    &(pb * ob),
+                    sb.as_ref(),
+                )
+                .unwrap()
+                {
+                    any = true;
+                    if !mesh_hit {
+                        let d = parry3d::query::distance(&pa, &ma, &pb, &mb).unwrap();
+                        let e = by.entry((na.clone(), nb.clone())).or_default();
+                        e.0 += 1;
+                        e.1 = e.1.max(d);
+                    }
+                }
+            }
+        }
+        if any && !mesh_hit {
+            false_cfg += 1;
+            gaps.push(parry3d::query::distance(&pa, &ma, &pb, &mb).unwrap());
+        }
+        if mesh_hit && !any {
+            miss += 1;
+        }
+    }
+    gaps.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    println!(
+        "{an} vs {bn}: false {false_cfg}, missed {miss}; mesh gap of false ones: median {:?} max {:?}",
+        gaps.get(gaps.len() / 2),
+        gaps.last()
+    );
+    let mut v: Vec<_> = by.into_iter().collect();
+    v.sort_by_key(|x| std::cmp::Reverse(x.1.0));
+    for ((a, b), (n, d)) in v.iter().take(25) {
+        println!("  {n:5} {a} x {b} (max mesh gap {:.1} mm)", d * 1000.0);
+    }
+}
