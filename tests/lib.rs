@@ -144,3 +144,77 @@ pub fn assert_trajectory_ok(robot: &Robot, exact: &CollisionWorld, t: &Trajector
 pub fn assets() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets")
 }
+
+/// The reference HIRO's raw collision meshes (triangles as they are in the COLLADA files, not
+/// their convex parts), one per link of `robot`'s model, posed with `robot`'s kinematics.
+pub struct ReferenceMeshes {
+    meshes: Vec<Option<parry3d::shape::TriMesh>>,
+    names: Vec<String>,
+}
+
+impl ReferenceMeshes {
+    /// Loads the mesh of every link of `robot` that HiroNX.urdf gives one.
+    pub fn load(shared: &std::path::Path, robot: &Robot) -> ReferenceMeshes {
+        let urdf = reference_urdf(shared);
+        let reference = robot::RobotModel::from_urdf_file(&urdf).unwrap();
+        let packages = shared.join("reference/hiro/rtmros_hironx");
+        let names: Vec<String> = robot
+            .model()
+            .links()
+            .iter()
+            .map(|l| l.name.clone())
+            .collect();
+        let meshes = names
+            .iter()
+            .map(|name| {
+                let r = reference.link_id(name).ok()?;
+                let Some(robot::model::Geometry::Mesh {
+                    origin, filename, ..
+                }) = reference.links()[r].collision.first()
+                else {
+                    return None;
+                };
+                let path = packages.join(filename.trim_start_matches("package://"));
+                let pts: Vec<parry3d::math::Point<f32>> = dae_vertices(&path)
+                    .iter()
+                    .map(|p| {
+                        let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
+                        parry3d::math::Point::new(q.x as f32, q.y as f32, q.z as f32)
+                    })
+                    .collect();
+                // The files do not share vertices: consecutive triples are triangles.
+                let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
+                    .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+                    .collect();
+                Some(parry3d::shape::TriMesh::new(pts, idx).unwrap())
+            })
+            .collect();
+        ReferenceMeshes { meshes, names }
+    }
+
+    /// The first of `pairs` (link names) whose meshes intersect at `q`, if any. Pairs that no
+    /// group joint moves apart are left out: their contact is the meshes' own (the reference
+    /// head's mesh crosses the chest's at every pose), not something a configuration causes.
+    pub fn touching<'a>(
+        &self,
+        robot: &Robot,
+        q: &[f64],
+        pairs: &'a [(String, String)],
+    ) -> Option<&'a (String, String)> {
+        let poses = robot.fk(q).unwrap();
+        let id = |n: &str| self.names.iter().position(|x| x == n);
+        pairs.iter().find(|(a, b)| {
+            let (Some(a), Some(b)) = (id(a), id(b)) else {
+                return false;
+            };
+            if robot.chain().link_frame(a) == robot.chain().link_frame(b) {
+                return false;
+            }
+            let (Some(ma), Some(mb)) = (&self.meshes[a], &self.meshes[b]) else {
+                return false;
+            };
+            parry3d::query::intersection_test(&poses[a].cast(), ma, &poses[b].cast(), mb)
+                .unwrap_or(true)
+        })
+    }
+}

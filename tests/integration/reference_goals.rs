@@ -1,7 +1,8 @@
 //! Issue 14, "done when": goals the reference HIRO can reach are not refused as unreachable.
 //! Goals come from a generator that shares nothing with the planner or our grasp list: uniform
 //! draws of the group (their own seed) that the reference — HiroNX.urdf's meshes as convex
-//! parts, its own SRDF's checked pairs — calls free by at least 5 mm in a condition-2 scene,
+//! parts, its own SRDF's checked pairs — calls free by at least 5 mm in a condition-2 scene
+//! (and whose raw meshes do not intersect on the pairs that SRDF calls never in collision),
 //! with the grasp frame in the scenario's voxel space above the table; the goal is that grasp
 //! frame's pose. Each goal is sent to the real server in mode `verified`; every returned
 //! trajectory is re-checked at 1 mm against our model and against the reference's parts.
@@ -28,6 +29,8 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
     let lo = [0, 1, 2].map(|i| t[i] + v.origin[i]);
     let hi = [0, 1, 2].map(|i| lo[i] + v.dims[i] as f64 * v.voxel);
     let tip = ours.model().link_id("LARM_GRASP_Link").unwrap();
+    let meshes = aad_tests::ReferenceMeshes::load(&shared, &reference);
+    let never = crate::start_states::srdf_never_pairs(&shared);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_201);
     let mut requests = Vec::new();
     let mut drawn_at = Vec::new();
@@ -45,11 +48,13 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
         let mut found = 0;
         while found < 10 {
             drawn += 1;
+            assert!(drawn < 200_000, "no configuration passes the filters");
             let q = ours.random_configuration(&mut rng);
             let pose = reference.fk(&q).unwrap()[tip];
             let p = pose.translation.vector;
             if !(0..3).all(|i| p[i] > lo[i] && p[i] < hi[i])
                 || !world.is_clear_by(&q, 0.005).unwrap()
+                || meshes.touching(&reference, &q, &never).is_some()
             {
                 continue;
             }
