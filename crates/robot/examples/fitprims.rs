@@ -494,8 +494,8 @@ fn housing_cylinders(tris: &[Tri]) -> Vec<Fixed> {
     out
 }
 
-/// Where the housing's slices end (|y| in the upper arm's frame): its inner end flares from a
-/// 37 mm disc at 40 mm to about 70 mm at 60 mm.
+/// Where the housing's slices end (|y| in the upper arm's frame): its inner end is a 37 mm face
+/// 40 mm from the shoulder-yaw axis and flares to about 70 mm within 2 cm.
 const HOUSING_SLICES: [f64; 5] = [0.044, 0.048, 0.052, 0.056, 0.060];
 
 /// The part of a convex polygon on one side of the plane `p[axis] = at` (`above`: ≥), as the
