@@ -145,8 +145,9 @@ pub fn assets() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets")
 }
 
-/// The reference HIRO's raw collision meshes (triangles as they are in the COLLADA files, not
-/// their convex parts), one per link of `robot`'s model, posed with `robot`'s kinematics.
+/// The reference HIRO's raw collision meshes (triangles as they are in the COLLADA files, read
+/// with the loader the server uses, not their convex parts), one per link of `robot`'s model,
+/// posed with `robot`'s kinematics.
 pub struct ReferenceMeshes {
     meshes: Vec<Option<parry3d::shape::TriMesh>>,
     names: Vec<String>,
@@ -175,17 +176,15 @@ impl ReferenceMeshes {
                     return None;
                 };
                 let path = packages.join(filename.trim_start_matches("package://"));
-                let pts: Vec<parry3d::math::Point<f32>> = dae_vertices(&path)
+                let (points, triangles) = robot::mesh::load_triangles(&path, [1.0; 3]).unwrap();
+                let pts: Vec<parry3d::math::Point<f32>> = points
                     .iter()
                     .map(|p| {
                         let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
                         parry3d::math::Point::new(q.x as f32, q.y as f32, q.z as f32)
                     })
                     .collect();
-                // The files do not share vertices: consecutive triples are triangles.
-                let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
-                    .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
-                    .collect();
+                let idx = triangles;
                 Some(parry3d::shape::TriMesh::new(pts, idx).unwrap())
             })
             .collect();

@@ -302,7 +302,20 @@ pub fn load_mesh(path: &Path, scale: [f64; 3], opts: &MeshOptions) -> Result<Mes
 }
 
 /// Vertices and triangles.
-type TriangleMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+/// A mesh's vertices and triangles (indices into the vertices).
+pub type TriangleMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// The triangles of a mesh file (STL, COLLADA or OBJ), every sub-mesh merged, in the file's
+/// frame scaled by `scale`, as they are: not decomposed, not cached (development aids and tests
+/// that compare with the meshes themselves).
+pub fn load_triangles(path: &Path, scale: [f64; 3]) -> Result<TriangleMesh> {
+    let err = |message: String| RobotError::Mesh {
+        file: path.display().to_string(),
+        message,
+    };
+    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    decode(path, &bytes, scale).map_err(err)
+}
 
 /// A temporary file name beside `f`, unique to this process and call (threads of one process
 /// may write the same cache entry at once; each renames its own complete file into place).

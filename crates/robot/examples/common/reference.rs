@@ -2,7 +2,7 @@
 //! derived from it is committed except the numbers we measure).
 
 #![allow(dead_code, clippy::unwrap_used)]
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use robot::model::{Geometry, RobotModel};
 
@@ -20,28 +20,6 @@ pub fn assets() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets")))
 }
 
-/// Every `positions-array` of a COLLADA file, as points (the reference meshes do not share
-/// vertices: consecutive triples are triangles).
-pub fn dae_vertices(path: &Path) -> Vec<[f64; 3]> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut out = Vec::new();
-    let mut rest = text.as_str();
-    while let Some(i) = rest.find("<float_array") {
-        rest = &rest[i..];
-        let head_end = rest.find('>').unwrap();
-        let body_end = rest.find("</float_array>").unwrap();
-        if rest[..head_end].contains("positions-array") {
-            let nums: Vec<f64> = rest[head_end + 1..body_end]
-                .split_whitespace()
-                .map(|v| v.parse().unwrap())
-                .collect();
-            out.extend(nums.chunks(3).map(|c| [c[0], c[1], c[2]]));
-        }
-        rest = &rest[body_end..];
-    }
-    out
-}
-
 /// The triangles of the reference collision mesh of `link`, in the link frame (after the
 /// reference `<collision><origin>`), or `None` when the reference has no mesh for it.
 pub fn link_triangles(reference: &RobotModel, link: &str) -> Option<Vec<[[f64; 3]; 3]>> {
@@ -56,15 +34,18 @@ pub fn link_triangles(reference: &RobotModel, link: &str) -> Option<Vec<[[f64; 3
         .parent()
         .unwrap()
         .join(filename.trim_start_matches("package://hironx_moveit_config/models/"));
-    let v = dae_vertices(&path);
-    let p: Vec<[f64; 3]> = v
-        .iter()
-        .map(|p| {
-            let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
-            [q.x, q.y, q.z]
-        })
-        .collect();
-    Some(p.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect())
+    let (points, triangles) = robot::mesh::load_triangles(&path, [1.0; 3]).unwrap();
+    let at = |i: u32| {
+        let p = points[i as usize];
+        let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
+        [q.x, q.y, q.z]
+    };
+    Some(
+        triangles
+            .iter()
+            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
+            .collect(),
+    )
 }
 
 /// The reference collision mesh of `link` as a parry trimesh in the link frame (triangles as
