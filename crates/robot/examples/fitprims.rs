@@ -1,7 +1,8 @@
 //! Development aid: fits collision primitives to the reference HIRO meshes (`../shared`) and,
 //! with `--write`, puts them into `assets/hiro/hiro.urdf` (only the resulting numbers would be
-//! committed: sizes and offsets we measured, nothing of the meshes themselves). Not adopted yet:
-//! see "How conservative is it?" in `assets/hiro/README.md` for what it gave.
+//! committed: sizes and offsets we measured, nothing of the meshes themselves). The shipped
+//! geometry of the links near the body is its output: `assets/hiro/README.md`, "Collision
+//! geometry", gives the command and what other settings gave.
 //!
 //! Run: `cargo run --release -p robot --example fitprims -- [--write] [--min-gain CM3]
 //! [--max-boxes N] [--samples N] [--rounds N] [--only A,B] [--surface-only] [--keep-housing |
@@ -309,7 +310,6 @@ struct Boss {
 
 impl Boss {
     fn fixed(&self) -> Fixed {
-        let up = |v: f64| (v * 1e4).ceil() / 1e4;
         let zc = (self.z[0] + self.z[1]) / 2.0;
         fixed_cylinder(
             self.frame * nalgebra::Translation3::new(0.0, 0.0, zc),
@@ -480,9 +480,9 @@ fn housing_cylinders(tris: &[Tri]) -> Vec<Fixed> {
             }
         }
         let (r, cx, cz) = best;
-        let r = (r * 1e4).ceil() / 1e4;
-        let y0 = (pts.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min) * 1e4).floor() / 1e4;
-        let y1 = (pts.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max) * 1e4).ceil() / 1e4;
+        let r = up(r);
+        let y0 = down(pts.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min));
+        let y1 = up(pts.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max));
         println!("housing cylinder: centre ({cx:.4}, {cz:.4}), radius {r:.4}, y {y0:.4}..{y1:.4}");
         // Our cylinders are along z: turn z onto the link's y.
         let frame = robot::Iso::from_parts(
@@ -533,10 +533,20 @@ fn first_collision(text: &str, link: &str) -> String {
 const SPLITS_PER_ROUND: usize = 48;
 const MAX_BOXES_PER_LINK: usize = robot::collision::MAX_COLLIDERS_PER_LINK;
 
+/// `v` rounded down (`down`) or up (`up`) to 0.1 mm, by at least `ROUNDING_SLACK`: the URDF's
+/// numbers are printed to 0.01 mm, and a tilted box's centre moves by that much when printed.
+fn down(v: f64) -> f64 {
+    ((v - ROUNDING_SLACK) * 1e4).floor() / 1e4
+}
+fn up(v: f64) -> f64 {
+    ((v + ROUNDING_SLACK) * 1e4).ceil() / 1e4
+}
+const ROUNDING_SLACK: f64 = 2e-5;
+
 /// A box rounded outwards to 0.1 mm, at least 0.1 mm thick.
 fn rounded(b: Bx) -> Bx {
-    let lo = b.lo.map(|v| (v * 1e4).floor() / 1e4);
-    let hi = b.hi.map(|v| (v * 1e4).ceil() / 1e4);
+    let lo = b.lo.map(down);
+    let hi = b.hi.map(up);
     let hi: [f64; 3] = std::array::from_fn(|i| hi[i].max(lo[i] + 1e-4));
     Bx { lo, hi }
 }
