@@ -10,8 +10,11 @@
     URDF's 0.5 rad/s is a placeholder. The finger joints have no published speed and keep 0.5 rad/s.
   * Acceleration limits, the planning group, the fixed pose of the other joints and named poses live in
     the side file robot.toml next to this file.
-  * Collision geometry is ours: boxes, capsules and a cylinder that enclose every vertex of the
-    reference collision mesh of each link, padded by 5 mm (body and arm links) or 2 mm (finger links).
+  * Collision geometry is ours (numbers we measured; see assets/hiro/README.md, "Collision
+    geometry"): the waist, the chest, the left arm from the upper arm on, the left fingers and the
+    right upper arm are unpadded boxes and cylinders fitted by crates/robot/examples/fitprims.rs to
+    enclose the reference collision mesh's surface; the other links are boxes, capsules and
+    cylinders that enclose every vertex of their reference mesh, padded by 3 mm (2 mm on fingers).
     A <capsule> is along its origin's +z; `length` is the distance between the two hemisphere centres.
   * A link's primitives may be named (<collision name="...">); the allowed-collision matrix can then
     allow one primitive pair without allowing the whole link pair (the shoulder housings of
@@ -24,64 +27,128 @@
 <robot name="HiroNX">
   <link name="WAIST">
     <collision name="part0">
-      <origin xyz="0 0 0.0242" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0633" length="0.0546"/></geometry>
+      <origin xyz="0 0.05255 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0784 0.0151 0.0122"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0 0 0.0852" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0558" length="0.0551"/></geometry>
+      <origin xyz="-0.006 0.0002 0.08675" rpy="0 0 0"/>
+      <geometry><box size="0.093 0.0808 0.0049"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0 0 0.1534" rpy="0 0 0"/>
-      <geometry><box size="0.0402 0.1272 0.0063"/></geometry>
+      <origin xyz="0 0 0.1837" rpy="0 0 0"/>
+      <geometry><box size="0.1132 0.1212 0.0632"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="0 0 0.2158" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0663" length="0.0339"/></geometry>
-    </collision>
-  </link>
-  <link name="CHEST_JOINT0_Link">
-    <collision name="part0">
-      <origin xyz="0 0 0.2458" rpy="0 0 0"/>
-      <geometry><box size="0.1342 0.3027 0.0387"/></geometry>
-    </collision>
-    <collision name="part1">
-      <origin xyz="-0.0291 0 0.2781" rpy="0 0 0"/>
-      <geometry><box size="0.2098 0.3197 0.0384"/></geometry>
-    </collision>
-    <collision name="part2">
-      <origin xyz="-0.0323 0 0.3108" rpy="0 0 0"/>
-      <geometry><box size="0.213 0.3451 0.038"/></geometry>
-    </collision>
-    <collision name="part3">
-      <origin xyz="-0.0458 0 0.3433" rpy="0 0 0"/>
-      <geometry><box size="0.236 0.3057 0.0381"/></geometry>
+      <origin xyz="-0.00005 0.0002 0.1207" rpy="0 0 0"/>
+      <geometry><box size="0.1049 0.1048 0.0632"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="-0.0504 0 0.3757" rpy="0 0 0"/>
-      <geometry><box size="0.2643 0.2184 0.0379"/></geometry>
+      <origin xyz="-0.00725 0 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.0905 0.0762 0.0711"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="-0.05 0 0.4069" rpy="0 0 0"/>
-      <geometry><box size="0.265 0.2112 0.0355"/></geometry>
+      <origin xyz="0 -0.00735 0.0067" rpy="0 0 0"/>
+      <geometry><box size="0.12 0.1049 0.0136"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.0522 0 0.4412" rpy="0 0 0"/>
-      <geometry><box size="0.2732 0.2265 0.0368"/></geometry>
+      <origin xyz="-0.05515 -0.00025 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0159 0.0829 0.0145"/></geometry>
     </collision>
     <collision name="part7">
-      <origin xyz="-0.0509 0 0.4729" rpy="0 0 0"/>
-      <geometry><box size="0.2779 0.2373 0.0387"/></geometry>
+      <origin xyz="0.00785 0.00025 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.1103 0.1257 0.0145"/></geometry>
+    </collision>
+</link>
+  <link name="CHEST_JOINT0_Link">
+    <collision name="part0">
+      <origin xyz="0 -0.12455 0.29399" rpy="0.2618 0 0"/>
+      <geometry><cylinder radius="0.0368" length="0.0781"/></geometry>
+    </collision>
+    <collision name="part1">
+      <origin xyz="0 0.12455 0.29399" rpy="-0.2618 0 0"/>
+      <geometry><cylinder radius="0.0368" length="0.0781"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.00065 0 0.28725" rpy="0 0 0"/>
+      <geometry><box size="0.1469 0.1276 0.1155"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="-0.0753 0 0.52295" rpy="0 0 0"/>
+      <geometry><box size="0.083 0.2298 0.0597"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="0.06265 0 0.5199" rpy="0 0 0"/>
+      <geometry><box size="0.0359 0.2276 0.0536"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="0.0054 0 0.52355" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.4454 0.0609"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.14885 0 0.52235" rpy="0 0 0"/>
+      <geometry><box size="0.0645 0.2112 0.0585"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="-0.10745 0 0.3037" rpy="0 0 0"/>
+      <geometry><box size="0.0669 0.1696 0.0826"/></geometry>
     </collision>
     <collision name="part8">
-      <origin xyz="-0.0502 0 0.5052" rpy="0 0 0"/>
-      <geometry><box size="0.2673 0.4515 0.038"/></geometry>
+      <origin xyz="-0.0503 0 0.39585" rpy="0 0 0"/>
+      <geometry><box size="0.2626 0.2196 0.1021"/></geometry>
     </collision>
     <collision name="part9">
-      <origin xyz="-0.0508 0 0.5378" rpy="0 0 0"/>
-      <geometry><box size="0.2634 0.4001 0.0385"/></geometry>
+      <origin xyz="-0.0509 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.2718 0.2334 0.0465"/></geometry>
     </collision>
-  </link>
+    <collision name="part10">
+      <origin xyz="-0.0007 -0.10399 0.29432" rpy="0.2618 0 0"/>
+      <geometry><box size="0.1066 0.0255 0.0682"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="-0.01125 -0.09307 0.32313" rpy="0.2618 0 0"/>
+      <geometry><box size="0.1277 0.0107 0.1182"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="-0.02045 -0.06656 0.30611" rpy="0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0319 0.1156"/></geometry>
+    </collision>
+    <collision name="part13">
+      <origin xyz="0.0471 -0.07646 0.31619" rpy="0.2618 0 0"/>
+      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    </collision>
+    <collision name="part14">
+      <origin xyz="0.05385 -0.06115 0.32029" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0335 0.0141 0.1402"/></geometry>
+    </collision>
+    <collision name="part15">
+      <origin xyz="-0.0007 0.10399 0.29432" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1066 0.0255 0.0682"/></geometry>
+    </collision>
+    <collision name="part16">
+      <origin xyz="-0.02045 0.07911 0.31025" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
+    </collision>
+    <collision name="part17">
+      <origin xyz="0.0471 0.07646 0.31619" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    </collision>
+    <collision name="part18">
+      <origin xyz="0.05385 0.06115 0.32029" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0335 0.0141 0.1402"/></geometry>
+    </collision>
+    <collision name="part19">
+      <origin xyz="-0.02045 0.05316 0.25742" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0312 0.0146"/></geometry>
+    </collision>
+    <collision name="part20">
+      <origin xyz="-0.0044 0.0866 0.29898" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.114 0.0107 0.0682"/></geometry>
+    </collision>
+    <collision name="part21">
+      <origin xyz="-0.016 0.10352 0.3679" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
+    </collision>
+</link>
   <link name="HEAD_JOINT0_Link">
     <collision name="part0">
       <origin xyz="-0.011 -0.0172 -0.0023" rpy="0 0 0"/>
@@ -126,94 +193,194 @@
   </link>
   <link name="LARM_JOINT1_Link">
     <collision name="part0">
-      <origin xyz="-0.0162 0.0985 -0.0274" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.0715" length="0.1232"/></geometry>
+      <origin xyz="0.001 0.042 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0362" length="0.0042"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.0074 0.1237 -0.2688" rpy="0 0 0"/>
-      <geometry><box size="0.0908 0.1378 0.0387"/></geometry>
+      <origin xyz="0.001 0.046 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0208 0.1197 -0.2363" rpy="0 0 0"/>
-      <geometry><box size="0.1172 0.1458 0.0384"/></geometry>
+      <origin xyz="0.001 0.05 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.0276 0.1197 -0.2038" rpy="0 0 0"/>
-      <geometry><box size="0.0939 0.1458 0.0386"/></geometry>
+      <origin xyz="0.001 0.054 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="-0.0394 0.1197 -0.1714" rpy="0 0 0"/>
-      <geometry><box size="0.0895 0.1458 0.0383"/></geometry>
+      <origin xyz="0.001 0.058 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="-0.0272 0.1192 -0.1387" rpy="0 0 0"/>
-      <geometry><box size="0.085 0.1233 0.0381"/></geometry>
+      <origin xyz="-0.0175 0.1085 -0.03" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0713" length="0.0972"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.0193 0.1086 -0.1064" rpy="0 0 0"/>
-      <geometry><box size="0.0864 0.1031 0.0386"/></geometry>
+      <origin xyz="-0.0412 0.11975 -0.2061" rpy="0 0 0"/>
+      <geometry><box size="0.0798 0.1397 0.0618"/></geometry>
     </collision>
-  </link>
+    <collision name="part7">
+      <origin xyz="-0.04605 0.1612 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0511 0.0564 0.0428"/></geometry>
+    </collision>
+    <collision name="part8">
+      <origin xyz="-0.0346 0.1483 -0.1113" rpy="0 0 0"/>
+      <geometry><box size="0.0446 0.0328 0.0428"/></geometry>
+    </collision>
+    <collision name="part9">
+      <origin xyz="-0.02135 0.096 -0.1113" rpy="0 0 0"/>
+      <geometry><box size="0.0845 0.072 0.0428"/></geometry>
+    </collision>
+    <collision name="part10">
+      <origin xyz="-0.03125 0.0969 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0813 0.0724 0.0428"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="-0.0316 0.12375 -0.26095" rpy="0 0 0"/>
+      <geometry><box size="0.0606 0.1317 0.0481"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="0.01225 0.12375 -0.25" rpy="0 0 0"/>
+      <geometry><box size="0.0273 0.1317 0.0702"/></geometry>
+    </collision>
+    <collision name="part13">
+      <origin xyz="0.0304 0.12375 -0.2501" rpy="0 0 0"/>
+      <geometry><box size="0.0092 0.1317 0.0468"/></geometry>
+    </collision>
+</link>
   <link name="LARM_JOINT2_Link">
     <collision name="part0">
-      <origin xyz="-0.03 0.015 -0.1452" rpy="0 0 0"/>
-      <geometry><box size="0.0841 0.1003 0.0218"/></geometry>
+      <origin xyz="-0.03 0.01995 -0.09435" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.0343 0.1175"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.03 0.0319 -0.08" rpy="0 0 0"/>
-      <geometry><box size="0.0751 0.0665 0.0472"/></geometry>
+      <origin xyz="-0.03 0.05675 -0.0943" rpy="0 0 0"/>
+      <geometry><box size="0.0748 0.0133 0.1018"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0195 0.0214 -0.0352" rpy="0 0 0"/>
-      <geometry><box size="0.105 0.1311 0.0519"/></geometry>
+      <origin xyz="-0.03 0.07805 -0.05205" rpy="0 0 0"/>
+      <geometry><box size="0.0684 0.0117 0.0353"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.0081 -0.004 0.0119" rpy="0 0 0"/>
-      <geometry><box size="0.0924 0.0803 0.0518"/></geometry>
+      <origin xyz="-0.03 0.06785 -0.0651" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0091 0.0584"/></geometry>
     </collision>
-  </link>
+    <collision name="part4">
+      <origin xyz="-0.03 0.04365 -0.10095" rpy="0 0 0"/>
+      <geometry><box size="0.0758 0.0133 0.0931"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.03 -0.01905 -0.08935" rpy="0 0 0"/>
+      <geometry><box size="0.0662 0.0441 0.1075"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.01405 -0.004 -0.01365" rpy="0 0 0"/>
+      <geometry><box size="0.0981 0.0742 0.0441"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="-0.0017 -0.004 0.02155" rpy="0 0 0"/>
+      <geometry><box size="0.0712 0.0742 0.0265"/></geometry>
+    </collision>
+</link>
   <link name="LARM_JOINT3_Link">
     <collision name="part0">
-      <origin xyz="0 0.0455 -0.182" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0258" length="0.0703"/></geometry>
+      <origin xyz="0 0.00235 -0.1612" rpy="0 0 0"/>
+      <geometry><box size="0.0476 0.0469 0.0278"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0 -0.0018 -0.1665" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.041" length="0.0593"/></geometry>
+      <origin xyz="0.00725 0.03615 -0.181" rpy="0 0 0"/>
+      <geometry><box size="0.0321 0.0211 0.0636"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0 -0.0068 -0.2267" rpy="0 0 0"/>
-      <geometry><box size="0.0538 0.0658 0.0691"/></geometry>
+      <origin xyz="0 0.05895 -0.1962" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.0083 0.031"/></geometry>
     </collision>
-  </link>
+    <collision name="part3">
+      <origin xyz="0.00015 0.05075 -0.18645" rpy="0 0 0"/>
+      <geometry><box size="0.0161 0.0083 0.0511"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.01595 0.0356 -0.181" rpy="0 0 0"/>
+      <geometry><box size="0.0147 0.02 0.0636"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="0 -0.0054 -0.2166" rpy="0 0 0"/>
+      <geometry><box size="0.0476 0.0624 0.0832"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="0 0 -0.146" rpy="0 0 0"/>
+      <geometry><box size="0.0422 0.0422 0.003"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="-0.00005 0.00015 -0.1423" rpy="0 0 0"/>
+      <geometry><box size="0.0721 0.0719 0.0048"/></geometry>
+    </collision>
+</link>
   <link name="LARM_JOINT4_Link">
     <collision name="part0">
-      <origin xyz="0.0042 0.0077 -0.0934" rpy="0 0 0"/>
-      <geometry><box size="0.0648 0.0747 0.0519"/></geometry>
+      <origin xyz="0 0.05595 -0.0454" rpy="0 0 0"/>
+      <geometry><box size="0.0346 0.0307 0.0342"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0.0001 0.0391 -0.0051" rpy="0 0 0"/>
-      <geometry><box size="0.055 0.0705 0.0652"/></geometry>
+      <origin xyz="-0.03405 0.022 -0.0619" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0302 0.0504"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0038 0.0126 -0.0597" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.0372" length="0.0808"/></geometry>
+      <origin xyz="0.00325 0.0197 -0.0723" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0422 0.088"/></geometry>
     </collision>
-  </link>
+    <collision name="part3">
+      <origin xyz="0.00325 -0.0139 -0.0844" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0254 0.0638"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.03405 -0.002 -0.0571" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0182 0.0242"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="0 0.04845 -0.0795" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0157 0.0342"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="0 0.026 -0.00315" rpy="0 0 0"/>
+      <geometry><box size="0.0442 0.0382 0.0505"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="0.00015 0.0644 -0.00195" rpy="0 0 0"/>
+      <geometry><box size="0.0489 0.0138 0.0529"/></geometry>
+    </collision>
+</link>
   <link name="LARM_JOINT5_Link">
     <collision name="part0">
-      <origin xyz="-0.0275 0 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0286 0.0919 0.0809"/></geometry>
+      <origin xyz="0.02185 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.0145 0.0352 0.0352"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.0053 0 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0227 0.0919 0.0809"/></geometry>
+      <origin xyz="-0.0135 0 0.0196" rpy="0 0 0"/>
+      <geometry><box size="0.0272 0.0442 0.005"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0.019 0 0" rpy="0 1.5707963267948966 0"/>
-      <geometry><cylinder radius="0.0208" length="0.0262"/></geometry>
+      <origin xyz="-0.0135 0 -0.01925" rpy="0 0 0"/>
+      <geometry><box size="0.0272 0.0442 0.0057"/></geometry>
     </collision>
-  </link>
+    <collision name="part3">
+      <origin xyz="-0.01755 0 0.00035" rpy="0 0 0"/>
+      <geometry><box size="0.0425 0.0858 0.0339"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="0.00915 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.0113 0.0142 0.0142"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.0168 -0.005 -0.0408" rpy="0 0 0"/>
+      <geometry><box size="0.019 0.0302 0.0238"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.0163 0.025 -0.0408" rpy="0 0 0"/>
+      <geometry><box size="0.018 0.0302 0.0238"/></geometry>
+    </collision>
+</link>
   <link name="RARM_JOINT0_Link">
     <collision name="part0">
       <origin xyz="0 -0.0003 -0.0231" rpy="0 0 0"/>
@@ -226,34 +393,58 @@
   </link>
   <link name="RARM_JOINT1_Link">
     <collision name="part0">
-      <origin xyz="-0.0162 -0.0985 -0.0274" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.0715" length="0.1232"/></geometry>
+      <origin xyz="0.001 -0.042 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0362" length="0.0042"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.0074 -0.1237 -0.2688" rpy="0 0 0"/>
-      <geometry><box size="0.0908 0.1378 0.0387"/></geometry>
+      <origin xyz="0.001 -0.046 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0208 -0.1197 -0.2363" rpy="0 0 0"/>
-      <geometry><box size="0.1172 0.1458 0.0384"/></geometry>
+      <origin xyz="0.001 -0.05 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.0276 -0.1197 -0.2038" rpy="0 0 0"/>
-      <geometry><box size="0.0939 0.1458 0.0386"/></geometry>
+      <origin xyz="0.001 -0.054 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="-0.0394 -0.1197 -0.1714" rpy="0 0 0"/>
-      <geometry><box size="0.0895 0.1458 0.0383"/></geometry>
+      <origin xyz="0.001 -0.058 0.0005" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="-0.0272 -0.1192 -0.1387" rpy="0 0 0"/>
-      <geometry><box size="0.085 0.1233 0.0381"/></geometry>
+      <origin xyz="-0.0175 -0.1085 -0.03" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0713" length="0.0972"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.0193 -0.1086 -0.1064" rpy="0 0 0"/>
-      <geometry><box size="0.0864 0.1031 0.0386"/></geometry>
+      <origin xyz="0.0168 -0.12375 -0.25" rpy="0 0 0"/>
+      <geometry><box size="0.0364 0.1317 0.0702"/></geometry>
     </collision>
-  </link>
+    <collision name="part7">
+      <origin xyz="-0.03125 -0.0969 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0813 0.0724 0.0428"/></geometry>
+    </collision>
+    <collision name="part8">
+      <origin xyz="-0.02135 -0.096 -0.1113" rpy="0 0 0"/>
+      <geometry><box size="0.0845 0.072 0.0428"/></geometry>
+    </collision>
+    <collision name="part9">
+      <origin xyz="-0.0346 -0.1483 -0.1113" rpy="0 0 0"/>
+      <geometry><box size="0.0446 0.0328 0.0428"/></geometry>
+    </collision>
+    <collision name="part10">
+      <origin xyz="-0.04605 -0.1612 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0511 0.0564 0.0428"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="-0.0316 -0.12375 -0.26095" rpy="0 0 0"/>
+      <geometry><box size="0.0606 0.1317 0.0481"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="-0.0412 -0.11975 -0.2061" rpy="0 0 0"/>
+      <geometry><box size="0.0798 0.1397 0.0618"/></geometry>
+    </collision>
+</link>
   <link name="RARM_JOINT2_Link">
     <collision name="part0">
       <origin xyz="-0.03 -0.015 -0.1452" rpy="0 0 0"/>
@@ -319,29 +510,133 @@
     </collision>
   </link>
   <link name="LHAND_JOINT0_Link">
-    <collision>
-      <origin xyz="-0.0244 0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0569 0.025 0.0359"/></geometry>
+    <collision name="part0">
+      <origin xyz="-0.00045 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0178 0.0012"/></geometry>
     </collision>
-  </link>
+    <collision name="part1">
+      <origin xyz="-0.0477 0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.021 0.0252"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.0102 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0194 0.0318"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="-0.02895 0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0329 0.021 0.0318"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.0504 0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.021 0.0252"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.00545 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0186 0.0012"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.00545 0 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0186 0.0012"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="-0.00045 0 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0178 0.0012"/></geometry>
+    </collision>
+</link>
   <link name="LHAND_JOINT1_Link">
-    <collision>
-      <origin xyz="-0.0086 0.0051 0" rpy="0 0 0"/>
-      <geometry><box size="0.047 0.03 0.0359"/></geometry>
+    <collision name="part0">
+      <origin xyz="0.00875 0.0045 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
     </collision>
-  </link>
+    <collision name="part1">
+      <origin xyz="-0.022 0.00995 0" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.0163 0.0318"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.0103 0.0042 0" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0178 0.0318"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="-0.01565 0.0077 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0208 0.0318"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.02735 0.0116 0" rpy="0 0 0"/>
+      <geometry><box size="0.0055 0.013 0.0318"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.00195 0.0004 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.00195 0.0004 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="0.00875 0.0045 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+    </collision>
+</link>
   <link name="LHAND_JOINT2_Link">
-    <collision>
-      <origin xyz="-0.0244 -0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0569 0.025 0.0359"/></geometry>
+    <collision name="part0">
+      <origin xyz="-0.00295 0 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
-  </link>
+    <collision name="part1">
+      <origin xyz="-0.00295 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.0102 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0194 0.0318"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="-0.02895 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0329 0.021 0.0318"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.0504 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.021 0.0252"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.0477 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.021 0.0252"/></geometry>
+    </collision>
+</link>
   <link name="LHAND_JOINT3_Link">
-    <collision>
-      <origin xyz="-0.0086 -0.0051 0" rpy="0 0 0"/>
-      <geometry><box size="0.047 0.03 0.0359"/></geometry>
+    <collision name="part0">
+      <origin xyz="0.00875 -0.0045 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
     </collision>
-  </link>
+    <collision name="part1">
+      <origin xyz="-0.022 -0.00995 0" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.0163 0.0318"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.0103 -0.0042 0" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0178 0.0318"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="-0.01565 -0.0077 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0208 0.0318"/></geometry>
+    </collision>
+    <collision name="part4">
+      <origin xyz="-0.02735 -0.0116 0" rpy="0 0 0"/>
+      <geometry><box size="0.0055 0.013 0.0318"/></geometry>
+    </collision>
+    <collision name="part5">
+      <origin xyz="-0.00195 -0.0004 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+    </collision>
+    <collision name="part6">
+      <origin xyz="-0.00195 -0.0004 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+    </collision>
+    <collision name="part7">
+      <origin xyz="0.00875 -0.0045 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+    </collision>
+</link>
   <link name="RHAND_JOINT0_Link">
     <collision>
       <origin xyz="-0.0244 0.0006 0" rpy="0 0 0"/>

@@ -119,17 +119,22 @@ fn objects_on_the_table_are_hit_and_missed_as_expected() {
 fn self_collision_is_detected_and_named() {
     let robot = hiro();
     let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
-    // Shoulder turned inwards, arm forward, elbow folded: the forearm and wrist end in the chest.
+    // Shoulder turned inwards, arm forward, elbow folded: the upper arm, elbow and forearm end in
+    // the chest; the wrist and its flange stay clear (on the reference meshes too: they intersect
+    // the chest's for J1–J3 and keep 34 and 47 mm from it for J4 and J5).
     let q = [0.0, -1.5, -1.6, -2.7, 0.0, 0.0, 0.0];
     let contacts = world.contacts(&q).unwrap();
     assert!(contacts.iter().all(|c| !c.environment));
-    for link in ["LARM_JOINT3_Link", "LARM_JOINT4_Link", "LARM_JOINT5_Link"] {
-        assert!(
-            contacts
-                .iter()
-                .any(|c| c.a == "CHEST_JOINT0_Link" && c.b == link),
-            "{link}: {contacts:?}"
-        );
+    let with_chest = |link: &str| {
+        contacts
+            .iter()
+            .any(|c| c.a == "CHEST_JOINT0_Link" && c.b == link)
+    };
+    for link in ["LARM_JOINT1_Link", "LARM_JOINT2_Link", "LARM_JOINT3_Link"] {
+        assert!(with_chest(link), "{link}: {contacts:?}");
+    }
+    for link in ["LARM_JOINT4_Link", "LARM_JOINT5_Link"] {
+        assert!(!with_chest(link), "{link}: {contacts:?}");
     }
     assert!(!world.is_valid(&q).unwrap());
     // The environment-only check (for stored paths re-checked in a new scene) ignores it.

@@ -279,7 +279,7 @@ fn srdf_pairs(shared: &std::path::Path) -> Vec<(String, String, robot::acm::Reas
 }
 
 /// The pairs HiroNX.srdf disables as "Never" in collision. Its meshes contradict that for some
-/// (the upper arm against the chest: their meshes intersect in 7 % of the starts below), so a
+/// (the upper arm against the chest: their meshes intersect in 4 % of the starts below), so a
 /// configuration is free on the reference only if these meshes do not intersect either.
 pub(crate) fn srdf_never_pairs(shared: &std::path::Path) -> Vec<(String, String)> {
     srdf_pairs(shared)
@@ -366,8 +366,8 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
     );
     println!("refused, by colliding pair: {by_pair:?}");
     assert_eq!(kept, 1000);
-    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (401 of 1,000
-    // refused when this was written, nearly all on the upper arm against the chest; see
+    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (189 of 1,000
+    // refused when this was written, mostly on the upper arm against the chest; see
     // docs/EVALUATION.md). This bound catches a regression from that figure, not the target.
     assert!(
         refused.len() * 2 <= kept,
