@@ -28,7 +28,7 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
     let (t, v) = (sc.table.position, &sc.voxels);
     let lo = [0, 1, 2].map(|i| t[i] + v.origin[i]);
     let hi = [0, 1, 2].map(|i| lo[i] + v.dims[i] as f64 * v.voxel);
-    let tip = ours.model().link_id("LARM_GRASP_Link").unwrap();
+    let tip = reference.model().link_id("LARM_GRASP_Link").unwrap();
     let meshes = aad_tests::ReferenceMeshes::load(&shared, &reference);
     let never = crate::start_states::srdf_never_pairs(&shared);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_201);

@@ -16,10 +16,11 @@
 //! plus the cell faces inside the solid, whose own boundary ends at surface crossings or
 //! corners; so the union of the boxes encloses the whole solid, not only its vertices, and a
 //! concave part (the chest's shoulder sockets) is carved out instead of filled. That holds for
-//! a closed mesh; the HIRO meshes are not closed (three skewed rays disagree on parity for about
-//! half of the points in a link's box, and the generalised winding number is not near 0 or 1
-//! either), so "inside" is taken as "any of three rays says so" and `--surface-only` leaves the
-//! corners out (boxes enclose the surface).
+//! a closed mesh. Whether the HIRO meshes are closed has not been measured since their triangles
+//! are read correctly (an earlier reader made them look open), so "inside" is taken as "any of
+//! three rays says so", and `--surface-only` leaves the corners out (boxes enclose the surface;
+//! the shipped fit uses it). With `--bosses` or `--shoulder-boxes` the chest's
+//! pieces are open by construction: use `--surface-only` with them.
 //!
 //! Stage 2, by counterexample: `--samples` (3,000) configurations of the group (seed 11, not the
 //! meshstats seed; the other joints at robot.toml's fixed pose) with the mesh contacts of every
@@ -153,7 +154,9 @@ fn main() {
         })
         .collect();
     let owner_count = |cells: &[Vec<Cell>], owner: usize| -> usize {
-        fixed[owner].len()
+        // The kept housing (`--keep-housing`) is one more.
+        usize::from(housing(&links[owner].name) && !exact_housing)
+            + fixed[owner].len()
             + pieces
                 .iter()
                 .zip(cells)
@@ -364,6 +367,10 @@ fn carve_bosses(model: &robot::model::RobotModel, tris: &mut [Option<Vec<Tri>>])
             }
             false
         });
+        if t.len() == before {
+            println!("boss under {child}: no triangle in the window, none fitted");
+            continue;
+        }
         println!(
             "boss under {child}: {} triangles, radius {radius:.4}, z {:.4}..{:.4}",
             before - t.len(),
