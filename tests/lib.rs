@@ -158,7 +158,8 @@ impl ReferenceMeshes {
     pub fn load(shared: &std::path::Path, robot: &Robot) -> ReferenceMeshes {
         let urdf = reference_urdf(shared);
         let reference = robot::RobotModel::from_urdf_file(&urdf).unwrap();
-        let packages = shared.join("reference/hiro/rtmros_hironx");
+        let packages =
+            robot::mesh::PackagePath::new(vec![shared.join("reference/hiro/rtmros_hironx")]);
         let names: Vec<String> = robot
             .model()
             .links()
@@ -169,23 +170,10 @@ impl ReferenceMeshes {
             .iter()
             .map(|name| {
                 let r = reference.link_id(name).ok()?;
-                let Some(robot::model::Geometry::Mesh {
-                    origin, filename, ..
-                }) = reference.links()[r].collision.first()
-                else {
-                    return None;
-                };
-                let path = packages.join(filename.trim_start_matches("package://"));
-                let (points, triangles) = robot::mesh::load_triangles(&path, [1.0; 3]).unwrap();
-                let pts: Vec<parry3d::math::Point<f32>> = points
-                    .iter()
-                    .map(|p| {
-                        let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
-                        parry3d::math::Point::new(q.x as f32, q.y as f32, q.z as f32)
-                    })
-                    .collect();
-                let idx = triangles;
-                Some(parry3d::shape::TriMesh::new(pts, idx).unwrap())
+                let triangles = reference
+                    .mesh_triangles(r, urdf.parent().unwrap(), &packages)
+                    .unwrap()?;
+                robot::mesh::parry_trimesh(&triangles)
             })
             .collect();
         ReferenceMeshes { meshes, names }

@@ -30,7 +30,7 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
     let hi = [0, 1, 2].map(|i| lo[i] + v.dims[i] as f64 * v.voxel);
     let tip = reference.model().link_id("LARM_GRASP_Link").unwrap();
     let meshes = aad_tests::ReferenceMeshes::load(&shared, &reference);
-    let never = crate::start_states::srdf_never_pairs(&shared);
+    let never = crate::start_states::never_pairs(&reference);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_201);
     let mut requests = Vec::new();
     let mut drawn_at = Vec::new();

@@ -278,14 +278,16 @@ fn srdf_pairs(shared: &std::path::Path) -> Vec<(String, String, robot::acm::Reas
         .collect()
 }
 
-/// The pairs HiroNX.srdf disables as "Never" in collision. Its meshes contradict that for some
-/// (the upper arm against the chest: their meshes intersect in 4 % of the starts below), so a
-/// configuration is free on the reference only if these meshes do not intersect either.
-pub(crate) fn srdf_never_pairs(shared: &std::path::Path) -> Vec<(String, String)> {
-    srdf_pairs(shared)
-        .into_iter()
-        .filter(|p| p.2 == robot::acm::Reason::Never)
-        .map(|(a, b, _)| (a, b))
+/// The link pairs `reference` (see [`reference_robot`]) allows as "Never" in collision, the
+/// SRDF's reason. Its meshes contradict that for some (the upper arm against the chest: their
+/// meshes intersect in 4 % of the starts below), so a configuration is free on the reference only
+/// if these meshes do not intersect either.
+pub(crate) fn never_pairs(reference: &Robot) -> Vec<(String, String)> {
+    reference
+        .acm()
+        .entries()
+        .filter(|(a, b, r)| *r == robot::acm::Reason::Never && a.1.is_none() && b.1.is_none())
+        .map(|(a, b, _)| (a.0.clone(), b.0.clone()))
         .collect()
 }
 
@@ -307,7 +309,7 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
     let ours = Arc::new(Robot::hiro(&assets).unwrap());
     let sc = scene::Scenario::from_assets(&assets).unwrap();
     let meshes = aad_tests::ReferenceMeshes::load(&shared, &reference);
-    let never = srdf_never_pairs(&shared);
+    let never = never_pairs(&reference);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_001);
     let (mut kept, mut drawn, mut free, mut escaped) = (0, 0, 0, 0);
     let mut meshes_touch = std::collections::BTreeMap::<String, usize>::new();
@@ -366,7 +368,7 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
     );
     println!("refused, by colliding pair: {by_pair:?}");
     assert_eq!(kept, 1000);
-    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (189 of 1,000
+    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (191 of 1,000
     // refused when this was written, mostly on the upper arm against the chest; see
     // docs/EVALUATION.md). This bound catches a regression from that figure, not the target.
     assert!(

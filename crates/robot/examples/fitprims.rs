@@ -505,11 +505,12 @@ fn housing_cylinders(tris: &[Tri]) -> Vec<Fixed> {
 /// 40 mm from the shoulder-yaw axis and flares to about 70 mm within 2 cm.
 const HOUSING_SLICES: [f64; 5] = [0.044, 0.048, 0.052, 0.056, 0.060];
 
-/// The part of a convex polygon on one side of the plane `p[axis] = at` (`above`: ≥), as the
-/// vertices of the clipped polygon (Sutherland–Hodgman).
+/// The part of a convex polygon on one side of the plane `p[axis] = at` (`above`: ≥, else ≤;
+/// both sides keep points on the plane), as the vertices of the clipped polygon
+/// (Sutherland–Hodgman; new vertices lie exactly on the plane).
 fn clip_half(poly: &[[f64; 3]], axis: usize, at: f64, above: bool) -> Vec<[f64; 3]> {
-    let keep = |p: &[f64; 3]| (p[axis] >= at) == above;
-    let mut out = Vec::new();
+    let keep = |p: &[f64; 3]| if above { p[axis] >= at } else { p[axis] <= at };
+    let mut out = Vec::with_capacity(poly.len() + 2);
     for i in 0..poly.len() {
         let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
         if keep(&a) {
@@ -517,7 +518,9 @@ fn clip_half(poly: &[[f64; 3]], axis: usize, at: f64, above: bool) -> Vec<[f64; 
         }
         if keep(&a) != keep(&b) {
             let f = (at - a[axis]) / (b[axis] - a[axis]);
-            out.push(std::array::from_fn(|k| a[k] + f * (b[k] - a[k])));
+            let mut r: [f64; 3] = std::array::from_fn(|k| a[k] + f * (b[k] - a[k]));
+            r[axis] = at;
+            out.push(r);
         }
     }
     out
@@ -675,19 +678,7 @@ impl Refiner {
         }
         let meshes: Vec<Option<parry3d::shape::TriMesh>> = tris
             .iter()
-            .map(|t| {
-                t.as_ref().map(|t| {
-                    let pts = t
-                        .iter()
-                        .flatten()
-                        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
-                        .collect();
-                    let idx = (0..t.len() as u32)
-                        .map(|i| [3 * i, 3 * i + 1, 3 * i + 2])
-                        .collect();
-                    parry3d::shape::TriMesh::new(pts, idx).unwrap()
-                })
-            })
+            .map(|t| t.as_ref().map(|t| robot::mesh::parry_trimesh(t).unwrap()))
             .collect();
         let mesh_hit = poses
             .iter()
@@ -1036,35 +1027,11 @@ fn cut(solid: &Solid, c: &Cell, ax: usize, at: f64) -> (Cell, Cell) {
 fn clip(t: &[[f64; 3]; 3], lo: [f64; 3], hi: [f64; 3]) -> Vec<[f64; 3]> {
     let mut poly: Vec<[f64; 3]> = t.to_vec();
     for ax in 0..3 {
-        for (bound, keep_below) in [(lo[ax], false), (hi[ax], true)] {
+        for (bound, above) in [(lo[ax], true), (hi[ax], false)] {
             if poly.is_empty() {
                 return poly;
             }
-            let inside = |p: &[f64; 3]| {
-                if keep_below {
-                    p[ax] <= bound
-                } else {
-                    p[ax] >= bound
-                }
-            };
-            let mut out = Vec::with_capacity(poly.len() + 2);
-            for j in 0..poly.len() {
-                let (p, q) = (poly[j], poly[(j + 1) % poly.len()]);
-                let (ip, iq) = (inside(&p), inside(&q));
-                if ip {
-                    out.push(p);
-                }
-                if ip != iq {
-                    let s = (bound - p[ax]) / (q[ax] - p[ax]);
-                    let mut r = [0.0; 3];
-                    for m in 0..3 {
-                        r[m] = p[m] + s * (q[m] - p[m]);
-                    }
-                    r[ax] = bound;
-                    out.push(r);
-                }
-            }
-            poly = out;
+            poly = clip_half(&poly, ax, bound, above);
         }
     }
     poly

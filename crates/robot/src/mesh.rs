@@ -303,12 +303,25 @@ pub fn load_mesh(path: &Path, scale: [f64; 3], opts: &MeshOptions) -> Result<Mes
 
 /// Vertices and triangles.
 /// A mesh's vertices and triangles (indices into the vertices).
-pub type TriangleMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+type TriangleMesh = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// Triangles (each its three corners) as a parry triangle mesh, `None` when there are none.
+pub fn parry_trimesh(triangles: &[[[f64; 3]; 3]]) -> Option<parry3d::shape::TriMesh> {
+    let points: Vec<parry3d::math::Point<f32>> = triangles
+        .iter()
+        .flatten()
+        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
+        .collect();
+    let indices: Vec<[u32; 3]> = (0..triangles.len() as u32)
+        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+        .collect();
+    parry3d::shape::TriMesh::new(points, indices).ok()
+}
 
 /// The triangles of a mesh file (STL, COLLADA or OBJ), every sub-mesh merged, in the file's
-/// frame scaled by `scale`, as they are: not decomposed, not cached (development aids and tests
-/// that compare with the meshes themselves).
-pub fn load_triangles(path: &Path, scale: [f64; 3]) -> Result<TriangleMesh> {
+/// frame scaled by `scale`, as they are: not decomposed, not cached (see
+/// [`crate::RobotModel::mesh_triangles`]).
+pub(crate) fn load_triangles(path: &Path, scale: [f64; 3]) -> Result<TriangleMesh> {
     let err = |message: String| RobotError::Mesh {
         file: path.display().to_string(),
         message,

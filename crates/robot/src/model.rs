@@ -224,6 +224,38 @@ impl RobotModel {
         Ok(report)
     }
 
+    /// The triangles of link `link`'s collision meshes as the files have them (not their convex
+    /// parts), in the link frame: each after its `<origin>` and `scale`, found as
+    /// [`RobotModel::load_meshes`] finds them. `None` when the link has no mesh geometry. For
+    /// comparisons with the meshes themselves (tests, development aids).
+    pub fn mesh_triangles(
+        &self,
+        link: usize,
+        urdf_dir: &Path,
+        packages: &crate::mesh::PackagePath,
+    ) -> Result<Option<Vec<[[f64; 3]; 3]>>> {
+        let mut out: Option<Vec<[[f64; 3]; 3]>> = None;
+        for g in &self.links[link].collision {
+            if let Geometry::Mesh {
+                origin,
+                filename,
+                scale,
+                ..
+            } = g
+            {
+                let file = packages.resolve(filename, urdf_dir)?;
+                let (points, triangles) = crate::mesh::load_triangles(&file, *scale)?;
+                let at = |i: u32| {
+                    let p = origin * nalgebra::Point3::from(points[i as usize]);
+                    [p.x, p.y, p.z]
+                };
+                out.get_or_insert_with(Vec::new)
+                    .extend(triangles.iter().map(|t| [at(t[0]), at(t[1]), at(t[2])]));
+            }
+        }
+        Ok(out)
+    }
+
     /// Adds the frames of `other` that this model lacks: links without collision geometry,
     /// fixed to a link both models have (tool and grasp frames, which a planning description
     /// adds to a robot's URDF the way an SRDF names an end effector). Their names, in order.

@@ -4,7 +4,7 @@
 #![allow(dead_code, clippy::unwrap_used)]
 use std::path::PathBuf;
 
-use robot::model::{Geometry, RobotModel};
+use robot::model::RobotModel;
 
 /// `../shared/reference/hiro/rtmros_hironx/hironx_moveit_config/models/HiroNX.urdf`.
 pub fn urdf() -> PathBuf {
@@ -24,41 +24,15 @@ pub fn assets() -> PathBuf {
 /// reference `<collision><origin>`), or `None` when the reference has no mesh for it.
 pub fn link_triangles(reference: &RobotModel, link: &str) -> Option<Vec<[[f64; 3]; 3]>> {
     let r = reference.link_id(link).ok()?;
-    let Some(Geometry::Mesh {
-        origin, filename, ..
-    }) = reference.links()[r].collision.first()
-    else {
-        return None;
-    };
-    let path = urdf()
-        .parent()
-        .unwrap()
-        .join(filename.trim_start_matches("package://hironx_moveit_config/models/"));
-    let (points, triangles) = robot::mesh::load_triangles(&path, [1.0; 3]).unwrap();
-    let at = |i: u32| {
-        let p = points[i as usize];
-        let q = origin * nalgebra::Point3::new(p[0], p[1], p[2]);
-        [q.x, q.y, q.z]
-    };
-    Some(
-        triangles
-            .iter()
-            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
-            .collect(),
-    )
+    let urdf = urdf();
+    let models = urdf.parent().unwrap();
+    // `package://hironx_moveit_config/...`: the package is two folders up from the URDF.
+    let packages = robot::mesh::PackagePath::new(vec![models.join("../..")]);
+    reference.mesh_triangles(r, models, &packages).unwrap()
 }
 
-/// The reference collision mesh of `link` as a parry trimesh in the link frame (triangles as
-/// they are in the file, not closed), or `None` when the reference has no mesh for it.
+/// The reference collision mesh of `link` as a parry trimesh in the link frame, or `None` when
+/// the reference has no mesh for it.
 pub fn trimesh(reference: &RobotModel, link: &str) -> Option<parry3d::shape::TriMesh> {
-    let tris = link_triangles(reference, link)?;
-    let pts: Vec<parry3d::math::Point<f32>> = tris
-        .iter()
-        .flatten()
-        .map(|p| parry3d::math::Point::new(p[0] as f32, p[1] as f32, p[2] as f32))
-        .collect();
-    let idx: Vec<[u32; 3]> = (0..pts.len() as u32 / 3)
-        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
-        .collect();
-    parry3d::shape::TriMesh::new(pts, idx).ok()
+    robot::mesh::parry_trimesh(&link_triangles(reference, link)?)
 }
