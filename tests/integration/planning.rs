@@ -221,3 +221,78 @@ fn a_margin_grows_the_obstacles_for_checks_only() {
     );
     assert!(CollisionWorld::with_margin(robot, &env, -1.0, all).is_err());
 }
+
+/// A goal whose collision-free IK solutions the first, narrow search (32 restarts, the first
+/// from `home`) misses is not answered `NO_IK_SOLUTION`: the server searches wider first and
+/// says so (`diagnostics.ik_retried`). The goal is the grasp frame of a random configuration
+/// free by 5 mm in a condition-2 scene, drawn until the narrow search fails for it.
+#[test]
+fn a_goal_the_first_ik_search_misses_is_found_by_the_wider_one() {
+    use rand::SeedableRng;
+    let assets = aad_tests::assets();
+    let sc = Scenario::from_assets(&assets).unwrap();
+    let robot = Arc::new(Robot::hiro(&assets).unwrap());
+    let s = random_scene(&sc, &robot, "2", 15_001).unwrap();
+    let env = s.environment(&sc).unwrap();
+    let world = CollisionWorld::new(robot.clone(), &env).unwrap();
+    // The planner's approach world: obstacles grown by half its 2 mm resolution.
+    let approach = CollisionWorld::with_margin(robot.clone(), &env, 0.001, |_| true).unwrap();
+    // As the server's first search for a request with seed 1 (the same restarts).
+    let narrow = IkOptions {
+        max_solutions: 1,
+        seed: 1,
+        initial: Some(robot.named_pose("home").unwrap().to_vec()),
+        ..planner::GraspOptions::default().ik
+    };
+    let tip = robot.model().link_id("LARM_GRASP_Link").unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15_002);
+    let mut drawn = 0;
+    let goal = loop {
+        drawn += 1;
+        assert!(drawn < 5_000, "no goal the narrow search misses");
+        let q = robot.random_configuration(&mut rng);
+        if !world.is_clear_by(&q, 0.005).unwrap() {
+            continue;
+        }
+        let pose = robot.fk(&q).unwrap()[tip];
+        if solve(&robot, &pose, &narrow, Some(&approach))
+            .unwrap()
+            .is_empty()
+        {
+            break pose;
+        }
+    };
+    println!("a goal the narrow IK search misses after {drawn} draws");
+    let (objects, goal_object) = crate::server::request_parts(&sc, &s);
+    let mut objects = objects;
+    objects.extend(goal_object.into_iter().map(|o| wire::rest::SceneObject {
+        name: o.name.trim_start_matches("goal/").to_string(),
+        ..o
+    }));
+    let req = wire::rest::PlanRequest {
+        seed: Some(1),
+        deadline: Some(10.0),
+        ..wire::rest::PlanRequest::new(
+            wire::rest::Scene::Objects(objects),
+            server::convert::rest_pose(&robot::Pose::from_iso(&goal)),
+        )
+    };
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let r = rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 0,
+            deadline: Duration::from_secs(10),
+            ..server::Config::default()
+        };
+        let s = crate::server::start(&crate::server::fresh_dir("ik-retry"), config).await;
+        let r = client::Client::http(&s.http).plan(&req).await.unwrap();
+        s.stop().await;
+        r
+    });
+    println!("{}: {}", r.outcome.name, r.diagnostics);
+    assert_ne!(r.outcome.name, "NO_IK_SOLUTION", "{}", r.outcome.message);
+    assert_eq!(r.diagnostics["ik_retried"], true, "{}", r.diagnostics);
+    if let Some(t) = &r.trajectory {
+        assert!(crate::server::free_at_1mm(&robot, &req, t));
+    }
+}

@@ -130,11 +130,8 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
         outcomes.len()
     );
     assert_eq!(outcomes.len(), 100);
-    // Issue 14 asks for at most 1 % NO_IK_SOLUTION; see docs/EVALUATION.md for the figure
-    // measured with our primitives. This bound catches a regression from it, not the target.
-    assert!(
-        no_ik * 2 <= outcomes.len(),
-        "{no_ik} of {} NO_IK_SOLUTION",
-        outcomes.len()
-    );
+    // Issue 14 asks for at most 1 % NO_IK_SOLUTION; 4 of 100 were measured with the shipped
+    // primitives and the server's wider IK search (docs/EVALUATION.md). This bound catches a
+    // regression from that figure, not the target.
+    assert!(no_ik <= 8, "{no_ik} of {} NO_IK_SOLUTION", outcomes.len());
 }

@@ -74,6 +74,11 @@ struct PlanArgs {
     /// IK iterations per restart.
     #[arg(long, default_value_t = GraspOptions::default().ik.iterations)]
     ik_iterations: usize,
+    /// Restarts of the wider IK search when the first finds nothing (the server answers a
+    /// robot's goal with 512; generation enumerates many candidates, most out of reach, and an
+    /// unreachable one would cost about 16 times as much).
+    #[arg(long, default_value_t = GraspOptions::default().ik_retry_attempts)]
+    ik_retry_attempts: usize,
     /// Largest joint-space step of one RRT extension (radians).
     #[arg(long, default_value_t = planner::PlanOptions::default().step)]
     rrt_step: f64,
@@ -261,6 +266,7 @@ fn options(args: &PlanArgs) -> GraspOptions {
     o.ik.max_solutions = args.ik_solutions;
     o.ik.attempts = args.ik_attempts;
     o.ik.iterations = args.ik_iterations;
+    o.ik_retry_attempts = args.ik_retry_attempts;
     o.shortcut_iterations = args.shortcut_iterations;
     o.plan.step = args.rrt_step;
     o.plan.resolution = args.resolution_mm / 1e3;

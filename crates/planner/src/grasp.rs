@@ -42,6 +42,9 @@ use crate::timing::{TimingOptions, time_parameterize};
 pub struct GraspOptions {
     /// IK of the grasp pose: `max_solutions` is how many distinct solutions are tried per target.
     pub ik: IkOptions,
+    /// Restarts of a second, wider IK search (random starts only) when the first finds no
+    /// collision-free solution; 0 for none. A target is answered `no_ik` only after both.
+    pub ik_retry_attempts: usize,
     /// Length of the straight final approach (metres).
     pub pregrasp_distance: f64,
     /// Cartesian step of the IK walk along the approach (metres).
@@ -76,6 +79,9 @@ impl Default for GraspOptions {
                 orientation_tolerance: 0.01f64.to_radians(),
                 ..IkOptions::default()
             },
+            // None: dataset generation enumerates many candidates, most out of reach. The
+            // server's requests search wider (`retrieval::VerifyOptions`).
+            ik_retry_attempts: 0,
             pregrasp_distance: 0.05,
             approach_step: 0.005,
             approach_tolerance: 0.001,
@@ -148,6 +154,9 @@ pub struct GraspStats {
     pub total_time: Duration,
     /// Collision-free IK solutions of the grasp pose found.
     pub ik_solutions: usize,
+    /// The first IK search found no collision-free solution and the wider one
+    /// ([`GraspOptions::ik_retry_attempts`]) ran.
+    pub ik_retried: bool,
     /// IK solutions tried (approach and transit) until one succeeded.
     pub solutions_tried: usize,
     /// States collision-checked by the approach, RRT and shortcut (IK's own checks excluded).
@@ -373,6 +382,18 @@ impl GraspPlanner {
         };
         let mut solutions = solve(robot, target, &first, Some(&self.approach))
             .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+        if solutions.is_empty() && opts.ik_retry_attempts > 0 {
+            let wider = IkOptions {
+                max_solutions: 1,
+                attempts: opts.ik_retry_attempts,
+                initial: None,
+                seed: seed.wrapping_add(0x9e37_79b9),
+                ..ik.clone()
+            };
+            solutions = solve(robot, target, &wider, Some(&self.approach))
+                .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+            stats.ik_retried = true;
+        }
         stats.ik_time = t0.elapsed();
         stats.ik_solutions = solutions.len();
         if solutions.is_empty() {

@@ -87,7 +87,13 @@ impl Default for VerifyOptions {
             start_tolerance: 1e-3,
             goal_tolerance: (1e-4, 0.05f64.to_radians()),
             deadline: Duration::from_secs(1),
-            grasp: GraspOptions::default(),
+            grasp: GraspOptions {
+                // A robot's goal is worth the wider IK search: of 5 goals answered
+                // NO_IK_SOLUTION without it in the reference-goals test, 4 had collision-free
+                // solutions that 512 restarts found with each of 20 seeds (docs/EVALUATION.md).
+                ik_retry_attempts: 512,
+                ..GraspOptions::default()
+            },
             seed: 0,
             escape: Some(EscapeOptions::default()),
         }
@@ -248,6 +254,10 @@ pub struct PlanDiagnostics {
     /// `verified`: planning from scratch.
     #[serde(serialize_with = "crate::seconds")]
     pub plan_time: Duration,
+    /// `verified`, planning from scratch: the first IK search found no collision-free solution
+    /// of the goal and the wider one ran (absent when it did not).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub ik_retried: bool,
     /// Time parameterization of the answer.
     #[serde(serialize_with = "crate::seconds")]
     pub timing_time: Duration,
@@ -609,6 +619,7 @@ impl Engine {
             Err(e) => return Err(RetrievalError::Internal(e.to_string())),
         };
         d.collision_checks += attempt.stats.collision_checks;
+        d.ik_retried = attempt.stats.ik_retried;
         // The planner timed the trajectory itself.
         d.timing_time = attempt.stats.timing_time;
         match attempt.result {
