@@ -9,11 +9,14 @@
 //! world is built.
 //!
 //! # Performance
-//! A check is: frame poses (one isometry product per group joint), one transformed point per
-//! primitive (its bounding-sphere centre), a sphere–sphere test per self pair and a sphere–box test
-//! per primitive and obstacle (the broad phase), and parry's exact test only for the pairs whose
-//! bounds overlap. Full primitive poses are computed only for those pairs. See
-//! `docs/PERFORMANCE.md` for measured times.
+//! A check is: frame poses (one isometry product per group joint); bounding spheres of link
+//! groups and links, then world-aligned boxes of links (their frame-aligned box turned with the
+//! frame) and, for the links whose boxes meet another's, of each primitive (its centre and
+//! half-extents, one matrix–vector product each); box tests between the primitives of two links
+//! whose boxes reach the other link's, and against obstacle boxes (the broad phase; boxes are much
+//! tighter than spheres for the thin boxes of a fitted link); then an exact sphere-against-
+//! primitive rejection, and parry's exact test only for the pairs left. Full primitive poses are
+//! computed only for those. See `docs/PERFORMANCE.md` for measured times.
 
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -61,6 +64,10 @@ struct LinkBound {
     frame: usize,
     centre: Point3<f64>,
     radius: f64,
+    /// The box aligned with the frame that holds the colliders' frame-aligned boxes (centre,
+    /// half-extents).
+    box_centre: Vector3<f64>,
+    box_half: Vector3<f64>,
     colliders: std::ops::Range<usize>,
 }
 
@@ -101,9 +108,11 @@ struct LinkPair {
 #[derive(Clone)]
 pub struct CollisionModel {
     colliders: Vec<RobotCollider>,
-    /// Hot copies of `colliders[c].offset.translation` and `colliders[c].radius`, contiguous.
+    /// Hot copy of `colliders[c].offset.translation`, contiguous.
     col_t: Vec<Vector3<f64>>,
-    col_r: Vec<f64>,
+    /// Half-extents of each collider's box aligned with its frame (its frame-aligned bounding
+    /// box is centred on `col_t`: every primitive is centred on its origin).
+    col_e: Vec<Vector3<f64>>,
     /// Pairs of colliders on different frames whose links are not allowed to collide, grouped by
     /// link pair (see `link_pairs`).
     self_pairs: Vec<[u32; 2]>,
@@ -185,6 +194,24 @@ impl CollisionModel {
                 }
             }
         }
+        // Half-extents of each collider's box aligned with its frame.
+        let col_e: Vec<Vector3<f64>> = colliders
+            .iter()
+            .map(|c| {
+                // Parry's frame: cylinders and capsules run along +y.
+                let h = match c.primitive {
+                    Primitive::Box { size } => Vector3::from(size) / 2.0,
+                    Primitive::Sphere { radius } => Vector3::repeat(radius),
+                    Primitive::Cylinder { radius, length } => {
+                        Vector3::new(radius, length / 2.0, radius)
+                    }
+                    Primitive::Capsule { radius, length } => {
+                        Vector3::new(radius, length / 2.0 + radius, radius)
+                    }
+                };
+                c.offset.rotation.to_rotation_matrix().matrix().abs() * h
+            })
+            .collect();
         // Colliders are contiguous per link: one bounding sphere per link.
         let mut bounds: Vec<LinkBound> = Vec::new();
         for (c, col) in colliders.iter().enumerate() {
@@ -194,11 +221,23 @@ impl CollisionModel {
                     frame: col.frame,
                     centre: Point3::origin(),
                     radius: 0.0,
+                    box_centre: Vector3::zeros(),
+                    box_half: Vector3::zeros(),
                     colliders: c..c + 1,
                 }),
             }
         }
         for b in &mut bounds {
+            let (mut lo, mut hi) = (
+                Vector3::repeat(f64::INFINITY),
+                Vector3::repeat(f64::NEG_INFINITY),
+            );
+            for c in b.colliders.clone() {
+                let t = colliders[c].offset.translation.vector;
+                lo = lo.inf(&(t - col_e[c]));
+                hi = hi.sup(&(t + col_e[c]));
+            }
+            (b.box_centre, b.box_half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
             let cols = &colliders[b.colliders.clone()];
             let n = cols.len() as f64;
             let centre = cols
@@ -381,7 +420,7 @@ impl CollisionModel {
                 .iter()
                 .map(|c| c.offset.translation.vector)
                 .collect(),
-            col_r: colliders.iter().map(|c| c.radius).collect(),
+            col_e,
             colliders,
             self_pairs,
             bounds,
@@ -540,6 +579,12 @@ pub struct Scratch {
     group_centres: Vec<Point3<f64>>,
     /// World centre of each collider's bounding sphere, valid when its link's stamp is current.
     collider_centres: Vec<Point3<f64>>,
+    /// World half-extents of each collider's world-aligned bounding box (about its centre),
+    /// valid with its centre.
+    collider_extents: Vec<Vector3<f64>>,
+    /// World-aligned bounding box of each link's colliders (centre, half-extents), valid with
+    /// its colliders' centres.
+    link_boxes: Vec<(Vector3<f64>, Vector3<f64>)>,
     link_stamp: Vec<u32>,
     stamp: u32,
     q: Vec<f64>,
@@ -658,6 +703,8 @@ impl CollisionWorld {
             centres: vec![Point3::origin(); cm.bounds.len()],
             group_centres: vec![Point3::origin(); cm.groups.len()],
             collider_centres: vec![Point3::origin(); cm.colliders.len()],
+            collider_extents: vec![Vector3::zeros(); cm.colliders.len()],
+            link_boxes: vec![(Vector3::zeros(), Vector3::zeros()); cm.bounds.len()],
             link_stamp: vec![0; cm.bounds.len()],
             stamp: 0,
             q: vec![0.0; self.robot.dof()],
@@ -791,7 +838,11 @@ impl CollisionWorld {
             *r = f.rotation.to_rotation_matrix().into_inner();
         }
         for (b, lb) in cm.bounds.iter().enumerate() {
-            s.centres[b] = s.rot[lb.frame] * lb.centre + s.frames[lb.frame].translation.vector;
+            let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+            s.centres[b] = rot * lb.centre + t;
+            // The link's frame-aligned box, turned: a little looser than the union of its
+            // colliders' world boxes, at the cost of one transform.
+            s.link_boxes[b] = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
         }
         // Collider centres are computed per link, at most once per check.
         s.stamp = s.stamp.wrapping_add(1);
@@ -804,8 +855,10 @@ impl CollisionWorld {
                 s.link_stamp[b] = s.stamp;
                 let lb = &cm.bounds[b];
                 let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+                let abs = rot.abs();
                 for c in lb.colliders.clone() {
                     s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
+                    s.collider_extents[c] = abs * cm.col_e[c];
                 }
             }
         }
@@ -838,8 +891,14 @@ impl CollisionWorld {
             for &b in members {
                 let b = b as usize;
                 let lb = &cm.bounds[b];
+                let (oc, oe) = (
+                    (o.aabb_min + o.aabb_max) / 2.0,
+                    (o.aabb_max - o.aabb_min) / 2.0,
+                );
+                let (lc, le) = &s.link_boxes[b];
                 if sphere_box_sq_distance(&s.centres[b].coords, &o.aabb_min, &o.aabb_max)
                     > lb.radius * lb.radius
+                    || !boxes_overlap(lc, le, &oc, &oe)
                 {
                     continue;
                 }
@@ -847,8 +906,9 @@ impl CollisionWorld {
                 for c in lb.colliders.clone() {
                     let col = &cm.colliders[c];
                     let cc = s.collider_centres[c];
-                    if sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
-                        > col.radius * col.radius
+                    if !boxes_overlap(&cc.coords, &s.collider_extents[c], &oc, &oe)
+                        || sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                            > col.radius * col.radius
                         || sphere_misses(&o.primitive, &o.pose, &cc, col.radius + o.margin)
                     {
                         continue;
@@ -880,21 +940,30 @@ impl CollisionWorld {
                 if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
                     continue;
                 }
+                // World-aligned boxes from here on: tighter than spheres for the thin boxes a
+                // tight fit is made of.
+                let (ca, ea) = s.link_boxes[ia];
+                let (cb, eb) = s.link_boxes[ib];
+                if !boxes_overlap(&ca, &ea, &cb, &eb) {
+                    continue;
+                }
                 ensure(cm, s, ia);
                 ensure(cm, s, ib);
-                // Colliders of each link that reach the other link's sphere.
-                let near =
-                    |s: &Scratch, own: &LinkBound, other: usize, other_r: f64| -> ColliderMask {
-                        let mut mask: ColliderMask = 0;
-                        for (k, c) in own.colliders.clone().enumerate() {
-                            let r = cm.col_r[c] + other_r;
-                            if (s.collider_centres[c] - s.centres[other]).norm_squared() <= r * r {
-                                mask |= 1 << k;
-                            }
-                        }
-                        mask
-                    };
-                let (ma, mb) = (near(s, ba, ib, bb.radius), near(s, bb, ia, ba.radius));
+                // Colliders of each link that reach the other link's box.
+                let near = |s: &Scratch, own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
+                    let mut mask: ColliderMask = 0;
+                    for (k, i) in own.colliders.clone().enumerate() {
+                        let hit = boxes_overlap(
+                            &s.collider_centres[i].coords,
+                            &s.collider_extents[i],
+                            &c,
+                            &e,
+                        );
+                        mask |= ColliderMask::from(hit) << k;
+                    }
+                    mask
+                };
+                let (ma, mb) = (near(s, ba, (cb, eb)), near(s, bb, (ca, ea)));
                 if ma == 0 || mb == 0 {
                     continue;
                 }
@@ -907,8 +976,12 @@ impl CollisionWorld {
                         let kb = cols.trailing_zeros() as usize;
                         cols &= cols - 1;
                         let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
-                        let r = cm.col_r[i] + cm.col_r[j];
-                        if (s.collider_centres[i] - s.collider_centres[j]).norm_squared() > r * r {
+                        if !boxes_overlap(
+                            &s.collider_centres[i].coords,
+                            &s.collider_extents[i],
+                            &s.collider_centres[j].coords,
+                            &s.collider_extents[j],
+                        ) {
                             continue;
                         }
                         let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
@@ -1393,6 +1466,20 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     d2 > radius * radius
 }
 
+/// Whether two world-aligned boxes (centre, half-extents) overlap (touching counts), without
+/// branches.
+#[inline(always)]
+fn boxes_overlap(
+    ca: &Vector3<f64>,
+    ea: &Vector3<f64>,
+    cb: &Vector3<f64>,
+    eb: &Vector3<f64>,
+) -> bool {
+    ((ca.x - cb.x).abs() <= ea.x + eb.x)
+        & ((ca.y - cb.y).abs() <= ea.y + eb.y)
+        & ((ca.z - cb.z).abs() <= ea.z + eb.z)
+}
+
 #[inline]
 fn sphere_box_sq_distance(c: &Vector3<f64>, min: &Vector3<f64>, max: &Vector3<f64>) -> f64 {
     let mut d = 0.0;
@@ -1473,6 +1560,48 @@ mod tests {
             rejected > 5_000,
             "the test must exercise rejections ({rejected})"
         );
+    }
+
+    #[test]
+    fn the_broad_phase_boxes_enclose_every_primitive_and_link() {
+        let robot = Arc::new(
+            Robot::hiro(std::path::Path::new(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../assets"
+            )))
+            .unwrap(),
+        );
+        let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
+        let cm = robot.collision_model();
+        let mut s = world.scratch();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..50 {
+            let q = robot.random_configuration(&mut rng);
+            world.is_valid_unchecked(&q, &mut s);
+            // Compute every link's collider boxes (a check computes only the ones it needs).
+            s.stamp = s.stamp.wrapping_add(1);
+            for (b, lb) in cm.bounds.iter().enumerate() {
+                let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+                let abs = rot.abs();
+                for c in lb.colliders.clone() {
+                    s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
+                    s.collider_extents[c] = abs * cm.col_e[c];
+                }
+                let (lc, le) = s.link_boxes[b];
+                for c in lb.colliders.clone() {
+                    let col = &cm.colliders[c];
+                    let pose = to_parry(&(s.frames[col.frame] * col.offset));
+                    let aabb = col.shape.compute_aabb(&pose);
+                    let (cc, ce) = (s.collider_centres[c].coords, s.collider_extents[c]);
+                    for k in 0..3 {
+                        let (lo, hi) = (f64::from(aabb.mins[k]), f64::from(aabb.maxs[k]));
+                        // parry's f32 box against ours, 1 µm for the rounding.
+                        assert!(cc[k] - ce[k] <= lo + 1e-6 && hi - 1e-6 <= cc[k] + ce[k]);
+                        assert!(lc[k] - le[k] <= lo + 1e-6 && hi - 1e-6 <= lc[k] + le[k]);
+                    }
+                }
+            }
+        }
     }
 
     #[test]
