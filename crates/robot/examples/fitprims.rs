@@ -5,8 +5,9 @@
 //! geometry", gives the command and what other settings gave.
 //!
 //! Run: `cargo run --release -p robot --example fitprims -- [--write] [--min-gain CM3]
-//! [--max-boxes N] [--samples N] [--rounds N] [--only A,B] [--surface-only] [--keep-housing |
-//! --exact-housing] [--bosses] [--shoulder-boxes N] [--blame-both]`.
+//! [--max-boxes N] [--samples N] [--rounds N] [--splits N] [--max-per-link N] [--targeted]
+//! [--only A,B] [--surface-only] [--keep-housing | --exact-housing] [--housing-z Z]
+//! [--housing-slices] [--bosses] [--shoulder-boxes N] [--blame-both]`.
 //!
 //! Stage 1, by volume: a link's bounding box is cut into cells (a k-d tree, greedily: the cell
 //! whose best cut — 15 positions along each axis — removes the most box volume first) until no
@@ -26,9 +27,12 @@
 //! meshstats seed; the other joints at robot.toml's fixed pose) with the mesh contacts of every
 //! non-adjacent link pair computed once. Each round, primitive pairs that touch where the two
 //! links' meshes do not blame their larger box (`--blame-both`: both boxes; a fitted cylinder is
-//! never blamed); the 48 most blamed cells are cut again (by their best volume cut), up to
-//! `robot::collision::MAX_COLLIDERS_PER_LINK` primitives per link. Boxes are rounded outwards to
-//! 0.1 mm.
+//! never blamed); the `--splits` (48) most blamed cells are cut again, up to `--max-per-link`
+//! (`robot::collision::MAX_COLLIDERS_PER_LINK`) primitives per link: by their best volume cut,
+//! or with `--targeted` by the cut that moves their box farthest from where it touched (the
+//! deepest point of the box in the other primitive, up to 64 per cell and round: summed
+//! distances from those points to the two new boxes; the volume cut when no cut moves any).
+//! Boxes are rounded outwards to 0.1 mm.
 //!
 //! Shapes other than k-d boxes, for the shoulder (measured on the meshes, `meshgap`):
 //! - `--bosses`: the chest's column under each shoulder-yaw link is a cylinder coaxial with that
@@ -37,9 +41,12 @@
 //!   below the joint) is fitted with N boxes of its own in the joint's frame, tilted 15° like the
 //!   socket, instead of in the chest's frame; stage 2 refines them with the rest.
 //! - `--keep-housing` keeps an upper arm's first primitive (the padded shoulder-housing
-//!   cylinder, allowed against the chest) and fits boxes to its solid below z = -0.09 only;
-//!   `--exact-housing` makes the housing (the mesh above that cut, clipped) cylinders about the
-//!   pitch axis instead, one per 4 mm slice of its flared inner end and one for the rest.
+//!   cylinder, allowed against the chest) and fits boxes to its solid below `--housing-z`
+//!   (z = -0.09 in its frame) only; `--exact-housing` makes the housing (the mesh above that
+//!   cut, clipped) a cylinder about the pitch axis instead (with `--housing-slices`, one per 4 mm
+//!   slice of its inner end and one for the rest). Above z = 0 the housing's vertices lie within
+//!   36.4 mm of the axis; below, it flares into the arm (70 mm from the axis at z = -0.09), so
+//!   `--housing-z 0` leaves that to boxes and the cylinder stays tight.
 //!
 //! `--only A,B` refits these links and leaves the others' primitives as they are. To try
 //! geometry without touching the repository, copy `assets/` and set `AAD_ASSETS_DIR` (meshstats,
@@ -102,10 +109,18 @@ fn main() {
     // `--exact-housing`: the same cut, with the housing as cylinders fitted to the mesh above it.
     let exact_housing = args.iter().any(|a| a == "--exact-housing");
     let keep_housing = exact_housing || args.iter().any(|a| a == "--keep-housing");
+    // `--housing-z`: where the housing ends, in the upper arm's frame.
+    let housing_z = value("--housing-z", HOUSING_Z);
+    // `--housing-slices`: the housing's flared inner end (below z = 0) in slices of its own.
+    let housing_slices = args.iter().any(|a| a == "--housing-slices");
     let housing = |name: &str| keep_housing && name.ends_with("ARM_JOINT1_Link") && refit(name);
     for (l, link) in links.iter().enumerate() {
         if exact_housing && housing(&link.name) {
-            fixed[l].extend(housing_cylinders(tris[l].as_ref().unwrap()));
+            fixed[l].extend(housing_cylinders(
+                tris[l].as_ref().unwrap(),
+                housing_z,
+                if housing_slices { &HOUSING_SLICES } else { &[] },
+            ));
         }
     }
     // Pieces fitted on their own: each link (in its frame), then with `--shoulder-boxes N` the
@@ -147,7 +162,7 @@ fn main() {
         .map(|(s, p)| match s {
             Some(s) if refit(&links[p.owner].name) => {
                 let below = (p.frame == robot::Iso::identity() && housing(&links[p.owner].name))
-                    .then_some(HOUSING_Z);
+                    .then_some(housing_z);
                 fit(s, min_gain, p.max_boxes, below)
             }
             _ => Vec::new(),
@@ -164,6 +179,11 @@ fn main() {
                 .map(|(_, c)| c.len())
                 .sum::<usize>()
     };
+    // `--targeted`: a blamed cell is cut where it moves its box's surface farthest from the
+    // points of its false contacts, not where it removes the most volume.
+    let targeted = args.iter().any(|a| a == "--targeted");
+    let splits = value("--splits", SPLITS_PER_ROUND as f64) as usize;
+    let max_per_link = value("--max-per-link", MAX_BOXES_PER_LINK as f64) as usize;
     // Stage 2: more boxes where boxes touch and the meshes do not.
     // (The samples' mesh contacts are the expensive part: only computed when refining.)
     let refiner = (rounds > 0).then(|| Refiner {
@@ -181,16 +201,19 @@ fn main() {
         let mut blamed: Vec<((usize, usize), usize)> = report.blame.into_iter().collect();
         blamed.sort_by_key(|b| std::cmp::Reverse(b.1));
         // Split the most blamed cells, highest index first so that the others keep theirs.
-        let mut chosen: Vec<(usize, usize)> = blamed
-            .into_iter()
-            .take(SPLITS_PER_ROUND)
-            .map(|b| b.0)
-            .collect();
+        let mut chosen: Vec<(usize, usize)> =
+            blamed.into_iter().take(splits).map(|b| b.0).collect();
         chosen.sort_by_key(|&(l, c)| std::cmp::Reverse((l, c)));
         let mut split = 0;
         for (l, c) in chosen {
-            if owner_count(&cells, pieces[l].owner) < MAX_BOXES_PER_LINK
-                && refine(solids[l].as_ref().unwrap(), &mut cells[l], c)
+            let at = report.points.get(&(l, c)).filter(|_| targeted);
+            if owner_count(&cells, pieces[l].owner) < max_per_link
+                && refine(
+                    solids[l].as_ref().unwrap(),
+                    &mut cells[l],
+                    c,
+                    at.map(Vec::as_slice),
+                )
             {
                 split += 1;
             }
@@ -447,22 +470,22 @@ fn split_shoulders(
     out
 }
 
-/// The shoulder housing (an upper arm's mesh above `HOUSING_Z`, clipped there) as cylinders
-/// along the link's y (the pitch axis): one per slice of `HOUSING_SLICES` from the chest
-/// outwards and one for the rest, each about the centre that needs the smallest radius. Every
+/// The shoulder housing (an upper arm's mesh above `housing_z`, clipped there) as cylinders
+/// along the link's y (the pitch axis): one per slice of `slices` from the chest outwards and
+/// one for the rest, each about the centre that needs the smallest radius. Every
 /// clipped piece of a triangle lies inside one of them (a cylinder is convex), so their union
 /// encloses the housing's surface.
-fn housing_cylinders(tris: &[Tri]) -> Vec<Fixed> {
-    let n = HOUSING_SLICES.len();
+fn housing_cylinders(tris: &[Tri], housing_z: f64, slices: &[f64]) -> Vec<Fixed> {
+    let n = slices.len();
     let mut groups: Vec<Vec<[f64; 3]>> = vec![Vec::new(); n + 1];
     for t in tris {
-        let mut poly = clip_half(t, 2, HOUSING_Z, true);
+        let mut poly = clip_half(t, 2, housing_z, true);
         let side = if t.iter().map(|p| p[1]).sum::<f64>() < 0.0 {
             -1.0
         } else {
             1.0
         };
-        for (g, &y) in HOUSING_SLICES.iter().enumerate() {
+        for (g, &y) in slices.iter().enumerate() {
             groups[g].extend(clip_half(&poly, 1, side * y, side < 0.0));
             poly = clip_half(&poly, 1, side * y, side > 0.0);
         }
@@ -541,6 +564,8 @@ fn first_collision(text: &str, link: &str) -> String {
 /// Cells split per refinement round, and the most boxes a link may have (the checker's masks
 /// hold 64).
 const SPLITS_PER_ROUND: usize = 48;
+/// How many false-contact points a cell keeps for `--targeted` cuts.
+const POINTS_PER_CELL: usize = 64;
 const MAX_BOXES_PER_LINK: usize = robot::collision::MAX_COLLIDERS_PER_LINK;
 
 /// `v` rounded down (`down`) or up (`up`) to 0.1 mm, by at least `ROUNDING_SLACK`: the URDF's
@@ -579,6 +604,9 @@ struct FalseContacts {
     configs: usize,
     /// (piece, cell) → samples in which its box took part in a false contact.
     blame: std::collections::BTreeMap<(usize, usize), usize>,
+    /// (piece, cell) → where its box was in a false contact: the deepest point of its box in the
+    /// other primitive, in the piece's frame (at most `POINTS_PER_CELL`).
+    points: std::collections::BTreeMap<(usize, usize), Vec<[f64; 3]>>,
 }
 
 /// A primitive of a piece, posed in its link's frame: its cell (`None` for a fixed one), pose,
@@ -722,6 +750,7 @@ impl Refiner {
         let mut out = FalseContacts {
             configs: 0,
             blame: Default::default(),
+            points: Default::default(),
         };
         for (k, p) in self.poses.iter().enumerate() {
             let mut bad = false;
@@ -757,8 +786,36 @@ impl Refiner {
                                     (Some(ca), None) => &[(qa, ca)],
                                     (None, None) => &[],
                                 };
+                                let (pa_, pb_) =
+                                    (robot::math::to_parry(&wa), robot::math::to_parry(&wb));
+                                let deepest = parry3d::query::contact(
+                                    &pa_,
+                                    ia.shape.as_ref(),
+                                    &pb_,
+                                    ib.shape.as_ref(),
+                                    0.0,
+                                )
+                                .ok()
+                                .flatten();
                                 for &key in blamed {
                                     *out.blame.entry(key).or_default() += 1;
+                                    let Some(c) = &deepest else { continue };
+                                    let (owner, at) = if key.0 == qa {
+                                        (a, c.point1)
+                                    } else {
+                                        (b, c.point2)
+                                    };
+                                    let at = nalgebra::Point3::new(
+                                        f64::from(at.x),
+                                        f64::from(at.y),
+                                        f64::from(at.z),
+                                    );
+                                    let local = (p[owner] * pieces[key.0].frame)
+                                        .inverse_transform_point(&at);
+                                    let v = out.points.entry(key).or_default();
+                                    if v.len() < POINTS_PER_CELL {
+                                        v.push([local.x, local.y, local.z]);
+                                    }
                                 }
                             }
                         }
@@ -937,11 +994,16 @@ fn fit(solid: &Solid, min_gain: f64, max_boxes: usize, below: Option<f64>) -> Ve
     cells
 }
 
-/// Splits cell `i` by its best cut, whatever it gains; `false` when it cannot be cut.
-fn refine(solid: &Solid, cells: &mut Vec<Cell>, i: usize) -> bool {
-    let best = match cells[i].best {
-        Some(b) => b,
-        None => best_cut(solid, &cells[i]),
+/// Splits cell `i` by its best cut, whatever it gains; `false` when it cannot be cut. With
+/// `points` (where its box touched what the mesh does not), the best cut is the one that moves
+/// the two new boxes farthest from them (summed), the volume cut when no cut moves any.
+fn refine(solid: &Solid, cells: &mut Vec<Cell>, i: usize, points: Option<&[[f64; 3]]>) -> bool {
+    let best = match (
+        points.and_then(|p| cut_away_from(solid, &cells[i], p)),
+        cells[i].best,
+    ) {
+        (Some(b), _) | (None, Some(b)) => b,
+        (None, None) => best_cut(solid, &cells[i]),
     };
     if best.0 == f64::NEG_INFINITY {
         return false;
@@ -1007,6 +1069,47 @@ fn best_cut(solid: &Solid, c: &Cell) -> (f64, usize, f64) {
             let gain = bx.volume() - v(&x) - v(&y);
             if gain > best.0 {
                 best = (gain, ax, at);
+            }
+        }
+    }
+    best
+}
+
+/// The cut of `c` (15 positions along each axis) after which the points are farthest (summed)
+/// from the union of the two new boxes, as `(gain, axis, at)`; `None` when no cut moves any
+/// point off the boxes.
+fn cut_away_from(solid: &Solid, c: &Cell, points: &[[f64; 3]]) -> Option<(f64, usize, f64)> {
+    let bx = c.bx.as_ref()?;
+    let to_box = |p: &[f64; 3], b: &Bx| -> f64 {
+        (0..3)
+            .map(|i| (b.lo[i] - p[i]).max(p[i] - b.hi[i]).max(0.0).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let mut best: Option<(f64, usize, f64)> = None;
+    for ax in 0..3 {
+        let (a, b) = (bx.lo[ax], bx.hi[ax]);
+        if b - a < 4e-3 {
+            continue;
+        }
+        for s in 1..16 {
+            let at = a + (b - a) * s as f64 / 16.0;
+            let (x, y) = cut(solid, c, ax, at);
+            let boxes: Vec<Bx> = [x, y]
+                .into_iter()
+                .filter_map(|c| c.bx.map(rounded))
+                .collect();
+            let moved: f64 = points
+                .iter()
+                .map(|p| {
+                    boxes
+                        .iter()
+                        .map(|b| to_box(p, b))
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .sum();
+            if moved > 1e-6 && best.is_none_or(|b| moved > b.0) {
+                best = Some((moved, ax, at));
             }
         }
     }

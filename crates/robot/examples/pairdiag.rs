@@ -60,6 +60,9 @@ fn main() {
     let (pa_, pb_) = (prims(model, &an), prims(model, &bn));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     let mut by: BTreeMap<(String, String), (usize, f32)> = BTreeMap::new();
+    // Per primitive pair: each side's slack at the deepest contact (its primitive's contact point
+    // to its own mesh), over the configurations the pair is falsely in contact.
+    let mut slack: BTreeMap<(String, String), (Vec<f32>, Vec<f32>)> = BTreeMap::new();
     let (mut false_cfg, mut miss) = (0, 0);
     let mut gaps = Vec::new();
     for _ in 0..2000 {
@@ -84,6 +87,15 @@ fn main() {
                         let e = by.entry((na.clone(), nb.clone())).or_default();
                         e.0 += 1;
                         e.1 = e.1.max(d);
+                        let (ga, gb) = (pa * oa, pb * ob);
+                        if let Ok(Some(c)) =
+                            parry3d::query::contact(&ga, sa.as_ref(), &gb, sb.as_ref(), 0.0)
+                        {
+                            use parry3d::query::PointQuery;
+                            let s = slack.entry((na.clone(), nb.clone())).or_default();
+                            s.0.push(ma.distance_to_point(&pa, &c.point1, false));
+                            s.1.push(mb.distance_to_point(&pb, &c.point2, false));
+                        }
                     }
                 }
             }
@@ -104,7 +116,22 @@ fn main() {
     );
     let mut v: Vec<_> = by.into_iter().collect();
     v.sort_by_key(|x| std::cmp::Reverse(x.1.0));
+    let median = |v: &[f32]| {
+        let mut v = v.to_vec();
+        v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        v.get(v.len() / 2).map_or(f32::NAN, |x| x * 1000.0)
+    };
     for ((a, b), (n, d)) in v.iter().take(25) {
-        println!("  {n:5} {a} x {b} (max mesh gap {:.1} mm)", d * 1000.0);
+        let (sa, sb) = slack
+            .get(&(a.clone(), b.clone()))
+            .cloned()
+            .unwrap_or_default();
+        println!(
+            "  {n:5} {a} x {b} (max mesh gap {:.1} mm; slack at the deepest contact, median: \
+             {:.1} mm on {an}, {:.1} mm on {bn})",
+            d * 1000.0,
+            median(&sa),
+            median(&sb)
+        );
     }
 }
