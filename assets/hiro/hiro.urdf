@@ -27,36 +27,64 @@
 <robot name="HiroNX">
   <link name="WAIST">
     <collision name="part0">
-      <origin xyz="0 0.05255 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.0784 0.0151 0.0122"/></geometry>
+      <origin xyz="0.04945 -0.00025 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0143 0.0745 0.008"/></geometry>
     </collision>
     <collision name="part1">
+      <origin xyz="0 0.00015 0.0067" rpy="0 0 0"/>
+      <geometry><box size="0.12 0.1199 0.0136"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="0.0426 -0.00005 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0198 0.0819 0.0554"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="0.03225 -0.00015 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.0115 0.0539 0.0711"/></geometry>
+    </collision>
+    <collision name="part4">
       <origin xyz="-0.006 0.0002 0.08675" rpy="0 0 0"/>
       <geometry><box size="0.093 0.0808 0.0049"/></geometry>
     </collision>
-    <collision name="part2">
-      <origin xyz="0 0 0.1837" rpy="0 0 0"/>
-      <geometry><box size="0.1132 0.1212 0.0632"/></geometry>
-    </collision>
-    <collision name="part3">
-      <origin xyz="-0.00005 0.0002 0.1207" rpy="0 0 0"/>
-      <geometry><box size="0.1049 0.1048 0.0632"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.00725 0 0.04895" rpy="0 0 0"/>
-      <geometry><box size="0.0905 0.0762 0.0711"/></geometry>
-    </collision>
     <collision name="part5">
-      <origin xyz="0 -0.00735 0.0067" rpy="0 0 0"/>
-      <geometry><box size="0.12 0.1049 0.0136"/></geometry>
+      <origin xyz="-0.0055 0 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.0644 0.0762 0.0711"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.05515 -0.00025 0.22245" rpy="0 0 0"/>
-      <geometry><box size="0.0159 0.0829 0.0145"/></geometry>
+      <origin xyz="-0.00005 -0.05295 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0521 0.0153 0.0554"/></geometry>
     </collision>
     <collision name="part7">
-      <origin xyz="0.00785 0.00025 0.22245" rpy="0 0 0"/>
+      <origin xyz="0.0458 -0.0002 0.1207" rpy="0 0 0"/>
+      <geometry><box size="0.0132 0.0686 0.0632"/></geometry>
+    </collision>
+    <collision name="part8">
+      <origin xyz="0.05505 0 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0159 0.083 0.0145"/></geometry>
+    </collision>
+    <collision name="part9">
+      <origin xyz="-0.045 0 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.051 0.0711"/></geometry>
+    </collision>
+    <collision name="part10">
+      <origin xyz="-0.00985 0.0076 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0853 0.106 0.0554"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="-0.0071 0.0002 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.099 0.113 0.008"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="-0.00795 0.00025 0.22245" rpy="0 0 0"/>
       <geometry><box size="0.1103 0.1257 0.0145"/></geometry>
+    </collision>
+    <collision name="part13">
+      <origin xyz="0 -0.04885 0.1254" rpy="0 0 0"/>
+      <geometry><box size="0.0516 0.0067 0.0538"/></geometry>
+    </collision>
+    <collision name="part14">
+      <origin xyz="-0.0066 0.0035 0.1207" rpy="0 0 0"/>
+      <geometry><box size="0.0918 0.0982 0.0632"/></geometry>
     </collision>
 </link>
   <link name="CHEST_JOINT0_Link">
@@ -73,78 +101,90 @@
       <geometry><box size="0.1469 0.1276 0.1155"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.0753 0 0.52295" rpy="0 0 0"/>
-      <geometry><box size="0.083 0.2298 0.0597"/></geometry>
-    </collision>
-    <collision name="part4">
       <origin xyz="0.06265 0 0.5199" rpy="0 0 0"/>
       <geometry><box size="0.0359 0.2276 0.0536"/></geometry>
     </collision>
+    <collision name="part4">
+      <origin xyz="-0.10745 0 0.52295" rpy="0 0 0"/>
+      <geometry><box size="0.1473 0.2298 0.0597"/></geometry>
+    </collision>
     <collision name="part5">
-      <origin xyz="0.0054 0 0.52355" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.4454 0.0609"/></geometry>
+      <origin xyz="-0.0509 0 0.4536" rpy="0 0 0"/>
+      <geometry><box size="0.2718 0.2334 0.0792"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.14885 0 0.52235" rpy="0 0 0"/>
-      <geometry><box size="0.0645 0.2112 0.0585"/></geometry>
+      <origin xyz="0.0305 0 0.3588" rpy="0 0 0"/>
+      <geometry><box size="0.0856 0.1362 0.028"/></geometry>
     </collision>
     <collision name="part7">
-      <origin xyz="-0.10745 0 0.3037" rpy="0 0 0"/>
-      <geometry><box size="0.0669 0.1696 0.0826"/></geometry>
+      <origin xyz="0.0623 0 0.3802" rpy="0 0 0"/>
+      <geometry><box size="0.0324 0.182 0.0152"/></geometry>
     </collision>
     <collision name="part8">
-      <origin xyz="-0.0503 0 0.39585" rpy="0 0 0"/>
-      <geometry><box size="0.2626 0.2196 0.1021"/></geometry>
+      <origin xyz="-0.1079 0 0.3198" rpy="0 0 0"/>
+      <geometry><box size="0.066 0.1696 0.0504"/></geometry>
     </collision>
     <collision name="part9">
-      <origin xyz="-0.0509 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.2718 0.2334 0.0465"/></geometry>
+      <origin xyz="-0.12635 0 0.3588" rpy="0 0 0"/>
+      <geometry><box size="0.1029 0.2082 0.028"/></geometry>
     </collision>
     <collision name="part10">
+      <origin xyz="-0.102 0 0.2728" rpy="0 0 0"/>
+      <geometry><box size="0.056 0.146 0.0208"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="-0.1037 0 0.2889" rpy="0 0 0"/>
+      <geometry><box size="0.0576 0.151 0.0118"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="-0.06675 0 0.3802" rpy="0 0 0"/>
+      <geometry><box size="0.2261 0.2146 0.0152"/></geometry>
+    </collision>
+    <collision name="part13">
+      <origin xyz="-0.05035 0 0.40095" rpy="0 0 0"/>
+      <geometry><box size="0.2605 0.2168 0.0265"/></geometry>
+    </collision>
+    <collision name="part14">
+      <origin xyz="0.0054 -0.02785 0.52355" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.3897 0.0609"/></geometry>
+    </collision>
+    <collision name="part15">
+      <origin xyz="0.006 0.1948 0.51205" rpy="0 0 0"/>
+      <geometry><box size="0.0704 0.0558 0.0339"/></geometry>
+    </collision>
+    <collision name="part16">
       <origin xyz="-0.0007 -0.10399 0.29432" rpy="0.2618 0 0"/>
       <geometry><box size="0.1066 0.0255 0.0682"/></geometry>
     </collision>
-    <collision name="part11">
+    <collision name="part17">
       <origin xyz="-0.01125 -0.09307 0.32313" rpy="0.2618 0 0"/>
       <geometry><box size="0.1277 0.0107 0.1182"/></geometry>
     </collision>
-    <collision name="part12">
+    <collision name="part18">
       <origin xyz="-0.02045 -0.06656 0.30611" rpy="0.2618 0 0"/>
       <geometry><box size="0.1093 0.0319 0.1156"/></geometry>
     </collision>
-    <collision name="part13">
-      <origin xyz="0.0471 -0.07646 0.31619" rpy="0.2618 0 0"/>
-      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    <collision name="part19">
+      <origin xyz="0.05235 -0.06975 0.31799" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0365 0.0319 0.1402"/></geometry>
     </collision>
-    <collision name="part14">
-      <origin xyz="0.05385 -0.06115 0.32029" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0335 0.0141 0.1402"/></geometry>
-    </collision>
-    <collision name="part15">
+    <collision name="part20">
       <origin xyz="-0.0007 0.10399 0.29432" rpy="-0.2618 0 0"/>
       <geometry><box size="0.1066 0.0255 0.0682"/></geometry>
     </collision>
-    <collision name="part16">
-      <origin xyz="-0.02045 0.07911 0.31025" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
+    <collision name="part21">
+      <origin xyz="0.05235 0.06975 0.31799" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0365 0.0319 0.1402"/></geometry>
     </collision>
-    <collision name="part17">
-      <origin xyz="0.0471 0.07646 0.31619" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    <collision name="part22">
+      <origin xyz="-0.02045 0.06656 0.30611" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0319 0.1156"/></geometry>
     </collision>
-    <collision name="part18">
-      <origin xyz="0.05385 0.06115 0.32029" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0335 0.0141 0.1402"/></geometry>
-    </collision>
-    <collision name="part19">
-      <origin xyz="-0.02045 0.05316 0.25742" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.1093 0.0312 0.0146"/></geometry>
-    </collision>
-    <collision name="part20">
+    <collision name="part23">
       <origin xyz="-0.0044 0.0866 0.29898" rpy="-0.2618 0 0"/>
       <geometry><box size="0.114 0.0107 0.0682"/></geometry>
     </collision>
-    <collision name="part21">
+    <collision name="part24">
       <origin xyz="-0.016 0.10352 0.3679" rpy="-0.2618 0 0"/>
       <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
     </collision>
@@ -193,192 +233,196 @@
   </link>
   <link name="LARM_JOINT1_Link">
     <collision name="part0">
-      <origin xyz="0.001 0.042 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0362" length="0.0042"/></geometry>
+      <origin xyz="0 0.0985 0.0015" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0364" length="0.1172"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0.001 0.046 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.00485 0.1122 -0.01945" rpy="0 0 0"/>
+      <geometry><box size="0.0823 0.0898 0.0391"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0.001 0.05 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.02155 0.11975 -0.24995" rpy="0 0 0"/>
+      <geometry><box size="0.1131 0.1397 0.0703"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="0.001 0.054 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.0273 0.06685 -0.15005" rpy="0 0 0"/>
+      <geometry><box size="0.0566 0.0037 0.0509"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="0.001 0.058 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="0.00085 0.0473 -0.01745" rpy="0 0 0"/>
+      <geometry><box size="0.0711 0.0148 0.0351"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="-0.0175 0.1085 -0.03" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0713" length="0.0972"/></geometry>
+      <origin xyz="-0.0425 0.1241 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0772 0.131 0.0396"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.0412 0.11975 -0.2061" rpy="0 0 0"/>
-      <geometry><box size="0.0798 0.1397 0.0618"/></geometry>
+      <origin xyz="-0.0301 0.129 -0.15005" rpy="0 0 0"/>
+      <geometry><box size="0.0836 0.1208 0.0509"/></geometry>
     </collision>
     <collision name="part7">
-      <origin xyz="-0.04605 0.1612 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0511 0.0564 0.0428"/></geometry>
+      <origin xyz="-0.0082 0.06305 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.052 0.0063 0.0859"/></geometry>
     </collision>
     <collision name="part8">
-      <origin xyz="-0.0346 0.1483 -0.1113" rpy="0 0 0"/>
-      <geometry><box size="0.0446 0.0328 0.0428"/></geometry>
+      <origin xyz="-0.0424 0.05435 -0.1963" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.0089 0.0372"/></geometry>
     </collision>
     <collision name="part9">
-      <origin xyz="-0.02135 0.096 -0.1113" rpy="0 0 0"/>
-      <geometry><box size="0.0845 0.072 0.0428"/></geometry>
+      <origin xyz="-0.015 0.1179 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.0946 0.0806 0.0859"/></geometry>
     </collision>
     <collision name="part10">
-      <origin xyz="-0.03125 0.0969 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0813 0.0724 0.0428"/></geometry>
+      <origin xyz="0.0008 0.06105 -0.01945" rpy="0 0 0"/>
+      <geometry><box size="0.071 0.0129 0.0391"/></geometry>
     </collision>
     <collision name="part11">
-      <origin xyz="-0.0316 0.12375 -0.26095" rpy="0 0 0"/>
-      <geometry><box size="0.0606 0.1317 0.0481"/></geometry>
+      <origin xyz="-0.01475 0.07495 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.0851 0.0055 0.0859"/></geometry>
     </collision>
     <collision name="part12">
-      <origin xyz="0.01225 0.12375 -0.25" rpy="0 0 0"/>
-      <geometry><box size="0.0273 0.1317 0.0702"/></geometry>
+      <origin xyz="-0.04015 0.06395 -0.0897" rpy="0 0 0"/>
+      <geometry><box size="0.0121 0.0045 0.0702"/></geometry>
     </collision>
     <collision name="part13">
-      <origin xyz="0.0304 0.12375 -0.2501" rpy="0 0 0"/>
-      <geometry><box size="0.0092 0.1317 0.0468"/></geometry>
+      <origin xyz="-0.0271 0.06285 -0.15005" rpy="0 0 0"/>
+      <geometry><box size="0.0472 0.0047 0.0509"/></geometry>
+    </collision>
+    <collision name="part14">
+      <origin xyz="-0.0424 0.0692 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.023 0.0062 0.0859"/></geometry>
+    </collision>
+    <collision name="part15">
+      <origin xyz="0.01145 0.0692 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.0259 0.0062 0.0859"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT2_Link">
     <collision name="part0">
-      <origin xyz="-0.03 0.01995 -0.09435" rpy="0 0 0"/>
-      <geometry><box size="0.078 0.0343 0.1175"/></geometry>
+      <origin xyz="-0.01405 -0.004 -0.00045" rpy="0 0 0"/>
+      <geometry><box size="0.0981 0.0742 0.0705"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.03 0.05675 -0.0943" rpy="0 0 0"/>
-      <geometry><box size="0.0748 0.0133 0.1018"/></geometry>
+      <origin xyz="-0.03 0.0736 -0.06435" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0206 0.0599"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.03 0.07805 -0.05205" rpy="0 0 0"/>
-      <geometry><box size="0.0684 0.0117 0.0353"/></geometry>
+      <origin xyz="-0.03 0.0502 -0.09545" rpy="0 0 0"/>
+      <geometry><box size="0.0758 0.0264 0.1041"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.03 0.06785 -0.0651" rpy="0 0 0"/>
-      <geometry><box size="0.069 0.0091 0.0584"/></geometry>
+      <origin xyz="-0.03 -0.002 -0.065" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.0782 0.0588"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="-0.03 0.04365 -0.10095" rpy="0 0 0"/>
-      <geometry><box size="0.0758 0.0133 0.0931"/></geometry>
+      <origin xyz="-0.03 -0.0234 -0.1187" rpy="0 0 0"/>
+      <geometry><box size="0.0564 0.0174 0.0488"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="-0.03 -0.01905 -0.08935" rpy="0 0 0"/>
-      <geometry><box size="0.0662 0.0441 0.1075"/></geometry>
+      <origin xyz="-0.03 0.0079 -0.1237" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.0454 0.0588"/></geometry>
     </collision>
     <collision name="part6">
-      <origin xyz="-0.01405 -0.004 -0.01365" rpy="0 0 0"/>
-      <geometry><box size="0.0981 0.0742 0.0441"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="-0.0017 -0.004 0.02155" rpy="0 0 0"/>
-      <geometry><box size="0.0712 0.0742 0.0265"/></geometry>
+      <origin xyz="-0.03 0.0338 -0.12145" rpy="0 0 0"/>
+      <geometry><box size="0.0762 0.0066 0.0543"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT3_Link">
     <collision name="part0">
-      <origin xyz="0 0.00235 -0.1612" rpy="0 0 0"/>
-      <geometry><box size="0.0476 0.0469 0.0278"/></geometry>
+      <origin xyz="0.00015 0.05485 -0.18645" rpy="0 0 0"/>
+      <geometry><box size="0.0161 0.0165 0.0511"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0.00725 0.03615 -0.181" rpy="0 0 0"/>
-      <geometry><box size="0.0321 0.0211 0.0636"/></geometry>
+      <origin xyz="0 -0.0054 -0.20275" rpy="0 0 0"/>
+      <geometry><box size="0.0476 0.0624 0.1109"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0 0.05895 -0.1962" rpy="0 0 0"/>
-      <geometry><box size="0.0116 0.0083 0.031"/></geometry>
+      <origin xyz="0 0.03615 -0.181" rpy="0 0 0"/>
+      <geometry><box size="0.0466 0.0211 0.0636"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="0.00015 0.05075 -0.18645" rpy="0 0 0"/>
-      <geometry><box size="0.0161 0.0083 0.0511"/></geometry>
+      <origin xyz="0 0.0293 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0556 0.0136 0.0047"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="-0.01595 0.0356 -0.181" rpy="0 0 0"/>
-      <geometry><box size="0.0147 0.02 0.0636"/></geometry>
+      <origin xyz="0 -0.03025 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0516 0.0111 0.0047"/></geometry>
     </collision>
     <collision name="part5">
-      <origin xyz="0 -0.0054 -0.2166" rpy="0 0 0"/>
-      <geometry><box size="0.0476 0.0624 0.0832"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="0 0 -0.146" rpy="0 0 0"/>
-      <geometry><box size="0.0422 0.0422 0.003"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="-0.00005 0.00015 -0.1423" rpy="0 0 0"/>
-      <geometry><box size="0.0721 0.0719 0.0048"/></geometry>
+      <origin xyz="-0.00005 -0.00115 -0.1437" rpy="0 0 0"/>
+      <geometry><box size="0.0721 0.0475 0.0076"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT4_Link">
     <collision name="part0">
+      <origin xyz="0.00015 0.0644 -0.00195" rpy="0 0 0"/>
+      <geometry><box size="0.0489 0.0138 0.0529"/></geometry>
+    </collision>
+    <collision name="part1">
+      <origin xyz="0 0.03315 -0.00315" rpy="0 0 0"/>
+      <geometry><box size="0.0442 0.0239 0.0505"/></geometry>
+    </collision>
+    <collision name="part2">
+      <origin xyz="-0.03405 0.013 -0.0619" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0482 0.0504"/></geometry>
+    </collision>
+    <collision name="part3">
+      <origin xyz="0.00325 0.0302 -0.0684" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0212 0.0802"/></geometry>
+    </collision>
+    <collision name="part4">
       <origin xyz="0 0.05595 -0.0454" rpy="0 0 0"/>
       <geometry><box size="0.0346 0.0307 0.0342"/></geometry>
     </collision>
-    <collision name="part1">
-      <origin xyz="-0.03405 0.022 -0.0619" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.0302 0.0504"/></geometry>
-    </collision>
-    <collision name="part2">
-      <origin xyz="0.00325 0.0197 -0.0723" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.0422 0.088"/></geometry>
-    </collision>
-    <collision name="part3">
-      <origin xyz="0.00325 -0.0139 -0.0844" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.0254 0.0638"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.03405 -0.002 -0.0571" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.0182 0.0242"/></geometry>
-    </collision>
     <collision name="part5">
+      <origin xyz="0 0.0141 0" rpy="0 0 0"/>
+      <geometry><box size="0.0232 0.0144 0.0232"/></geometry>
+    </collision>
+    <collision name="part6">
       <origin xyz="0 0.04845 -0.0795" rpy="0 0 0"/>
       <geometry><box size="0.0322 0.0157 0.0342"/></geometry>
     </collision>
-    <collision name="part6">
-      <origin xyz="0 0.026 -0.00315" rpy="0 0 0"/>
-      <geometry><box size="0.0442 0.0382 0.0505"/></geometry>
-    </collision>
     <collision name="part7">
-      <origin xyz="0.00015 0.0644 -0.00195" rpy="0 0 0"/>
-      <geometry><box size="0.0489 0.0138 0.0529"/></geometry>
+      <origin xyz="0.00425 -0.0226 -0.08635" rpy="0 0 0"/>
+      <geometry><box size="0.0587 0.008 0.0305"/></geometry>
+    </collision>
+    <collision name="part8">
+      <origin xyz="0.00325 0.0092 -0.07355" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0212 0.0855"/></geometry>
+    </collision>
+    <collision name="part9">
+      <origin xyz="0.00425 -0.01645 -0.0893" rpy="0 0 0"/>
+      <geometry><box size="0.0587 0.0045 0.0456"/></geometry>
+    </collision>
+    <collision name="part10">
+      <origin xyz="0.00925 -0.0211 -0.10505" rpy="0 0 0"/>
+      <geometry><box size="0.0487 0.005 0.0071"/></geometry>
+    </collision>
+    <collision name="part11">
+      <origin xyz="0.00325 -0.01145 -0.08695" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0059 0.0559"/></geometry>
+    </collision>
+    <collision name="part12">
+      <origin xyz="0.00325 -0.00495 -0.0844" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0075 0.0638"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT5_Link">
     <collision name="part0">
-      <origin xyz="0.02185 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0145 0.0352 0.0352"/></geometry>
+      <origin xyz="-0.0168 0.01 -0.0408" rpy="0 0 0"/>
+      <geometry><box size="0.019 0.0602 0.0238"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.0135 0 0.0196" rpy="0 0 0"/>
-      <geometry><box size="0.0272 0.0442 0.005"/></geometry>
+      <origin xyz="0.0163 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.0256 0.0352 0.0352"/></geometry>
     </collision>
     <collision name="part2">
       <origin xyz="-0.0135 0 -0.01925" rpy="0 0 0"/>
       <geometry><box size="0.0272 0.0442 0.0057"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.01755 0 0.00035" rpy="0 0 0"/>
-      <geometry><box size="0.0425 0.0858 0.0339"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="0.00915 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0113 0.0142 0.0142"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.0168 -0.005 -0.0408" rpy="0 0 0"/>
-      <geometry><box size="0.019 0.0302 0.0238"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="-0.0163 0.025 -0.0408" rpy="0 0 0"/>
-      <geometry><box size="0.018 0.0302 0.0238"/></geometry>
+      <origin xyz="-0.01755 0 0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0425 0.0858 0.0387"/></geometry>
     </collision>
 </link>
   <link name="RARM_JOINT0_Link">
@@ -393,56 +437,24 @@
   </link>
   <link name="RARM_JOINT1_Link">
     <collision name="part0">
-      <origin xyz="0.001 -0.042 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0362" length="0.0042"/></geometry>
+      <origin xyz="0 -0.0985 0.0015" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.0364" length="0.1172"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="0.001 -0.046 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.0347 -0.11975 -0.16975" rpy="0 0 0"/>
+      <geometry><box size="0.0928 0.1397 0.0903"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="0.001 -0.05 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.02155 -0.11975 -0.24995" rpy="0 0 0"/>
+      <geometry><box size="0.1131 0.1397 0.0703"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="0.001 -0.054 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
+      <origin xyz="-0.015 -0.10905 -0.08185" rpy="0 0 0"/>
+      <geometry><box size="0.0946 0.0983 0.0859"/></geometry>
     </collision>
     <collision name="part4">
-      <origin xyz="0.001 -0.058 0.0005" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0361" length="0.0042"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.0175 -0.1085 -0.03" rpy="1.5708 0 0"/>
-      <geometry><cylinder radius="0.0713" length="0.0972"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="0.0168 -0.12375 -0.25" rpy="0 0 0"/>
-      <geometry><box size="0.0364 0.1317 0.0702"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="-0.03125 -0.0969 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0813 0.0724 0.0428"/></geometry>
-    </collision>
-    <collision name="part8">
-      <origin xyz="-0.02135 -0.096 -0.1113" rpy="0 0 0"/>
-      <geometry><box size="0.0845 0.072 0.0428"/></geometry>
-    </collision>
-    <collision name="part9">
-      <origin xyz="-0.0346 -0.1483 -0.1113" rpy="0 0 0"/>
-      <geometry><box size="0.0446 0.0328 0.0428"/></geometry>
-    </collision>
-    <collision name="part10">
-      <origin xyz="-0.04605 -0.1612 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0511 0.0564 0.0428"/></geometry>
-    </collision>
-    <collision name="part11">
-      <origin xyz="-0.0316 -0.12375 -0.26095" rpy="0 0 0"/>
-      <geometry><box size="0.0606 0.1317 0.0481"/></geometry>
-    </collision>
-    <collision name="part12">
-      <origin xyz="-0.0412 -0.11975 -0.2061" rpy="0 0 0"/>
-      <geometry><box size="0.0798 0.1397 0.0618"/></geometry>
+      <origin xyz="-0.0048 -0.0985 -0.01945" rpy="0 0 0"/>
+      <geometry><box size="0.0824 0.1172 0.0391"/></geometry>
     </collision>
 </link>
   <link name="RARM_JOINT2_Link">
@@ -511,70 +523,38 @@
   </link>
   <link name="LHAND_JOINT0_Link">
     <collision name="part0">
-      <origin xyz="-0.00045 0 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0178 0.0012"/></geometry>
+      <origin xyz="-0.00295 0 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.0477 0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0048 0.021 0.0252"/></geometry>
+      <origin xyz="-0.00295 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0102 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0048 0.0194 0.0318"/></geometry>
+      <origin xyz="-0.04805 0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0055 0.021 0.0252"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.02895 0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0329 0.021 0.0318"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.0504 0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.021 0.0252"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.00545 0 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0186 0.0012"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="-0.00545 0 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0186 0.0012"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="-0.00045 0 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0178 0.0012"/></geometry>
+      <origin xyz="-0.0266 0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0376 0.021 0.0318"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT1_Link">
     <collision name="part0">
-      <origin xyz="0.00875 0.0045 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="0.00205 0.0004 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0215 0.0164 0.0012"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.022 0.00995 0" rpy="0 0 0"/>
-      <geometry><box size="0.0054 0.0163 0.0318"/></geometry>
+      <origin xyz="0.00205 0.0004 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0215 0.0164 0.0012"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0103 0.0042 0" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0178 0.0318"/></geometry>
+      <origin xyz="-0.0247 0.00995 0" rpy="0 0 0"/>
+      <geometry><box size="0.0108 0.0163 0.0318"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.01565 0.0077 0" rpy="0 0 0"/>
-      <geometry><box size="0.0075 0.0208 0.0318"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.02735 0.0116 0" rpy="0 0 0"/>
-      <geometry><box size="0.0055 0.013 0.0318"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.00195 0.0004 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="-0.00195 0.0004 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="0.00875 0.0045 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="-0.014 0.0067 0" rpy="0 0 0"/>
+      <geometry><box size="0.0108 0.0228 0.0318"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT2_Link">
@@ -587,54 +567,30 @@
       <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0102 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0048 0.0194 0.0318"/></geometry>
+      <origin xyz="-0.04805 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0055 0.021 0.0252"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.02895 -0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0329 0.021 0.0318"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.0504 -0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.021 0.0252"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.0477 -0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0048 0.021 0.0252"/></geometry>
+      <origin xyz="-0.0266 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0376 0.021 0.0318"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT3_Link">
     <collision name="part0">
-      <origin xyz="0.00875 -0.0045 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="0.00205 -0.0004 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0215 0.0164 0.0012"/></geometry>
     </collision>
     <collision name="part1">
-      <origin xyz="-0.022 -0.00995 0" rpy="0 0 0"/>
-      <geometry><box size="0.0054 0.0163 0.0318"/></geometry>
+      <origin xyz="0.00205 -0.0004 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0215 0.0164 0.0012"/></geometry>
     </collision>
     <collision name="part2">
-      <origin xyz="-0.0103 -0.0042 0" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0178 0.0318"/></geometry>
+      <origin xyz="-0.0247 -0.00995 0" rpy="0 0 0"/>
+      <geometry><box size="0.0108 0.0163 0.0318"/></geometry>
     </collision>
     <collision name="part3">
-      <origin xyz="-0.01565 -0.0077 0" rpy="0 0 0"/>
-      <geometry><box size="0.0075 0.0208 0.0318"/></geometry>
-    </collision>
-    <collision name="part4">
-      <origin xyz="-0.02735 -0.0116 0" rpy="0 0 0"/>
-      <geometry><box size="0.0055 0.013 0.0318"/></geometry>
-    </collision>
-    <collision name="part5">
-      <origin xyz="-0.00195 -0.0004 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
-    </collision>
-    <collision name="part6">
-      <origin xyz="-0.00195 -0.0004 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
-    </collision>
-    <collision name="part7">
-      <origin xyz="0.00875 -0.0045 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="-0.014 -0.0067 0" rpy="0 0 0"/>
+      <geometry><box size="0.0108 0.0228 0.0318"/></geometry>
     </collision>
 </link>
   <link name="RHAND_JOINT0_Link">

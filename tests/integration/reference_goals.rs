@@ -36,7 +36,9 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
     let mut drawn_at = Vec::new();
     let mut drawn = 0;
     for seed in 14_200..14_210u64 {
-        let s = scene::random_scene(&sc, &ours, "2", seed).unwrap();
+        // The reference places the mug (the scene generator keeps it reachable): nothing here
+        // depends on our geometry.
+        let s = scene::random_scene(&sc, &reference, "2", seed).unwrap();
         let env = s.environment(&sc).unwrap();
         let world = CollisionWorld::new(reference.clone(), &env).unwrap();
         let (mut objects, goal_object) = request_parts(&sc, &s);
@@ -130,8 +132,11 @@ fn goals_the_reference_reaches_with_5mm_to_spare_get_an_ik_solution() {
         outcomes.len()
     );
     assert_eq!(outcomes.len(), 100);
-    // Issue 14 asks for at most 1 % NO_IK_SOLUTION; 4 of 100 were measured with the shipped
-    // primitives and the server's wider IK search (docs/EVALUATION.md). This bound catches a
-    // regression from that figure, not the target.
-    assert!(no_ik <= 8, "{no_ik} of {} NO_IK_SOLUTION", outcomes.len());
+    // Issue 14's target: at most 1 % NO_IK_SOLUTION (none measured with the shipped primitives
+    // and the server's wider IK search; docs/EVALUATION.md).
+    assert!(
+        no_ik <= 1,
+        "{no_ik} of {} NO_IK_SOLUTION (issue 14 asks for at most 1 %)",
+        outcomes.len()
+    );
 }

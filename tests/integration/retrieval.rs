@@ -370,7 +370,26 @@ fn verified_repairs_a_blocked_transit_connects_the_start_and_refuses_bad_input()
     let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let engine = retrieval::Engine::new(robot.clone()).unwrap();
     let home = robot.named_pose("home").unwrap().to_vec();
-    let e = st.load_all_with_scenes().unwrap().remove(3);
+    // An entry whose hand passes 12 cm or more from the grasp frame in the middle of its transit:
+    // a ball put there (below) blocks the transit, not the approach.
+    let pick = |e: &store::StoredEntry| {
+        let t = &e.trajectories[0];
+        let ip = retrieval::verify::pregrasp_index(&robot, &t.waypoints, 0.05);
+        if ip < 2 {
+            return false;
+        }
+        let (a, b) = (&t.waypoints[ip / 2 - 1], &t.waypoints[ip / 2]);
+        let q: Vec<f64> = a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect();
+        let mid = robot.grasp_pose(&q).unwrap().translation.vector;
+        let end = robot.grasp_pose(t.waypoints.last().unwrap()).unwrap();
+        (mid - end.translation.vector).norm() >= 0.12
+    };
+    let e = st
+        .load_all_with_scenes()
+        .unwrap()
+        .into_iter()
+        .find(|e| pick(e))
+        .expect("an entry with a long transit");
     let scene: Scene = serde_json::from_str(e.scene.as_deref().unwrap()).unwrap();
     let map = scene.map(&sc, false).unwrap();
     let t = &e.trajectories[0];

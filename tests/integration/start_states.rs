@@ -315,7 +315,9 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
     let mut meshes_touch = std::collections::BTreeMap::<String, usize>::new();
     let mut refused = Vec::new();
     for seed in 14_000..14_020u64 {
-        let s = scene::random_scene(&sc, &ours, "2", seed).unwrap();
+        // The reference places the mug (the scene generator keeps it reachable): nothing here
+        // depends on our geometry.
+        let s = scene::random_scene(&sc, &reference, "2", seed).unwrap();
         let env = s.environment(&sc).unwrap();
         let reference_world = CollisionWorld::new(reference.clone(), &env).unwrap();
         let mut in_scene = 0;
@@ -368,12 +370,12 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
     );
     println!("refused, by colliding pair: {by_pair:?}");
     assert_eq!(kept, 1000);
-    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (191 of 1,000
+    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (72 of 1,000
     // refused when this was written, mostly on the upper arm against the chest; see
     // docs/EVALUATION.md). This bound catches a regression from that figure, not the target.
     assert!(
-        refused.len() * 2 <= kept,
-        "{} of {kept} refused (more than half)",
+        refused.len() <= 144,
+        "{} of {kept} refused (more than twice the 72 measured)",
         refused.len()
     );
 }
