@@ -1057,22 +1057,24 @@ fn best_cut(solid: &Solid, c: &Cell) -> (f64, usize, f64) {
         return (f64::NEG_INFINITY, 0, 0.0);
     };
     let mut best = (f64::NEG_INFINITY, 0, 0.0);
-    for ax in 0..3 {
-        let (a, b) = (bx.lo[ax], bx.hi[ax]);
-        if b - a < 4e-3 {
-            continue;
-        }
-        for s in 1..16 {
-            let at = a + (b - a) * s as f64 / 16.0;
-            let (x, y) = cut(solid, c, ax, at);
-            let v = |c: &Cell| c.bx.as_ref().map_or(0.0, Bx::volume);
-            let gain = bx.volume() - v(&x) - v(&y);
-            if gain > best.0 {
-                best = (gain, ax, at);
-            }
+    for (ax, at) in cut_positions(bx) {
+        let (x, y) = cut(solid, c, ax, at);
+        let v = |c: &Cell| c.bx.as_ref().map_or(0.0, Bx::volume);
+        let gain = bx.volume() - v(&x) - v(&y);
+        if gain > best.0 {
+            best = (gain, ax, at);
         }
     }
     best
+}
+
+/// Where a box may be cut: 15 positions along each axis at least 4 mm long.
+fn cut_positions(bx: &Bx) -> impl Iterator<Item = (usize, f64)> + '_ {
+    (0..3)
+        .filter(|&ax| bx.hi[ax] - bx.lo[ax] >= 4e-3)
+        .flat_map(move |ax| {
+            (1..16).map(move |s| (ax, bx.lo[ax] + (bx.hi[ax] - bx.lo[ax]) * s as f64 / 16.0))
+        })
 }
 
 /// The cut of `c` (15 positions along each axis) after which the points are farthest (summed)
@@ -1087,30 +1089,23 @@ fn cut_away_from(solid: &Solid, c: &Cell, points: &[[f64; 3]]) -> Option<(f64, u
             .sqrt()
     };
     let mut best: Option<(f64, usize, f64)> = None;
-    for ax in 0..3 {
-        let (a, b) = (bx.lo[ax], bx.hi[ax]);
-        if b - a < 4e-3 {
-            continue;
-        }
-        for s in 1..16 {
-            let at = a + (b - a) * s as f64 / 16.0;
-            let (x, y) = cut(solid, c, ax, at);
-            let boxes: Vec<Bx> = [x, y]
-                .into_iter()
-                .filter_map(|c| c.bx.map(rounded))
-                .collect();
-            let moved: f64 = points
-                .iter()
-                .map(|p| {
-                    boxes
-                        .iter()
-                        .map(|b| to_box(p, b))
-                        .fold(f64::INFINITY, f64::min)
-                })
-                .sum();
-            if moved > 1e-6 && best.is_none_or(|b| moved > b.0) {
-                best = Some((moved, ax, at));
-            }
+    for (ax, at) in cut_positions(bx) {
+        let (x, y) = cut(solid, c, ax, at);
+        let boxes: Vec<Bx> = [x, y]
+            .into_iter()
+            .filter_map(|c| c.bx.map(rounded))
+            .collect();
+        let moved: f64 = points
+            .iter()
+            .map(|p| {
+                boxes
+                    .iter()
+                    .map(|b| to_box(p, b))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .sum();
+        if moved > 1e-6 && best.is_none_or(|b| moved > b.0) {
+            best = Some((moved, ax, at));
         }
     }
     best

@@ -1502,6 +1502,12 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
+    /// The shipped HIRO.
+    fn hiro() -> Arc<Robot> {
+        let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
+        Arc::new(Robot::hiro(assets).unwrap())
+    }
+
     #[test]
     fn sphere_misses_never_rejects_a_touching_sphere() {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
@@ -1564,13 +1570,7 @@ mod tests {
 
     #[test]
     fn the_broad_phase_boxes_enclose_every_primitive_and_link() {
-        let robot = Arc::new(
-            Robot::hiro(std::path::Path::new(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../assets"
-            )))
-            .unwrap(),
-        );
+        let robot = hiro();
         let world = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
         let cm = robot.collision_model();
         let mut s = world.scratch();
@@ -1606,13 +1606,7 @@ mod tests {
 
     #[test]
     fn waist_ring_pruning_keeps_every_pair_that_can_touch() {
-        let robot = Arc::new(
-            Robot::hiro(std::path::Path::new(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../assets"
-            )))
-            .unwrap(),
-        );
+        let robot = hiro();
         let cm = robot.collision_model();
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let mut pruned = 0;
