@@ -7,7 +7,7 @@
 //! Run: `cargo run --release -p robot --example fitprims -- [--write] [--min-gain CM3]
 //! [--max-boxes N] [--samples N] [--rounds N] [--splits N] [--max-per-link N] [--targeted]
 //! [--only A,B] [--surface-only] [--keep-housing | --exact-housing] [--housing-z Z]
-//! [--housing-slices] [--bosses] [--shoulder-boxes N] [--blame-both]`.
+//! [--housing-slices] [--bosses] [--shoulder-boxes N] [--blame-both] [--check-kept]`.
 //!
 //! Stage 1, by volume: a link's bounding box is cut into cells (a k-d tree, greedily: the cell
 //! whose best cut — 15 positions along each axis — removes the most box volume first) until no
@@ -48,7 +48,9 @@
 //!   36.4 mm of the axis; below, it flares into the arm (70 mm from the axis at z = -0.09), so
 //!   `--housing-z 0` leaves that to boxes and the cylinder stays tight.
 //!
-//! `--only A,B` refits these links and leaves the others' primitives as they are. To try
+//! `--only A,B` refits these links and leaves the others' primitives as they are; stage 2 then
+//! searches only pairs of refitted links, or with `--check-kept` also their pairs with the others
+//! (as they are in our URDF). To try
 //! geometry without touching the repository, copy `assets/` and set `AAD_ASSETS_DIR` (meshstats,
 //! pairdiag and `aad-robot acm --write` read it too).
 
@@ -184,6 +186,35 @@ fn main() {
     let targeted = args.iter().any(|a| a == "--targeted");
     let splits = value("--splits", SPLITS_PER_ROUND as f64) as usize;
     let max_per_link = value("--max-per-link", MAX_BOXES_PER_LINK as f64) as usize;
+    // `--check-kept`: the links not refitted take part in the counterexample search with their
+    // primitives as they are in our URDF (they are written back unchanged); without it only pairs
+    // of refitted links are searched.
+    let check_kept = args.iter().any(|a| a == "--check-kept");
+    let checked = {
+        let ours = robot::model::RobotModel::from_urdf_file(&ours_path).unwrap();
+        let mut checked = fixed.clone();
+        for (l, link) in links.iter().enumerate() {
+            let Ok(o) = ours.link_id(&link.name) else {
+                continue;
+            };
+            if refit(&link.name) || !check_kept {
+                continue;
+            }
+            for g in &ours.links()[o].collision {
+                if let robot::model::Geometry::Primitive { origin, shape, .. } = g {
+                    let (shape, local) = robot::math::parry_shape(shape);
+                    let radius = f64::from(shape.compute_local_bounding_sphere().radius);
+                    checked[l].push(Fixed {
+                        pose: origin * local,
+                        shape,
+                        radius,
+                        xml: String::new(),
+                    });
+                }
+            }
+        }
+        checked
+    };
     // Stage 2: more boxes where boxes touch and the meshes do not.
     // (The samples' mesh contacts are the expensive part: only computed when refining.)
     let refiner = (rounds > 0).then(|| Refiner {
@@ -192,7 +223,7 @@ fn main() {
     });
     for round in 0..rounds {
         let Some(refiner) = &refiner else { break };
-        let report = refiner.false_contacts(&pieces, &cells, &fixed);
+        let report = refiner.false_contacts(&pieces, &cells, &checked);
         let n: usize = cells.iter().map(Vec::len).sum();
         println!(
             "round {round}: {n} boxes, {} of {} samples with a box contact the meshes do not have",
