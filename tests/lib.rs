@@ -179,6 +179,17 @@ impl ReferenceMeshes {
         ReferenceMeshes { meshes, names }
     }
 
+    /// The distance between the meshes of links `a` and `b` at `q` (0 when they intersect), or
+    /// `None` when one has no mesh.
+    pub fn distance(&self, robot: &Robot, q: &[f64], a: &str, b: &str) -> Option<f64> {
+        let poses = robot.fk(q).unwrap();
+        let id = |n: &str| self.names.iter().position(|x| x == n);
+        let (a, b) = (id(a)?, id(b)?);
+        let (ma, mb) = (self.meshes[a].as_ref()?, self.meshes[b].as_ref()?);
+        let d = parry3d::query::distance(&poses[a].cast(), ma, &poses[b].cast(), mb).ok()?;
+        Some(f64::from(d))
+    }
+
     /// The first of `pairs` (link names) whose meshes intersect at `q`, if any. Pairs that no
     /// group joint moves apart are left out: their contact is the meshes' own (the reference
     /// head's mesh crosses the chest's at every pose), not something a configuration causes.

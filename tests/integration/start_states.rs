@@ -369,6 +369,29 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
          calls never in collision: {meshes_touch:?}"
     );
     println!("refused, by colliding pair: {by_pair:?}");
+    // How close the reference's own chest and upper arm come in the refused starts (the SRDF
+    // does not check that pair, so "free by 1 cm" does not bound it).
+    let mut gaps: Vec<f64> = refused
+        .iter()
+        .filter_map(|(_, q, _)| {
+            meshes.distance(&reference, q, "CHEST_JOINT0_Link", "LARM_JOINT1_Link")
+        })
+        .collect();
+    gaps.sort_by(f64::total_cmp);
+    if !gaps.is_empty() {
+        let at = |f: f64| gaps[((gaps.len() - 1) as f64 * f) as usize] * 1e3;
+        println!(
+            "refused starts: the reference's chest and upper-arm meshes are {:.1} / {:.1} / {:.1} / \
+             {:.1} / {:.1} mm apart (min / 25 % / median / 75 % / max); {} of {} within 2 mm",
+            at(0.0),
+            at(0.25),
+            at(0.5),
+            at(0.75),
+            at(1.0),
+            gaps.iter().filter(|&&g| g < 0.002).count(),
+            gaps.len()
+        );
+    }
     assert_eq!(kept, 1000);
     // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (72 of 1,000
     // refused when this was written, mostly on the upper arm against the chest; see
