@@ -290,7 +290,13 @@ fn a_goal_the_first_ik_search_misses_is_found_by_the_wider_one() {
         r
     });
     println!("{}: {}", r.outcome.name, r.diagnostics);
-    assert_ne!(r.outcome.name, "NO_IK_SOLUTION", "{}", r.outcome.message);
+    // IK found: planned, or at worst no free approach or path (never NO_IK, never the deadline).
+    assert!(
+        ["SUCCESS", "PLANNING_FAILED"].contains(&r.outcome.name.as_str()),
+        "{}: {}",
+        r.outcome.name,
+        r.outcome.message
+    );
     assert_eq!(r.diagnostics["ik_retried"], true, "{}", r.diagnostics);
     if let Some(t) = &r.trajectory {
         assert!(crate::server::free_at_1mm(&robot, &req, t));

@@ -137,6 +137,28 @@ pub(crate) fn free_at_1mm(
     })
 }
 
+/// The status of a `POST` to `path` (at `http`, a `http://host:port` base) that declares a
+/// JSON body of `len` bytes and sends none: what the server answers from the headers alone.
+pub(crate) async fn status_of_declared_body(http: &str, path: &str, len: usize) -> u16 {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let addr = http.trim_start_matches("http://").trim_end_matches('/');
+    let mut tcp = tokio::net::TcpStream::connect(addr).await.unwrap();
+    let head = format!(
+        "POST {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\n\
+         Content-Length: {len}\r\n\r\n"
+    );
+    tcp.write_all(head.as_bytes()).await.unwrap();
+    let mut answer = Vec::new();
+    let mut buf = [0u8; 1024];
+    while !answer.windows(2).any(|w| w == b"\r\n") {
+        let n = tcp.read(&mut buf).await.unwrap();
+        assert!(n > 0, "the server closed without an answer");
+        answer.extend_from_slice(&buf[..n]);
+    }
+    let line = String::from_utf8_lossy(&answer);
+    line.split_whitespace().nth(1).unwrap().parse().unwrap()
+}
+
 /// The REST scene (objects, goal excluded) and goal object of a stored scene.
 pub(crate) fn request_parts(
     sc: &Scenario,
@@ -296,22 +318,18 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             .unwrap();
         assert_eq!(status, 400);
         assert!(String::from_utf8_lossy(&body).contains("goal"));
-        let big = rest::Scene::Voxels(vec![0; 700_000]);
-        let (status, _) = http
-            .raw(
-                "POST",
-                "/v1/plan",
-                Some(
-                    serde_json::to_vec(&PlanRequest {
-                        scene: big,
-                        ..request.clone()
-                    })
-                    .unwrap(),
-                ),
-            )
-            .await
-            .unwrap();
-        assert_eq!(status, 413);
+        // A body over the limit: refused with 413 from its Content-Length, before it is read.
+        // (Sent as headers only: a client still writing a large body when the server answers
+        // and closes may see its write fail instead of the answer, on a loaded machine.)
+        let big = serde_json::to_vec(&PlanRequest {
+            scene: rest::Scene::Voxels(vec![0; 700_000]),
+            ..request.clone()
+        })
+        .unwrap();
+        assert_eq!(
+            status_of_declared_body(&s.http, "/v1/plan", big.len()).await,
+            413
+        );
         // Over gRPC the message-size limit answers RESOURCE_EXHAUSTED.
         let e = grpc
             .plan(&PlanRequest {

@@ -42,8 +42,9 @@ use crate::timing::{TimingOptions, time_parameterize};
 pub struct GraspOptions {
     /// IK of the grasp pose: `max_solutions` is how many distinct solutions are tried per target.
     pub ik: IkOptions,
-    /// Restarts of a second, wider IK search (random starts only) when the first finds no
-    /// collision-free solution; 0 for none. A target is answered `no_ik` only after both.
+    /// Restarts of a second, wider IK search (random starts only, up to `ik.max_solutions`
+    /// distinct solutions) when the first finds no collision-free solution; 0 for none. A
+    /// target is answered `no_ik` only after both.
     pub ik_retry_attempts: usize,
     /// Length of the straight final approach (metres).
     pub pregrasp_distance: f64,
@@ -155,7 +156,8 @@ pub struct GraspStats {
     /// Collision-free IK solutions of the grasp pose found.
     pub ik_solutions: usize,
     /// The first IK search found no collision-free solution and the wider one
-    /// ([`GraspOptions::ik_retry_attempts`]) ran.
+    /// ([`GraspOptions::ik_retry_attempts`], up to `ik.max_solutions` distinct solutions) ran
+    /// (it does not start after the deadline).
     pub ik_retried: bool,
     /// IK solutions tried (approach and transit) until one succeeded.
     pub solutions_tried: usize,
@@ -382,9 +384,11 @@ impl GraspPlanner {
         };
         let mut solutions = solve(robot, target, &first, Some(&self.approach))
             .map_err(|e| GraspFailure::Internal(e.to_string()))?;
-        if solutions.is_empty() && opts.ik_retry_attempts > 0 {
+        // Nothing from the narrow search: a wider one (random restarts only, its own seed), whose
+        // distinct solutions, nearest to the start first, are all there is to try.
+        let mut expanded = false;
+        if solutions.is_empty() && opts.ik_retry_attempts > 0 && t0.elapsed() < timeout {
             let wider = IkOptions {
-                max_solutions: 1,
                 attempts: opts.ik_retry_attempts,
                 initial: None,
                 seed: seed.wrapping_add(0x9e37_79b9),
@@ -392,7 +396,9 @@ impl GraspPlanner {
             };
             solutions = solve(robot, target, &wider, Some(&self.approach))
                 .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+            solutions.sort_by(|a, b| dist(&a.joints).total_cmp(&dist(&b.joints)));
             stats.ik_retried = true;
+            expanded = true;
         }
         stats.ik_time = t0.elapsed();
         stats.ik_solutions = solutions.len();
@@ -400,7 +406,6 @@ impl GraspPlanner {
             return Err(GraspFailure::NoIk);
         }
         let mut last_failure = GraspFailure::NoIk;
-        let mut expanded = false;
         let mut k = 0;
         loop {
             if k == solutions.len() {

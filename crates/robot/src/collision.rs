@@ -195,23 +195,7 @@ impl CollisionModel {
             }
         }
         // Half-extents of each collider's box aligned with its frame.
-        let col_e: Vec<Vector3<f64>> = colliders
-            .iter()
-            .map(|c| {
-                // Parry's frame: cylinders and capsules run along +y.
-                let h = match c.primitive {
-                    Primitive::Box { size } => Vector3::from(size) / 2.0,
-                    Primitive::Sphere { radius } => Vector3::repeat(radius),
-                    Primitive::Cylinder { radius, length } => {
-                        Vector3::new(radius, length / 2.0, radius)
-                    }
-                    Primitive::Capsule { radius, length } => {
-                        Vector3::new(radius, length / 2.0 + radius, radius)
-                    }
-                };
-                c.offset.rotation.to_rotation_matrix().matrix().abs() * h
-            })
-            .collect();
+        let col_e: Vec<Vector3<f64>> = colliders.iter().map(frame_half_extents).collect();
         // Colliders are contiguous per link: one bounding sphere per link.
         let mut bounds: Vec<LinkBound> = Vec::new();
         for (c, col) in colliders.iter().enumerate() {
@@ -1466,8 +1450,28 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     d2 > radius * radius
 }
 
-/// Whether two world-aligned boxes (centre, half-extents) overlap (touching counts), without
-/// branches.
+/// The half-extents, in the collider's frame, of the box aligned with that frame that encloses
+/// it (centred on `offset.translation`: every primitive is centred on its origin). In the parry
+/// frame `offset` leads to, a box is along its axes, a cylinder runs along +y and a capsule along
+/// +z (see [`parry_shape`]); a convex mesh part stands as its bounding sphere.
+fn frame_half_extents(c: &RobotCollider) -> Vector3<f64> {
+    let h = match c.primitive {
+        Primitive::Box { size } => Vector3::from(size) / 2.0,
+        Primitive::Sphere { radius } => Vector3::repeat(radius),
+        Primitive::Cylinder { radius, length } => Vector3::new(radius, length / 2.0, radius),
+        Primitive::Capsule { radius, length } => {
+            Vector3::new(radius, radius, length / 2.0 + radius)
+        }
+    };
+    c.offset.rotation.to_rotation_matrix().matrix().abs() * h
+}
+
+/// Slack of [`boxes_overlap`]: parry's exact tests run in single precision, so boxes a hair
+/// apart in double precision may hold primitives parry calls touching.
+const BOX_SLACK: f64 = 1e-6;
+
+/// Whether two world-aligned boxes (centre, half-extents) overlap or come within [`BOX_SLACK`],
+/// without branches.
 #[inline(always)]
 fn boxes_overlap(
     ca: &Vector3<f64>,
@@ -1475,9 +1479,9 @@ fn boxes_overlap(
     cb: &Vector3<f64>,
     eb: &Vector3<f64>,
 ) -> bool {
-    ((ca.x - cb.x).abs() <= ea.x + eb.x)
-        & ((ca.y - cb.y).abs() <= ea.y + eb.y)
-        & ((ca.z - cb.z).abs() <= ea.z + eb.z)
+    ((ca.x - cb.x).abs() <= ea.x + eb.x + BOX_SLACK)
+        & ((ca.y - cb.y).abs() <= ea.y + eb.y + BOX_SLACK)
+        & ((ca.z - cb.z).abs() <= ea.z + eb.z + BOX_SLACK)
 }
 
 #[inline]
@@ -1502,6 +1506,26 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
+    /// A primitive of kind `k % 4` (box, sphere, cylinder, capsule) of random size.
+    fn random_primitive(k: usize, rng: &mut ChaCha8Rng) -> Primitive {
+        match k % 4 {
+            0 => Primitive::Box {
+                size: [0, 1, 2].map(|_| rng.random_range(0.001..0.3)),
+            },
+            1 => Primitive::Sphere {
+                radius: rng.random_range(0.001..0.2),
+            },
+            2 => Primitive::Cylinder {
+                radius: rng.random_range(0.001..0.2),
+                length: rng.random_range(0.001..0.4),
+            },
+            _ => Primitive::Capsule {
+                radius: rng.random_range(0.001..0.2),
+                length: rng.random_range(0.0..0.4),
+            },
+        }
+    }
+
     /// The shipped HIRO.
     fn hiro() -> Arc<Robot> {
         let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
@@ -1513,26 +1537,8 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut rejected = 0;
         for _ in 0..20_000 {
-            let prim = match rng.random_range(0..4) {
-                0 => Primitive::Box {
-                    size: [
-                        rng.random_range(0.01..0.2),
-                        rng.random_range(0.01..0.2),
-                        rng.random_range(0.01..0.2),
-                    ],
-                },
-                1 => Primitive::Sphere {
-                    radius: rng.random_range(0.01..0.1),
-                },
-                2 => Primitive::Cylinder {
-                    radius: rng.random_range(0.01..0.1),
-                    length: rng.random_range(0.01..0.2),
-                },
-                _ => Primitive::Capsule {
-                    radius: rng.random_range(0.01..0.1),
-                    length: rng.random_range(0.0..0.2),
-                },
-            };
+            let k = rng.random_range(0..4);
+            let prim = random_primitive(k, &mut rng);
             let (shape, corr) = parry_shape(&prim);
             let pose = crate::math::iso_from_xyz_rpy(
                 [
@@ -1566,6 +1572,46 @@ mod tests {
             rejected > 5_000,
             "the test must exercise rejections ({rejected})"
         );
+    }
+
+    #[test]
+    fn frame_boxes_enclose_every_primitive_kind_in_any_pose() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for k in 0..4_000 {
+            let primitive = random_primitive(k, &mut rng);
+            let (shape, correction) = parry_shape(&primitive);
+            let origin = Iso::from_parts(
+                nalgebra::Translation3::new(
+                    rng.random_range(-0.5..0.5),
+                    rng.random_range(-0.5..0.5),
+                    rng.random_range(-0.5..0.5),
+                ),
+                nalgebra::UnitQuaternion::from_euler_angles(
+                    rng.random_range(-3.2..3.2),
+                    rng.random_range(-3.2..3.2),
+                    rng.random_range(-3.2..3.2),
+                ),
+            );
+            let c = RobotCollider {
+                link: 0,
+                part: None,
+                frame: 0,
+                offset: origin * correction,
+                primitive,
+                radius: primitive.bounding_radius(),
+                shape,
+            };
+            let (centre, half) = (c.offset.translation.vector, frame_half_extents(&c));
+            let aabb = c.shape.compute_aabb(&to_parry(&c.offset));
+            for i in 0..3 {
+                let (lo, hi) = (f64::from(aabb.mins[i]), f64::from(aabb.maxs[i]));
+                // parry's single-precision box against ours: 1 µm for its rounding.
+                assert!(
+                    centre[i] - half[i] <= lo + 1e-6 && hi - 1e-6 <= centre[i] + half[i],
+                    "{primitive:?} axis {i}: [{lo}, {hi}] not in our box"
+                );
+            }
+        }
     }
 
     #[test]
