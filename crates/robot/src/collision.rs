@@ -1451,7 +1451,7 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
 }
 
 /// The half-extents, in the collider's frame, of the box aligned with that frame that encloses
-/// it (centred on `offset.translation`: every primitive is centred on its origin). In the parry
+/// it with [`BOX_SLACK`] to spare (centred on `offset.translation`: every primitive is centred on its origin). In the parry
 /// frame `offset` leads to, a box is along its axes, a cylinder runs along +y and a capsule along
 /// +z (see [`parry_shape`]); a convex mesh part stands as its bounding sphere.
 fn frame_half_extents(c: &RobotCollider) -> Vector3<f64> {
@@ -1463,15 +1463,17 @@ fn frame_half_extents(c: &RobotCollider) -> Vector3<f64> {
             Vector3::new(radius, radius, length / 2.0 + radius)
         }
     };
-    c.offset.rotation.to_rotation_matrix().matrix().abs() * h
+    c.offset.rotation.to_rotation_matrix().matrix().abs() * h.add_scalar(BOX_SLACK)
 }
 
-/// Slack of [`boxes_overlap`]: parry's exact tests run in single precision, so boxes a hair
-/// apart in double precision may hold primitives parry calls touching.
+/// Slack of every collider's box, each way: parry's exact tests run in single precision, so
+/// boxes a hair apart in double precision may hold primitives parry calls touching. (Added to
+/// the half-extents in the collider's frame, it grows the world box by at least as much: each
+/// row of a rotation's absolute matrix sums to at least 1.)
 const BOX_SLACK: f64 = 1e-6;
 
-/// Whether two world-aligned boxes (centre, half-extents) overlap or come within [`BOX_SLACK`],
-/// without branches.
+/// Whether two world-aligned boxes (centre, half-extents) overlap (touching counts), without
+/// branches.
 #[inline(always)]
 fn boxes_overlap(
     ca: &Vector3<f64>,
@@ -1479,9 +1481,9 @@ fn boxes_overlap(
     cb: &Vector3<f64>,
     eb: &Vector3<f64>,
 ) -> bool {
-    ((ca.x - cb.x).abs() <= ea.x + eb.x + BOX_SLACK)
-        & ((ca.y - cb.y).abs() <= ea.y + eb.y + BOX_SLACK)
-        & ((ca.z - cb.z).abs() <= ea.z + eb.z + BOX_SLACK)
+    ((ca.x - cb.x).abs() <= ea.x + eb.x)
+        & ((ca.y - cb.y).abs() <= ea.y + eb.y)
+        & ((ca.z - cb.z).abs() <= ea.z + eb.z)
 }
 
 #[inline]
