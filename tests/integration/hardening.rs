@@ -27,15 +27,15 @@ async fn guard<T>(what: &str, f: impl std::future::Future<Output = T>) -> T {
 }
 
 /// One HTTP/1.1 connection driven byte by byte.
-struct Raw {
+pub(crate) struct Raw {
     s: TcpStream,
     buf: Vec<u8>,
 }
 
 /// A response read off a [`Raw`] connection.
 #[derive(Debug)]
-struct Answer {
-    status: u16,
+pub(crate) struct Answer {
+    pub(crate) status: u16,
     headers: Vec<(String, String)>,
     body: Vec<u8>,
 }
@@ -55,14 +55,14 @@ impl Answer {
 }
 
 impl Raw {
-    async fn connect(addr: SocketAddr) -> Raw {
+    pub(crate) async fn connect(addr: SocketAddr) -> Raw {
         Raw {
             s: TcpStream::connect(addr).await.unwrap(),
             buf: Vec::new(),
         }
     }
 
-    async fn send(&mut self, bytes: &[u8]) {
+    pub(crate) async fn send(&mut self, bytes: &[u8]) {
         self.s.write_all(bytes).await.unwrap();
     }
 
@@ -79,7 +79,7 @@ impl Raw {
     }
 
     /// The next response, or None when the connection closed first.
-    async fn answer(&mut self) -> Option<Answer> {
+    pub(crate) async fn answer(&mut self) -> Option<Answer> {
         let head_end = loop {
             if let Some(i) = self.buf.windows(4).position(|w| w == b"\r\n\r\n") {
                 break i;

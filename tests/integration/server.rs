@@ -137,28 +137,6 @@ pub(crate) fn free_at_1mm(
     })
 }
 
-/// The status of a `POST` to `path` (at `http`, a `http://host:port` base) that declares a
-/// JSON body of `len` bytes and sends none: what the server answers from the headers alone.
-pub(crate) async fn status_of_declared_body(http: &str, path: &str, len: usize) -> u16 {
-    use tokio::io::{AsyncReadExt, AsyncWriteExt};
-    let addr = http.trim_start_matches("http://").trim_end_matches('/');
-    let mut tcp = tokio::net::TcpStream::connect(addr).await.unwrap();
-    let head = format!(
-        "POST {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\n\
-         Content-Length: {len}\r\n\r\n"
-    );
-    tcp.write_all(head.as_bytes()).await.unwrap();
-    let mut answer = Vec::new();
-    let mut buf = [0u8; 1024];
-    while !answer.windows(2).any(|w| w == b"\r\n") {
-        let n = tcp.read(&mut buf).await.unwrap();
-        assert!(n > 0, "the server closed without an answer");
-        answer.extend_from_slice(&buf[..n]);
-    }
-    let line = String::from_utf8_lossy(&answer);
-    line.split_whitespace().nth(1).unwrap().parse().unwrap()
-}
-
 /// The REST scene (objects, goal excluded) and goal object of a stored scene.
 pub(crate) fn request_parts(
     sc: &Scenario,
@@ -326,10 +304,17 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             ..request.clone()
         })
         .unwrap();
-        assert_eq!(
-            status_of_declared_body(&s.http, "/v1/plan", big.len()).await,
-            413
-        );
+        let mut c = crate::hardening::Raw::connect(s.http_addr).await;
+        c.send(
+            format!(
+                "POST /v1/plan HTTP/1.1\r\nhost: t\r\ncontent-type: application/json\r\n\
+                 content-length: {}\r\n\r\n",
+                big.len()
+            )
+            .as_bytes(),
+        )
+        .await;
+        assert_eq!(c.answer().await.expect("an answer").status, 413);
         // Over gRPC the message-size limit answers RESOURCE_EXHAUSTED.
         let e = grpc
             .plan(&PlanRequest {

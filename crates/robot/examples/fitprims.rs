@@ -194,23 +194,17 @@ fn main() {
         let ours = robot::model::RobotModel::from_urdf_file(&ours_path).unwrap();
         let mut checked = fixed.clone();
         for (l, link) in links.iter().enumerate() {
-            let Ok(o) = ours.link_id(&link.name) else {
-                continue;
-            };
             if refit(&link.name) || !check_kept {
                 continue;
             }
-            for g in &ours.links()[o].collision {
-                if let robot::model::Geometry::Primitive { origin, shape, .. } = g {
-                    let (shape, local) = robot::math::parry_shape(shape);
-                    let radius = f64::from(shape.compute_local_bounding_sphere().radius);
-                    checked[l].push(Fixed {
-                        pose: origin * local,
-                        shape,
-                        radius,
-                        xml: String::new(),
-                    });
-                }
+            for (_, pose, shape) in reference::primitives(&ours, &link.name) {
+                let radius = f64::from(shape.compute_local_bounding_sphere().radius);
+                checked[l].push(Fixed {
+                    pose,
+                    shape,
+                    radius,
+                    xml: String::new(),
+                });
             }
         }
         checked

@@ -14,28 +14,7 @@ use std::sync::Arc;
 
 use parry3d::shape::SharedShape;
 use rand::SeedableRng;
-use robot::model::{Geometry, RobotModel};
-
-/// The primitives of `link`: name, pose in the link frame, shape.
-fn prims(model: &RobotModel, link: &str) -> Vec<(String, robot::math::Iso32, SharedShape)> {
-    let l = &model.links()[model.link_id(link).unwrap()];
-    l.collision
-        .iter()
-        .enumerate()
-        .filter_map(|(i, g)| match g {
-            Geometry::Primitive {
-                name,
-                origin,
-                shape,
-            } => {
-                let (s, local) = robot::math::parry_shape(shape);
-                let name = name.clone().unwrap_or(format!("#{i}"));
-                Some((name, robot::math::to_parry(&(origin * local)), s))
-            }
-            Geometry::Mesh { .. } => None,
-        })
-        .collect()
-}
+use robot::model::RobotModel;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -57,7 +36,13 @@ fn main() {
         reference::trimesh(&reference, &an).unwrap(),
         reference::trimesh(&reference, &bn).unwrap(),
     );
-    let (pa_, pb_) = (prims(model, &an), prims(model, &bn));
+    let prims = |link: &str| -> Vec<(String, robot::math::Iso32, SharedShape)> {
+        reference::primitives(model, link)
+            .into_iter()
+            .map(|(n, pose, s)| (n, robot::math::to_parry(&pose), s))
+            .collect()
+    };
+    let (pa_, pb_) = (prims(&an), prims(&bn));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     let mut by: BTreeMap<(String, String), (usize, f32)> = BTreeMap::new();
     // Per primitive pair: each side's slack at the deepest contact (its primitive's contact point

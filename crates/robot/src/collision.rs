@@ -834,18 +834,6 @@ impl CollisionWorld {
             s.link_stamp.fill(u32::MAX);
             s.stamp = 1;
         }
-        fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
-            if s.link_stamp[b] != s.stamp {
-                s.link_stamp[b] = s.stamp;
-                let lb = &cm.bounds[b];
-                let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
-                let abs = rot.abs();
-                for c in lb.colliders.clone() {
-                    s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
-                    s.collider_extents[c] = abs * cm.col_e[c];
-                }
-            }
-        }
         // Environment first: it is the common cause of an invalid state while planning.
         for (g, lg) in cm.groups.iter().enumerate() {
             s.group_centres[g] =
@@ -1450,6 +1438,21 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     d2 > radius * radius
 }
 
+/// Places the colliders of link bound `b` (world centres and box half-extents) for the current
+/// check, at most once per check (`s.stamp`).
+fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
+    if s.link_stamp[b] != s.stamp {
+        s.link_stamp[b] = s.stamp;
+        let lb = &cm.bounds[b];
+        let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+        let abs = rot.abs();
+        for c in lb.colliders.clone() {
+            s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
+            s.collider_extents[c] = abs * cm.col_e[c];
+        }
+    }
+}
+
 /// The half-extents, in the collider's frame, of the box aligned with that frame that encloses
 /// it with [`BOX_SLACK`] to spare (centred on `offset.translation`: every primitive is centred on its origin). In the parry
 /// frame `offset` leads to, a box is along its axes, a cylinder runs along +y and a capsule along
@@ -1626,15 +1629,10 @@ mod tests {
         for _ in 0..50 {
             let q = robot.random_configuration(&mut rng);
             world.is_valid_unchecked(&q, &mut s);
-            // Compute every link's collider boxes (a check computes only the ones it needs).
+            // Every link's collider boxes (a check places only the ones it needs).
             s.stamp = s.stamp.wrapping_add(1);
             for (b, lb) in cm.bounds.iter().enumerate() {
-                let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
-                let abs = rot.abs();
-                for c in lb.colliders.clone() {
-                    s.collider_centres[c] = Point3::from(rot * cm.col_t[c] + t);
-                    s.collider_extents[c] = abs * cm.col_e[c];
-                }
+                ensure(cm, &mut s, b);
                 let (lc, le) = s.link_boxes[b];
                 for c in lb.colliders.clone() {
                     let col = &cm.colliders[c];

@@ -36,3 +36,30 @@ pub fn link_triangles(reference: &RobotModel, link: &str) -> Option<Vec<[[f64; 3
 pub fn trimesh(reference: &RobotModel, link: &str) -> Option<parry3d::shape::TriMesh> {
     robot::mesh::parry_trimesh(&link_triangles(reference, link)?)
 }
+
+/// The primitives of `link` in our `model`: name (`#i` when unnamed), pose in the link frame (of
+/// the parry shape), parry shape.
+pub fn primitives(
+    model: &RobotModel,
+    link: &str,
+) -> Vec<(String, robot::math::Iso, parry3d::shape::SharedShape)> {
+    let Ok(l) = model.link_id(link) else {
+        return Vec::new();
+    };
+    model.links()[l]
+        .collision
+        .iter()
+        .enumerate()
+        .filter_map(|(i, g)| match g {
+            robot::model::Geometry::Primitive {
+                name,
+                origin,
+                shape,
+            } => {
+                let (s, local) = robot::math::parry_shape(shape);
+                Some((name.clone().unwrap_or(format!("#{i}")), origin * local, s))
+            }
+            robot::model::Geometry::Mesh { .. } => None,
+        })
+        .collect()
+}
