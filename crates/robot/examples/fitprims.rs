@@ -7,7 +7,8 @@
 //! Run: `cargo run --release -p robot --example fitprims -- [--write] [--min-gain CM3]
 //! [--max-boxes N] [--samples N] [--rounds N] [--splits N] [--max-per-link N] [--targeted]
 //! [--only A,B] [--surface-only] [--keep-housing | --exact-housing] [--housing-z Z]
-//! [--housing-slices] [--bosses] [--shoulder-boxes N] [--blame-both] [--check-kept]`.
+//! [--housing-slices] [--bosses] [--shoulder-boxes N] [--blame-both] [--check-kept]
+//! [--oriented]`.
 //!
 //! Stage 1, by volume: a link's bounding box is cut into cells (a k-d tree, greedily: the cell
 //! whose best cut — 15 positions along each axis — removes the most box volume first) until no
@@ -32,7 +33,9 @@
 //! or with `--targeted` by the cut that moves their box farthest from where it touched (the
 //! deepest point of the box in the other primitive, up to 64 per cell and round: summed
 //! distances from those points to the two new boxes; the volume cut when no cut moves any).
-//! Boxes are rounded outwards to 0.1 mm.
+//! Boxes are rounded outwards to 0.1 mm. With `--oriented`, a cell's box may be turned about an
+//! axis of its piece's frame (5° steps up to ±40°) where that makes it at least 3 % smaller (the
+//! cells stay axis-aligned; `assets/hiro/README.md` says what it gave).
 //!
 //! Shapes other than k-d boxes, for the shoulder (measured on the meshes, `meshgap`):
 //! - `--bosses`: the chest's column under each shoulder-yaw link is a cylinder coaxial with that
@@ -70,6 +73,8 @@ fn main() {
     let write = args.iter().any(|a| a == "--write");
     // `--surface-only`: boxes enclose the clipped surface, not the cell corners inside it.
     let surface_only = args.iter().any(|a| a == "--surface-only");
+    // `--oriented`: a cell's box may be turned (`orientations`) where that makes it smaller.
+    let oriented = args.iter().any(|a| a == "--oriented");
     let min_gain = value("--min-gain", 1.0) * 1e-6;
     let max_boxes = value("--max-boxes", 16.0) as usize;
     let samples = value("--samples", 3000.0) as usize;
@@ -155,6 +160,7 @@ fn main() {
             p.tris.as_ref().map(|t| Solid {
                 tris: t,
                 corners: !surface_only,
+                turns: if oriented { orientations() } else { Vec::new() },
             })
         })
         .collect();
@@ -268,11 +274,12 @@ fn main() {
         let mut vol = 0.0;
         for &p in &mine {
             let frame = pieces[p].frame;
-            let (r, pi, y) = frame.rotation.euler_angles();
             for b in cells[p].iter().filter_map(|c| c.bx.clone()).map(rounded) {
                 vol += b.volume();
-                let c = frame * nalgebra::Point3::from(b.centre());
-                let s: Vec<String> = (0..3).map(|i| fmt(b.hi[i] - b.lo[i])).collect();
+                let pose = frame * b.pose();
+                let (r, pi, y) = pose.rotation.euler_angles();
+                let c = pose.translation.vector;
+                let s: Vec<String> = b.size().iter().map(|&v| fmt(v)).collect();
                 xml.push_str(&format!(
                     "    <collision name=\"part{k}\">\n      <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n      \
                      <geometry><box size=\"{}\"/></geometry>\n    </collision>\n",
@@ -605,10 +612,10 @@ const ROUNDING_SLACK: f64 = 2e-5;
 
 /// A box rounded outwards to 0.1 mm, at least 0.1 mm thick.
 fn rounded(b: Bx) -> Bx {
-    let lo = b.lo.map(down);
-    let hi = b.hi.map(up);
-    let hi: [f64; 3] = std::array::from_fn(|i| hi[i].max(lo[i] + 1e-4));
-    Bx { lo, hi }
+    let blo = b.blo.map(down);
+    let bhi = b.bhi.map(up);
+    let bhi: [f64; 3] = std::array::from_fn(|i| bhi[i].max(blo[i] + 1e-4));
+    Bx { blo, bhi, ..b }
 }
 
 /// Samples of the planning group (the other joints at robot.toml's fixed pose, seed 11: not the
@@ -655,11 +662,10 @@ fn items(pieces: &[Piece], cells: &[Vec<Cell>], fixed: &[Vec<Fixed>]) -> Vec<Vec
                 .enumerate()
                 .filter_map(|(c, cell)| {
                     let b = rounded(cell.bx.clone()?);
-                    let h = [0, 1, 2].map(|i| ((b.hi[i] - b.lo[i]) / 2.0) as f32);
+                    let h = b.size().map(|v| (v / 2.0) as f32);
                     Some(Item {
                         cell: Some(c),
-                        pose: piece.frame
-                            * nalgebra::Translation3::from(nalgebra::Vector3::from(b.centre())),
+                        pose: piece.frame * b.pose(),
                         shape: parry3d::shape::SharedShape::cuboid(h[0], h[1], h[2]),
                         radius: b.radius(),
                         volume: b.volume(),
@@ -887,28 +893,127 @@ fn replace_collisions(text: &str, link: &str, xml: &str) -> String {
     .replace(&format!("{head}\n\n"), &format!("{head}\n"))
 }
 
-/// An axis-aligned box in the link frame.
+/// A box enclosing a cell's points: `lo`/`hi` is their axis-aligned box in the piece's frame
+/// (where cuts go); the box itself is `blo`/`bhi` in its own axes, turned by `rot` from the
+/// piece's frame (the identity unless `--oriented` found a smaller turned one).
 #[derive(Clone, Debug)]
 struct Bx {
     lo: [f64; 3],
     hi: [f64; 3],
+    rot: nalgebra::UnitQuaternion<f64>,
+    blo: [f64; 3],
+    bhi: [f64; 3],
 }
 
 impl Bx {
+    /// The box's centre in the piece's frame.
     fn centre(&self) -> [f64; 3] {
-        std::array::from_fn(|i| (self.lo[i] + self.hi[i]) / 2.0)
+        let c = self.rot
+            * nalgebra::Vector3::from(std::array::from_fn::<f64, 3, _>(|i| {
+                (self.blo[i] + self.bhi[i]) / 2.0
+            }));
+        [c.x, c.y, c.z]
+    }
+
+    fn size(&self) -> [f64; 3] {
+        std::array::from_fn(|i| self.bhi[i] - self.blo[i])
     }
 
     fn volume(&self) -> f64 {
-        (0..3).map(|i| (self.hi[i] - self.lo[i]).max(0.0)).product()
+        self.size().iter().map(|v| v.max(0.0)).product()
     }
 
     fn radius(&self) -> f64 {
-        (0..3)
-            .map(|i| ((self.hi[i] - self.lo[i]) / 2.0).powi(2))
+        self.size()
+            .iter()
+            .map(|v| (v / 2.0).powi(2))
             .sum::<f64>()
             .sqrt()
     }
+
+    /// The box's pose in the piece's frame (of a cuboid centred at its origin).
+    fn pose(&self) -> robot::Iso {
+        robot::Iso::from_parts(
+            nalgebra::Translation3::from(nalgebra::Vector3::from(self.centre())),
+            self.rot,
+        )
+    }
+
+    /// Distance from `p` (piece frame) to the box.
+    fn distance(&self, p: &[f64; 3]) -> f64 {
+        let q = self.rot.inverse() * nalgebra::Vector3::from(*p);
+        (0..3)
+            .map(|i| {
+                (self.blo[i] - q[i])
+                    .max(q[i] - self.bhi[i])
+                    .max(0.0)
+                    .powi(2)
+            })
+            .sum::<f64>()
+            .sqrt()
+    }
+}
+
+/// The turns `--oriented` tries for a cell's box: about each axis of the piece's frame, in 5°
+/// steps up to ±40° (a box is the same after 90°).
+fn orientations() -> Vec<nalgebra::UnitQuaternion<f64>> {
+    let mut out = Vec::new();
+    for axis in [
+        nalgebra::Vector3::x_axis(),
+        nalgebra::Vector3::y_axis(),
+        nalgebra::Vector3::z_axis(),
+    ] {
+        for k in (-8..=8).filter(|&k| k != 0) {
+            out.push(nalgebra::UnitQuaternion::from_axis_angle(
+                &axis,
+                f64::from(k) * 5f64.to_radians(),
+            ));
+        }
+    }
+    out
+}
+
+/// The smallest box about `pts` (piece frame): axis-aligned, or with `turns` turned by one of
+/// them when that is at least 3 % smaller.
+fn enclosing(pts: &[[f64; 3]], turns: &[nalgebra::UnitQuaternion<f64>]) -> Bx {
+    let aabb = |f: &dyn Fn(&[f64; 3]) -> [f64; 3]| {
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for p in pts {
+            let q = f(p);
+            for i in 0..3 {
+                lo[i] = lo[i].min(q[i]);
+                hi[i] = hi[i].max(q[i]);
+            }
+        }
+        (lo, hi)
+    };
+    let (lo, hi) = aabb(&|p| *p);
+    let mut best = Bx {
+        lo,
+        hi,
+        rot: nalgebra::UnitQuaternion::identity(),
+        blo: lo,
+        bhi: hi,
+    };
+    let straight = best.volume();
+    for rot in turns {
+        let inv = rot.inverse().to_rotation_matrix();
+        let (blo, bhi) = aabb(&|p| {
+            let q = inv * nalgebra::Vector3::from(*p);
+            [q.x, q.y, q.z]
+        });
+        let b = Bx {
+            lo,
+            hi,
+            rot: *rot,
+            blo,
+            bhi,
+        };
+        if b.volume() < 0.97 * straight && b.volume() < best.volume() {
+            best = b;
+        }
+    }
+    best
 }
 
 /// A cell of the cut: its bounds, the triangles that reach it, the box of the solid inside it.
@@ -925,6 +1030,8 @@ struct Solid<'a> {
     tris: &'a [[[f64; 3]; 3]],
     /// Count cell corners inside the solid (off: boxes enclose the surface only).
     corners: bool,
+    /// The turns a cell's box may take (`--oriented`; none: axis-aligned).
+    turns: Vec<nalgebra::UnitQuaternion<f64>>,
 }
 
 impl Solid<'_> {
@@ -1055,19 +1162,7 @@ fn cell(solid: &Solid, lo: [f64; 3], hi: [f64; 3], cand: Vec<usize>) -> Cell {
             pts.push(p);
         }
     }
-    let bx = (!pts.is_empty()).then(|| {
-        let mut b = Bx {
-            lo: [f64::INFINITY; 3],
-            hi: [f64::NEG_INFINITY; 3],
-        };
-        for p in &pts {
-            for (i, &v) in p.iter().enumerate() {
-                b.lo[i] = b.lo[i].min(v);
-                b.hi[i] = b.hi[i].max(v);
-            }
-        }
-        b
-    });
+    let bx = (!pts.is_empty()).then(|| enclosing(&pts, &solid.turns));
     Cell {
         lo,
         hi,
@@ -1107,12 +1202,6 @@ fn cut_positions(bx: &Bx) -> impl Iterator<Item = (usize, f64)> + '_ {
 /// point off the boxes.
 fn cut_away_from(solid: &Solid, c: &Cell, points: &[[f64; 3]]) -> Option<(f64, usize, f64)> {
     let bx = c.bx.as_ref()?;
-    let to_box = |p: &[f64; 3], b: &Bx| -> f64 {
-        (0..3)
-            .map(|i| (b.lo[i] - p[i]).max(p[i] - b.hi[i]).max(0.0).powi(2))
-            .sum::<f64>()
-            .sqrt()
-    };
     let mut best: Option<(f64, usize, f64)> = None;
     for (ax, at) in cut_positions(bx) {
         let (x, y) = cut(solid, c, ax, at);
@@ -1125,7 +1214,7 @@ fn cut_away_from(solid: &Solid, c: &Cell, points: &[[f64; 3]]) -> Option<(f64, u
             .map(|p| {
                 boxes
                     .iter()
-                    .map(|b| to_box(p, b))
+                    .map(|b| b.distance(p))
                     .fold(f64::INFINITY, f64::min)
             })
             .sum();
