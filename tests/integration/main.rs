@@ -7,6 +7,7 @@ mod bad_input;
 mod collision;
 mod evaluation;
 mod fuzz;
+mod goals;
 mod grasping;
 mod hardening;
 mod kinematics;

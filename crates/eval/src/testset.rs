@@ -109,7 +109,13 @@ pub fn case(
         let deadline = std::time::Instant::now() + std::time::Duration::from_secs(1);
         if filter == GraspFilter::Ik
             || planner
-                .approach_near(&g.pose, &sol.joints, seed, deadline)
+                .approach_near(
+                    &g.pose,
+                    &planner::Approach::straight(planner.options().pregrasp_distance),
+                    &sol.joints,
+                    seed,
+                    deadline,
+                )
                 .is_ok()
         {
             let map = scene.map(sc, false)?;

@@ -4,8 +4,12 @@
 //! For one grasp target (the grasp frame's pose; +z is the approach direction):
 //! 1. IK: up to [`GraspOptions::ik`]`.max_solutions` distinct collision-free solutions, nearest to
 //!    the start first.
+//!    A [`GraspGoal`] with tolerances: IK with bounds (any pose within them), then poses drawn
+//!    within them ([`GraspOptions::tolerance_samples`]).
 //! 2. Approach: walking back from the grasp solution along −z by
-//!    [`GraspOptions::pregrasp_distance`] in small Cartesian steps (IK seeded with the previous
+//!    [`GraspOptions::pregrasp_distance`] (a [`GraspGoal`]: against its approach direction by
+//!    its desired distance, or by fewer steps down to its minimum when blocked) in small
+//!    Cartesian steps (IK seeded with the previous
 //!    step, so the arm stays on one branch), then keeping as few of those configurations as
 //!    possible such that joint-space interpolation between them keeps the hand within
 //!    [`GraspOptions::approach_tolerance`] of the straight line (and the grasp orientation within
@@ -33,6 +37,7 @@ use nalgebra::{Translation3, Vector3};
 use robot::ik::{IkOptions, solve};
 use robot::{CollisionWorld, Environment, Iso, Robot, RobotError, Trajectory};
 
+use crate::goal::{Approach, GoalTolerance, GraspGoal};
 use crate::rrt::{PlanError, PlanOptions, rrt_connect};
 use crate::shortcut::{length, shortcut};
 use crate::timing::{TimingOptions, time_parameterize};
@@ -46,8 +51,12 @@ pub struct GraspOptions {
     /// distinct solutions) when the first finds no collision-free solution; 0 for none. A
     /// target is answered `no_ik` only after both.
     pub ik_retry_attempts: usize,
-    /// Length of the straight final approach (metres).
+    /// Length of the straight final approach (metres) of a target without its own
+    /// [`Approach`] ([`GraspPlanner::plan`]); the approach of every stored trajectory.
     pub pregrasp_distance: f64,
+    /// A goal with tolerances ([`GraspGoal`]): how many poses drawn within them are tried after
+    /// the goal pose itself (each with the first, narrow IK search).
+    pub tolerance_samples: usize,
     /// Cartesian step of the IK walk along the approach (metres).
     pub approach_step: f64,
     /// Largest distance of the hand from the straight approach line (metres).
@@ -84,6 +93,7 @@ impl Default for GraspOptions {
             // server's requests search wider (`retrieval::VerifyOptions`).
             ik_retry_attempts: 0,
             pregrasp_distance: 0.05,
+            tolerance_samples: 16,
             approach_step: 0.005,
             approach_tolerance: 0.001,
             approach_angle_tolerance: 1f64.to_radians(),
@@ -180,8 +190,11 @@ pub struct GraspStats {
 /// A planned grasp.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GraspPlan {
-    /// The grasp pose aimed at (root frame).
+    /// The grasp pose reached (root frame): the goal pose, or one within its tolerances.
     pub target: Iso,
+    /// Length of the approach into it (metres): the desired distance, or less when that was
+    /// blocked (never below the minimum).
+    pub approach_distance: f64,
     /// The pre-grasp configuration (where the trajectory stops before the approach).
     pub pregrasp: Vec<f64>,
     /// Waypoints: start, transit, pre-grasp, approach, grasp.
@@ -321,6 +334,16 @@ impl GraspPlanner {
         self.plan_within(target, seed, self.opts.plan.timeout)
     }
 
+    /// The goal of a bare target: that pose exactly, approached along its +z by
+    /// [`GraspOptions::pregrasp_distance`].
+    pub fn exact_goal(&self, target: &Iso) -> GraspGoal {
+        GraspGoal {
+            pose: *target,
+            tolerance: GoalTolerance::default(),
+            approach: Approach::straight(self.opts.pregrasp_distance),
+        }
+    }
+
     /// [`GraspPlanner::plan`] with its own time budget instead of `plan.timeout` (a caller that
     /// has already spent part of a request's deadline).
     pub fn plan_within(
@@ -329,6 +352,29 @@ impl GraspPlanner {
         seed: u64,
         timeout: Duration,
     ) -> Result<GraspAttempt, GraspPlannerError> {
+        self.plan_goal_within(&self.exact_goal(target), seed, timeout)
+    }
+
+    /// Plans a trajectory to `goal`: its pose, or (when no IK solution of that pose has a free
+    /// approach and transit) one of up to [`GraspOptions::tolerance_samples`] poses drawn within
+    /// its tolerances; the approach along its direction by its desired distance, shortened in
+    /// approach steps down to its minimum when blocked. The wider IK search
+    /// ([`GraspOptions::ik_retry_attempts`]) runs on the goal pose when no pose had a
+    /// collision-free IK solution.
+    pub fn plan_goal_within(
+        &self,
+        goal: &GraspGoal,
+        seed: u64,
+        timeout: Duration,
+    ) -> Result<GraspAttempt, GraspPlannerError> {
+        let target = &goal.pose;
+        goal.tolerance
+            .validate("goal_tolerance")
+            .map_err(|(field, message)| GraspPlannerError::Options { field, message })?;
+        let approach = goal
+            .approach
+            .validated("approach")
+            .map_err(|(field, message)| GraspPlannerError::Options { field, message })?;
         let p = target.translation.vector;
         let r = target.rotation.coords;
         for (i, v) in p.iter().enumerate() {
@@ -340,7 +386,7 @@ impl GraspPlanner {
         let t0 = Instant::now();
         let deadline = timeout;
         let mut stats = GraspStats::default();
-        let result = self.plan_inner(target, seed, t0, timeout, &mut stats);
+        let result = self.plan_goal(goal, &approach, seed, t0, timeout, &mut stats);
         stats.total_time = t0.elapsed();
         // A search cut short by the deadline says so, whichever stage it was in.
         let result = match result {
@@ -354,12 +400,68 @@ impl GraspPlanner {
         Ok(GraspAttempt { result, stats })
     }
 
-    fn plan_inner(
+    /// The goal pose, then poses within the tolerances (narrow IK each), then the wider IK
+    /// search on the goal pose if no pose had a collision-free IK solution. The failure
+    /// reported is the first that got past IK, else `no_ik`.
+    fn plan_goal(
         &self,
-        target: &Iso,
+        goal: &GraspGoal,
+        approach: &Approach,
         seed: u64,
         t0: Instant,
         timeout: Duration,
+        stats: &mut GraspStats,
+    ) -> Result<GraspPlan, GraspFailure> {
+        let targets = goal.tolerance.samples(
+            &goal.pose,
+            self.opts.tolerance_samples,
+            seed.wrapping_add(0x7f4a_7c15),
+        );
+        if targets.len() == 1 {
+            return self.plan_inner(&goal.pose, approach, None, seed, t0, timeout, true, stats);
+        }
+        let bounds = Some(robot::ik::IkBounds {
+            position: goal.tolerance.position,
+            orientation: goal.tolerance.orientation,
+        });
+        let mut failure: Option<GraspFailure> = None;
+        for (i, target) in targets.iter().enumerate() {
+            if i > 0 && t0.elapsed() >= timeout {
+                return Err(GraspFailure::Deadline(timeout));
+            }
+            // The goal pose with its bounds (IK may end anywhere within them); the poses drawn
+            // within them exactly (they spread the IK over the tolerances).
+            let b = if i == 0 { bounds } else { None };
+            match self.plan_inner(target, approach, b, seed, t0, timeout, false, stats) {
+                Ok(p) => return Ok(p),
+                Err(f @ (GraspFailure::Internal(_) | GraspFailure::Deadline(_))) => return Err(f),
+                Err(GraspFailure::NoIk) => {}
+                Err(f) => {
+                    failure.get_or_insert(f);
+                }
+            }
+        }
+        if let Some(f) = failure {
+            return Err(f);
+        }
+        if self.opts.ik_retry_attempts == 0 || t0.elapsed() >= timeout {
+            return Err(GraspFailure::NoIk);
+        }
+        self.plan_inner(&goal.pose, approach, bounds, seed, t0, timeout, true, stats)
+    }
+
+    /// One target pose: IK (with `wider`, the wider search when the narrow one finds nothing),
+    /// then per solution the approach, the transit and the timing.
+    #[allow(clippy::too_many_arguments)]
+    fn plan_inner(
+        &self,
+        target: &Iso,
+        approach_spec: &Approach,
+        bounds: Option<robot::ik::IkBounds>,
+        seed: u64,
+        t0: Instant,
+        timeout: Duration,
+        wider: bool,
         stats: &mut GraspStats,
     ) -> Result<GraspPlan, GraspFailure> {
         let robot = &*self.robot;
@@ -367,6 +469,7 @@ impl GraspPlanner {
         let ik = IkOptions {
             seed,
             deadline: Some(t0 + timeout),
+            bounds,
             ..opts.ik.clone()
         };
         let dist = |q: &[f64]| -> f64 {
@@ -387,7 +490,7 @@ impl GraspPlanner {
         // Nothing from the narrow search: a wider one (random restarts only, its own seed), whose
         // distinct solutions, nearest to the start first, are all there is to try.
         let mut expanded = false;
-        if solutions.is_empty() && opts.ik_retry_attempts > 0 && t0.elapsed() < timeout {
+        if solutions.is_empty() && wider && opts.ik_retry_attempts > 0 && t0.elapsed() < timeout {
             let wider = IkOptions {
                 attempts: opts.ik_retry_attempts,
                 initial: None,
@@ -401,7 +504,7 @@ impl GraspPlanner {
             expanded = true;
         }
         stats.ik_time = t0.elapsed();
-        stats.ik_solutions = solutions.len();
+        stats.ik_solutions += solutions.len();
         if solutions.is_empty() {
             return Err(GraspFailure::NoIk);
         }
@@ -441,9 +544,15 @@ impl GraspPlanner {
             }
             stats.solutions_tried = k;
             let ta = Instant::now();
-            let approach = self.approach_path(target, &sol.joints, stats);
+            // With bounds, IK ends anywhere within them: the approach goes into the pose reached.
+            let reached = if bounds.is_some() {
+                robot.grasp_pose_unchecked(&sol.joints)
+            } else {
+                *target
+            };
+            let approach = self.approach_path(&reached, &sol.joints, approach_spec, stats);
             stats.approach_time += ta.elapsed();
-            let approach = match approach {
+            let (approach, approach_distance) = match approach {
                 Ok(a) => a,
                 Err(reason) => {
                     last_failure = GraspFailure::Approach(reason);
@@ -508,7 +617,8 @@ impl GraspPlanner {
                 .map_err(|e| GraspFailure::Internal(e.to_string()))?;
             stats.timing_time = tt.elapsed();
             return Ok(GraspPlan {
-                target: *target,
+                target: reached,
+                approach_distance,
                 pregrasp,
                 path,
                 pregrasp_index,
@@ -536,10 +646,14 @@ impl GraspPlanner {
     pub fn approach_near(
         &self,
         target: &Iso,
+        approach: &Approach,
         near: &[f64],
         seed: u64,
         deadline: Instant,
-    ) -> Result<(Vec<Vec<f64>>, usize), GraspFailure> {
+    ) -> Result<(Vec<Vec<f64>>, usize, f64), GraspFailure> {
+        let approach = approach
+            .validated("approach")
+            .map_err(|(f, m)| GraspFailure::Internal(format!("{f}: {m}")))?;
         self.robot
             .validate("near", near)
             .map_err(|e| GraspFailure::Internal(e.to_string()))?;
@@ -557,8 +671,8 @@ impl GraspPlanner {
             .next()
             .ok_or(GraspFailure::NoIk)?;
         let mut stats = GraspStats::default();
-        let path = self
-            .approach_path(target, &sol.joints, &mut stats)
+        let (path, distance) = self
+            .approach_path(target, &sol.joints, &approach, &mut stats)
             .map_err(GraspFailure::Approach)?;
         let (free, checks) = self.self_collision_free(&path);
         if !free {
@@ -566,7 +680,7 @@ impl GraspPlanner {
                 "the approach grazes the robot itself between checked states".into(),
             ));
         }
-        Ok((path, stats.collision_checks + checks))
+        Ok((path, stats.collision_checks + checks, distance))
     }
 
     /// A checked transit path from `a` to `b` (both must be free in the transit world): the
@@ -616,22 +730,32 @@ impl GraspPlanner {
         Ok((path, checks + self_checks))
     }
 
-    /// The approach from the pre-grasp configuration to `grasp` (both included), checked.
+    /// The approach from the pre-grasp configuration to `grasp` (both included), checked, and its
+    /// length: the hand moves along `approach.direction` (grasp frame) into `target`, by the
+    /// desired distance or, when that is blocked, by the longest whole number of approach steps
+    /// down to the minimum that is free.
     fn approach_path(
         &self,
         target: &Iso,
         grasp: &[f64],
+        approach: &Approach,
         stats: &mut GraspStats,
-    ) -> Result<Vec<Vec<f64>>, String> {
+    ) -> Result<(Vec<Vec<f64>>, f64), String> {
         let robot = &*self.robot;
         let opts = &self.opts;
-        let d = opts.pregrasp_distance;
+        let d = approach.desired_distance;
         let steps = (d / opts.approach_step).ceil().max(1.0) as usize;
-        let along = |k: usize| -> Iso {
-            target * Translation3::new(0.0, 0.0, -d * k as f64 / steps as f64)
-        };
-        // Walk back from the grasp, each IK seeded with the previous configuration.
+        let back = -approach.direction;
+        let along =
+            |k: usize| -> Iso { target * Translation3::from(back * (d * k as f64 / steps as f64)) };
+        // The fewest steps the approach may be cut to (at least the minimum distance).
+        let min_steps = ((approach.min_distance / d * steps as f64) - 1e-9)
+            .ceil()
+            .clamp(1.0, steps as f64) as usize;
+        // Walk back from the grasp, each IK seeded with the previous configuration, as far as
+        // the desired distance or until IK loses the line.
         let mut chain = vec![grasp.to_vec()];
+        let mut failure = None;
         for k in 1..=steps {
             let prev = chain[k - 1].clone();
             let ik = IkOptions {
@@ -645,10 +769,11 @@ impl GraspPlanner {
                 .into_iter()
                 .next()
             else {
-                return Err(format!(
+                failure = Some(format!(
                     "ik lost the approach line {:.3} m back",
                     d * k as f64 / steps as f64
                 ));
+                break;
             };
             // One branch: a small Cartesian step is a small joint step.
             let jump = sol
@@ -658,22 +783,47 @@ impl GraspPlanner {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
             if jump > 0.2 {
-                return Err(format!("ik jumps {jump:.3} rad along the approach"));
+                failure = Some(format!("ik jumps {jump:.3} rad along the approach"));
+                break;
             }
             chain.push(sol.joints);
         }
-        chain.reverse(); // pre-grasp first
+        let walked = chain.len() - 1;
+        let mut failure = failure.unwrap_or_default();
+        // The longest free approach first.
+        for n in (min_steps..=walked).rev() {
+            match self.approach_prefix(&chain[..=n], &along(n), target, stats) {
+                Ok(path) => return Ok((path, d * n as f64 / steps as f64)),
+                Err(e) => failure = e,
+            }
+        }
+        Err(failure)
+    }
+
+    /// The approach along `chain` (grasp first, one configuration per approach step, the last
+    /// at `pre`): as few of its configurations as the line tolerance allows, pre-grasp first,
+    /// every segment checked, the pre-grasp configuration checked in the transit world.
+    fn approach_prefix(
+        &self,
+        chain: &[Vec<f64>],
+        pre: &Iso,
+        target: &Iso,
+        stats: &mut GraspStats,
+    ) -> Result<Vec<Vec<f64>>, String> {
+        let opts = &self.opts;
+        let chain: Vec<&Vec<f64>> = chain.iter().rev().collect(); // pre-grasp first
+        let steps = chain.len() - 1;
         // Keep as few configurations as the line tolerance allows.
-        let start_p = along(steps).translation.vector;
+        let start_p = pre.translation.vector;
         let end_p = target.translation.vector;
         let mut kept = vec![0usize];
         let mut i = 0;
         while i < steps {
             let mut j = steps;
-            while j > i + 1 && !self.follows_line(&chain[i], &chain[j], &start_p, &end_p, target) {
+            while j > i + 1 && !self.follows_line(chain[i], chain[j], &start_p, &end_p, target) {
                 j -= 1;
             }
-            if j == i + 1 && !self.follows_line(&chain[i], &chain[j], &start_p, &end_p, target) {
+            if j == i + 1 && !self.follows_line(chain[i], chain[j], &start_p, &end_p, target) {
                 return Err("joint interpolation leaves the approach line".into());
             }
             kept.push(j);

@@ -10,12 +10,14 @@
 //! robot, an [`robot::Environment`] and poses; outputs are paths and [`robot::Trajectory`]s.
 
 pub mod escape;
+pub mod goal;
 pub mod grasp;
 pub mod rrt;
 pub mod shortcut;
 pub mod timing;
 
 pub use escape::{Escape, EscapeOptions, StartFix, fix_start};
+pub use goal::{Approach, GoalTolerance, GraspGoal, PoseError};
 pub use grasp::{
     GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspPlannerError,
     GraspStats, SELF_RESOLUTION,

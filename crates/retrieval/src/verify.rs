@@ -12,7 +12,11 @@
 //!    let it through), a new approach to the requested pose is solved by IK starting from the
 //!    stored final configuration and walked back along the approach axis, checked like a planned
 //!    one ([`GraspPlanner::approach_near`]); the stored pre-grasp configuration is linked to the
-//!    new one. Otherwise the stored approach is checked as it is.
+//!    new one. Otherwise the stored approach is checked as it is. "Differs": beyond
+//!    [`VerifyOptions::goal_tolerance`] and the request's own tolerances
+//!    ([`VerifyOptions::tolerance`]), or the request asks for another approach
+//!    ([`VerifyOptions::approach`]: direction or desired distance), which the re-aimed one then
+//!    follows.
 //! 3. **Start state**: the transit starts at the request's start state (the robot's `home` when
 //!    the request has none): the stored first waypoint is replaced by it when they agree within
 //!    [`VerifyOptions::start_tolerance`], else the start is linked to it.
@@ -44,7 +48,8 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use planner::{
-    EscapeOptions, GraspOptions, GraspPlanner, GraspPlannerError, StartFix, TimingOptions,
+    Approach, EscapeOptions, GoalTolerance, GraspGoal, GraspOptions, GraspPlanner,
+    GraspPlannerError, PoseError, StartFix, TimingOptions,
 };
 use robot::{CollisionWorld, Environment, Iso, Robot, Trajectory};
 use scene::VoxelMap;
@@ -78,6 +83,31 @@ pub struct VerifyOptions {
     /// A start the transit margin refuses is escaped first ([`planner::escape`]); `None`
     /// refuses it with the pairs and depths named.
     pub escape: Option<EscapeOptions>,
+    /// The request's goal tolerances (default exact): a stored goal within them is used as it
+    /// is, and planning may end at any pose within them.
+    pub tolerance: GoalTolerance,
+    /// The request's approach (`None`: along the grasp frame's +z by
+    /// `grasp.pregrasp_distance`, as every stored trajectory). A stored approach is used only
+    /// when it is one of these; otherwise the approach is refined.
+    pub approach: Option<Approach>,
+}
+
+impl VerifyOptions {
+    /// The request's approach.
+    pub fn approach(&self) -> Approach {
+        self.approach
+            .unwrap_or_else(|| Approach::straight(self.grasp.pregrasp_distance))
+    }
+
+    /// Whether a stored goal `stored` (approached along +z by the pre-grasp distance) serves
+    /// the requested `goal` as it is: within [`VerifyOptions::goal_tolerance`] or the request's
+    /// tolerances, and with an approach the request admits.
+    fn serves(&self, stored: &Iso, goal: &Iso) -> bool {
+        self.approach()
+            .admits_straight(self.grasp.pregrasp_distance)
+            && (same_goal(stored, goal, self.goal_tolerance)
+                || (!self.tolerance.is_exact() && self.tolerance.accepts(goal, stored, (0.0, 0.0))))
+    }
 }
 
 impl Default for VerifyOptions {
@@ -96,6 +126,8 @@ impl Default for VerifyOptions {
             },
             seed: 0,
             escape: Some(EscapeOptions::default()),
+            tolerance: GoalTolerance::default(),
+            approach: None,
         }
     }
 }
@@ -178,6 +210,21 @@ pub struct Plan {
     pub path: Vec<Vec<f64>>,
     /// The timed trajectory along them.
     pub trajectory: Trajectory,
+    /// The grasp pose the trajectory ends at (FK of its last waypoint).
+    pub reached: robot::Pose,
+    /// How far that is from the requested goal.
+    #[serde(serialize_with = "serialize_pose_error")]
+    pub goal_error: PoseError,
+    /// Length of the approach into it (metres), when the engine checked or made it (`verified`).
+    pub approach_distance: Option<f64>,
+}
+
+fn serialize_pose_error<S: serde::Serializer>(e: &PoseError, s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    let mut st = s.serialize_struct("PoseError", 2)?;
+    st.serialize_field("position", &e.position)?;
+    st.serialize_field("orientation", &e.orientation)?;
+    st.end()
 }
 
 /// Why a request got no trajectory (an outcome, not an error).
@@ -289,7 +336,6 @@ pub struct StartEscape {
 pub struct Engine {
     robot: Arc<Robot>,
     home: Vec<f64>,
-    timing: TimingOptions,
     /// See [`Engine::stored_self_checked`].
     stored_self_checked: bool,
 }
@@ -306,6 +352,7 @@ struct Assembled {
     path: Vec<Vec<f64>>,
     provenance: Provenance,
     start: StartHandling,
+    approach_distance: f64,
 }
 
 impl Engine {
@@ -321,7 +368,6 @@ impl Engine {
         Ok(Engine {
             robot,
             home,
-            timing: TimingOptions::default(),
             stored_self_checked: true,
         })
     }
@@ -383,6 +429,7 @@ impl Engine {
                             offset,
                             false,
                             path,
+                            &verify.grasp.timing,
                             &mut d,
                         )
                         .map(Ok)?
@@ -390,6 +437,19 @@ impl Engine {
                 }
             }
             Mode::Verified => self.verified(index, req, start, opts, verify, t0, &mut d)?,
+        };
+        // Where the trajectory ends, against the requested goal.
+        let result = match result {
+            Ok(mut plan) => {
+                let last = plan.path.last().ok_or_else(|| {
+                    RetrievalError::Internal("an answer without waypoints".into())
+                })?;
+                let reached = self.robot.grasp_pose(last)?;
+                plan.goal_error = PoseError::between(&req.goal, &reached);
+                plan.reached = robot::Pose::from_iso(&reached);
+                Ok(plan)
+            }
+            Err(f) => Err(f),
         };
         d.provenance = result.as_ref().ok().map(|p| p.provenance);
         d.total_time = t0.elapsed();
@@ -484,10 +544,11 @@ impl Engine {
         start_offset: f64,
         checked: bool,
         path: Vec<Vec<f64>>,
+        timing: &TimingOptions,
         d: &mut PlanDiagnostics,
     ) -> Result<Plan, RetrievalError> {
         let tt = Instant::now();
-        let trajectory = planner::time_parameterize(&self.robot, &path, &self.timing)
+        let trajectory = planner::time_parameterize(&self.robot, &path, timing)
             .map_err(|e| RetrievalError::Internal(format!("timing: {e}")))?;
         d.timing_time = tt.elapsed();
         Ok(Plan {
@@ -502,6 +563,9 @@ impl Engine {
             checked,
             path,
             trajectory,
+            reached: a.goal,
+            goal_error: PoseError::default(),
+            approach_distance: None,
         })
     }
 
@@ -511,10 +575,13 @@ impl Engine {
         a: &Answer,
         x: Assembled,
         start: &[f64],
+        timing: &TimingOptions,
         d: &mut PlanDiagnostics,
     ) -> Result<Plan, RetrievalError> {
         let offset = max_difference(start, &a.waypoints[0]);
-        self.finish(a, x.provenance, x.start, offset, true, x.path, d)
+        let mut plan = self.finish(a, x.provenance, x.start, offset, true, x.path, timing, d)?;
+        plan.approach_distance = Some(x.approach_distance);
+        Ok(plan)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -556,7 +623,7 @@ impl Engine {
             let same = a
                 .goal
                 .to_iso("goal")
-                .is_ok_and(|g| same_goal(&g, &req.goal, verify.goal_tolerance));
+                .is_ok_and(|g| verify.serves(&g, &req.goal));
             (!same, a.swept_overlap.unwrap_or(0))
         });
         candidates.truncate(verify.candidates);
@@ -573,7 +640,13 @@ impl Engine {
             ) {
                 Ok(x) => {
                     d.verify_time = tv.elapsed();
-                    return Ok(Ok(self.finish_checked(a, x, start, d)?));
+                    return Ok(Ok(self.finish_checked(
+                        a,
+                        x,
+                        start,
+                        &verify.grasp.timing,
+                        d,
+                    )?));
                 }
                 Err((reason, can_repair)) => {
                     if can_repair {
@@ -598,7 +671,13 @@ impl Engine {
             ) {
                 Ok(x) => {
                     d.repair_time = tr.elapsed();
-                    return Ok(Ok(self.finish_checked(a, x, start, d)?));
+                    return Ok(Ok(self.finish_checked(
+                        a,
+                        x,
+                        start,
+                        &verify.grasp.timing,
+                        d,
+                    )?));
                 }
                 Err((reason, _)) => d.rejected.push(Rejection {
                     entry: a.entry,
@@ -611,7 +690,17 @@ impl Engine {
         // Nothing stored is usable: plan from scratch in the time left.
         let tp = Instant::now();
         let left = deadline.saturating_duration_since(tp);
-        let attempt = planner.plan_within(&req.goal, verify.seed, left);
+        let goal = GraspGoal {
+            pose: req.goal,
+            tolerance: verify.tolerance,
+            approach: verify.approach(),
+        };
+        let attempt = match planner.plan_goal_within(&goal, verify.seed, left) {
+            Err(GraspPlannerError::Options { field, message }) => {
+                return Err(RetrievalError::Invalid { field, message });
+            }
+            a => a,
+        };
         d.plan_time = tp.elapsed();
         let attempt = match attempt {
             Ok(a) => a,
@@ -635,6 +724,9 @@ impl Engine {
                 checked: true,
                 path: p.path,
                 trajectory: p.trajectory,
+                reached: robot::Pose::from_iso(&p.target),
+                goal_error: PoseError::default(),
+                approach_distance: Some(p.approach_distance),
             })),
             Err(f) => Ok(Err(Failure::NoSolution {
                 planner: f.code(),
@@ -669,12 +761,13 @@ impl Engine {
         let ip = pregrasp_index(robot, p, g.pregrasp_distance);
         // The approach: stored, or re-aimed at the requested pose.
         let stored_goal = a.goal.to_iso("goal").map_err(|e| (e.to_string(), false))?;
-        let same_goal = same_goal(&stored_goal, &req.goal, verify.goal_tolerance);
+        let same_goal = verify.serves(&stored_goal, &req.goal);
         let approach_world = planner.approach_world();
         let transit_world = planner.transit_world();
         let mut s = transit_world.scratch();
         let offset = max_difference(start, &p[0]);
         let start_link = offset > verify.start_tolerance;
+        let mut approach_distance = g.pregrasp_distance;
         let approach: Vec<Vec<f64>> = if same_goal {
             let mut stored = p[ip..].to_vec();
             if ip == 0 && !start_link {
@@ -699,9 +792,10 @@ impl Engine {
             stored
         } else {
             let last = &p[p.len() - 1];
-            match planner.approach_near(&req.goal, last, seed, deadline) {
-                Ok((ap, checks)) => {
+            match planner.approach_near(&req.goal, &verify.approach(), last, seed, deadline) {
+                Ok((ap, checks, distance)) => {
                     d.collision_checks += checks;
+                    approach_distance = distance;
                     ap
                 }
                 Err(f) => return Err((format!("refinement: {f}"), false)),
@@ -760,6 +854,7 @@ impl Engine {
                 path: join(transit, &approach),
                 provenance,
                 start: handling,
+                approach_distance,
             });
         }
         let stored_bad = bad.iter().any(|&i| kinds[i] == Segment::Stored);
@@ -820,6 +915,7 @@ impl Engine {
             path: join(out, &approach),
             provenance,
             start: handling,
+            approach_distance,
         })
     }
 }

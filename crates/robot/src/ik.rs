@@ -7,6 +7,11 @@
 //! 0.1°). Up to [`IkOptions::max_solutions`] solutions are returned, pairwise distinct by more than
 //! [`IkOptions::distinct_threshold`] in some joint; optionally only collision-free ones.
 //!
+//! With [`IkOptions::bounds`] (a goal with tolerances, like TRAC-IK's bounds), the error is
+//! only what lies outside them — the position error beyond a sphere, each component of the
+//! rotation vector (target frame) beyond its axis tolerance —, so a solution is any
+//! configuration whose pose is within the tolerances (to the accepted errors above).
+//!
 //! # Performance
 //! One iteration is a group forward kinematics, a 6 × 7 Jacobian and a 6 × 6 Cholesky solve; a
 //! restart typically converges in 10–30 iterations. See `docs/PERFORMANCE.md`.
@@ -43,6 +48,18 @@ pub struct IkOptions {
     /// Optional deadline: no new start begins after it (a start in progress finishes, which takes
     /// at most `iterations` steps).
     pub deadline: Option<std::time::Instant>,
+    /// Optional tolerances of the target: any pose within them is a solution.
+    pub bounds: Option<IkBounds>,
+}
+
+/// Tolerances of an IK target.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct IkBounds {
+    /// Radius of the sphere about the target position (metres).
+    pub position: f64,
+    /// Largest absolute component of the rotation vector from the target orientation to the
+    /// solution's, in the target frame, per axis (radians).
+    pub orientation: [f64; 3],
 }
 
 impl Default for IkOptions {
@@ -57,6 +74,7 @@ impl Default for IkOptions {
             seed: 0,
             initial: None,
             deadline: None,
+            bounds: None,
         }
     }
 }
@@ -104,7 +122,7 @@ pub fn solve(
             (Some(init), 0) => init.clone(),
             _ => robot.random_configuration(&mut rng),
         };
-        let Some(sol) = ws.descend(robot, target, start, opts) else {
+        let Some(sol) = ws.descend(robot, target, start, opts, opts.bounds.as_ref()) else {
             continue;
         };
         if solutions.iter().any(|s| {
@@ -142,12 +160,35 @@ impl Workspace {
         }
     }
 
-    fn error(&mut self, robot: &Robot, target: &Iso, q: &[f64]) -> Vector6<f64> {
+    fn error(
+        &mut self,
+        robot: &Robot,
+        target: &Iso,
+        q: &[f64],
+        bounds: Option<&IkBounds>,
+    ) -> Vector6<f64> {
         let chain = robot.chain();
         chain.frames_into(q, &mut self.frames);
         let tip = chain.link_pose(&self.frames, robot.group().tip_link);
-        let dp = target.translation.vector - tip.translation.vector;
-        let dr = (target.rotation * tip.rotation.inverse()).scaled_axis();
+        let mut dp = target.translation.vector - tip.translation.vector;
+        let Some(b) = bounds else {
+            let dr = (target.rotation * tip.rotation.inverse()).scaled_axis();
+            return Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z);
+        };
+        // Only what lies outside the tolerances: the position beyond the sphere, each
+        // rotation-vector component (target frame) beyond its bound. `R_t · R_tipᵀ` is
+        // `R_t exp(−v) R_tᵀ` for `v` = log(R_tᵀ R_tip), so its rotation vector is `−R_t v`.
+        let n = dp.norm();
+        dp *= if n > b.position {
+            (n - b.position) / n
+        } else {
+            0.0
+        };
+        let v = (target.rotation.inverse() * tip.rotation).scaled_axis();
+        let outside = nalgebra::Vector3::from_fn(|i, _| {
+            v[i].signum() * (v[i].abs() - b.orientation[i]).max(0.0)
+        });
+        let dr = -(target.rotation * outside);
         Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z)
     }
 
@@ -162,11 +203,12 @@ impl Workspace {
         target: &Iso,
         mut q: Vec<f64>,
         opts: &IkOptions,
+        bounds: Option<&IkBounds>,
     ) -> Option<IkSolution> {
         let limits = &robot.group().limits;
         let n = q.len();
         let mut lambda = 1e-3;
-        let mut e = self.error(robot, target, &q);
+        let mut e = self.error(robot, target, &q, bounds);
         let mut cost = Self::cost(&e);
         let w = Vector6::new(
             1.0,
@@ -218,7 +260,7 @@ impl Workspace {
                 for k in 0..n {
                     trial[k] = (q[k] + scale * dq[k]).clamp(limits[k].lower, limits[k].upper);
                 }
-                let et = self.error(robot, target, &trial);
+                let et = self.error(robot, target, &trial, bounds);
                 let ct = Self::cost(&et);
                 if ct < cost {
                     q.copy_from_slice(&trial);

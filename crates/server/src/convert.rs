@@ -42,6 +42,63 @@ pub struct Prepared {
     /// Values of joints outside the planning group (`robot_state`): index in the request,
     /// name, value.
     pub other_joints: Vec<(usize, String, f64)>,
+    /// The goal tolerances (`goal_tolerance`), validated.
+    pub tolerance: Option<planner::GoalTolerance>,
+    /// The approach (`pre_grasp_approach`), validated, its direction normalised.
+    pub approach: Option<planner::Approach>,
+    /// `max_velocity_scaling_factor` and `max_acceleration_scaling_factor` (default 1).
+    pub scaling: (f64, f64),
+}
+
+/// A scaling factor: in (0, 1], 1 when absent.
+fn scaling_factor(field: &str, v: Option<f64>) -> Result<f64, ApiError> {
+    match v {
+        None => Ok(1.0),
+        Some(x) if x > 0.0 && x <= 1.0 => Ok(x),
+        Some(x) => Err(ApiError::invalid(
+            field,
+            format!("must be in (0, 1], got {x}"),
+        )),
+    }
+}
+
+/// The goal tolerances and approach of a request, validated.
+#[allow(clippy::type_complexity)]
+fn goal_options(
+    r: &PlanRequest,
+) -> Result<(Option<planner::GoalTolerance>, Option<planner::Approach>), ApiError> {
+    let tolerance = r
+        .goal_tolerance
+        .as_ref()
+        .map(|t| {
+            let o = &t.orientation;
+            let g = planner::GoalTolerance {
+                position: t.position,
+                orientation: [
+                    o.absolute_x_axis_tolerance,
+                    o.absolute_y_axis_tolerance,
+                    o.absolute_z_axis_tolerance,
+                ],
+            };
+            g.validate("goal_tolerance")
+                .map(|()| g)
+                .map_err(|(f, m)| ApiError::invalid(f, m))
+        })
+        .transpose()?;
+    let approach = r
+        .pre_grasp_approach
+        .as_ref()
+        .map(|a| {
+            planner::Approach {
+                direction: nalgebra::Vector3::new(a.direction.x, a.direction.y, a.direction.z),
+                desired_distance: a.desired_distance,
+                min_distance: a.min_distance,
+            }
+            .validated("pre_grasp_approach")
+            .map_err(|(f, m)| ApiError::invalid(f, m))
+        })
+        .transpose()?;
+    Ok((tolerance, approach))
 }
 
 /// How far outside its joint's limits a start value may be and still be moved onto the limit
@@ -243,6 +300,14 @@ pub fn scene_inputs(
 /// Validates a plan request and builds the engine's inputs.
 pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
     let goal = pose(&r.goal, "goal")?;
+    let (tolerance, approach) = goal_options(r)?;
+    let scaling = (
+        scaling_factor("max_velocity_scaling_factor", r.max_velocity_scaling_factor)?,
+        scaling_factor(
+            "max_acceleration_scaling_factor",
+            r.max_acceleration_scaling_factor,
+        )?,
+    );
     // The robot state: the group's joints are the start (when `start` is absent), the others
     // the robot's pose for this request.
     let mut other_joints = Vec::new();
@@ -337,6 +402,9 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         start_clamped,
         fix_start_state: r.fix_start_state.unwrap_or(true),
         other_joints,
+        tolerance,
+        approach,
+        scaling,
     })
 }
 
@@ -368,6 +436,16 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
             ordinal: p.ordinal.map(u32::from),
             similarity: p.similarity,
             checked: p.checked,
+            reached_pose: Some(rest_pose(&p.reached)),
+            goal_error: Some(rest::GoalError {
+                position: p.goal_error.position,
+                orientation: rest::Vector3 {
+                    x: p.goal_error.orientation[0],
+                    y: p.goal_error.orientation[1],
+                    z: p.goal_error.orientation[2],
+                },
+            }),
+            approach_distance: p.approach_distance,
             diagnostics,
         },
         Err(f) => {
@@ -388,6 +466,9 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
                 ordinal: None,
                 similarity: None,
                 checked: false,
+                reached_pose: None,
+                goal_error: None,
+                approach_distance: None,
                 diagnostics,
             }
         }

@@ -150,15 +150,28 @@ pub fn plan_blocking(
 ) -> Result<PlanResponse, ApiError> {
     let p = crate::convert::prepare(&st.scenario, &st.robot, req)?;
     let index = st.index.read();
-    let opts = QueryOptions {
+    let mut opts = QueryOptions {
         mode: p.mode,
         ..QueryOptions::default()
     };
+    if let Some(t) = &p.tolerance {
+        opts.pose = pose_filter(p.mode, t, opts.pose);
+    }
     let defaults = VerifyOptions::default();
     let verify = VerifyOptions {
         seed: p.seed,
         deadline,
         escape: defaults.escape.clone().filter(|_| p.fix_start_state),
+        tolerance: p.tolerance.unwrap_or_default(),
+        approach: p.approach,
+        grasp: planner::GraspOptions {
+            timing: planner::TimingOptions {
+                velocity_scale: p.scaling.0,
+                acceleration_scale: p.scaling.1,
+                ..defaults.grasp.timing.clone()
+            },
+            ..defaults.grasp.clone()
+        },
         ..defaults
     };
     let request = Request {
@@ -204,6 +217,29 @@ pub fn plan_blocking(
         response.diagnostics["start_clamped"] = true.into();
     }
     Ok(response)
+}
+
+/// The index's pose filter for a request with goal tolerances: in modes `paper` and `swept`
+/// (which return a stored path as it is) the tolerances — the position tolerance and the largest
+/// axis tolerance as the filter's angle —; in mode `verified` (which re-aims a stored approach
+/// at the requested pose) whichever of them and the default filter is wider.
+fn pose_filter(
+    mode: retrieval::Mode,
+    t: &planner::GoalTolerance,
+    default: retrieval::PoseFilter,
+) -> retrieval::PoseFilter {
+    // The filter's comparisons are strict; a tolerance includes its bound.
+    let own = retrieval::PoseFilter {
+        distance: t.position + 1e-9,
+        angle: t.orientation.iter().copied().fold(0.0, f64::max) + 1e-9,
+    };
+    match mode {
+        retrieval::Mode::Paper | retrieval::Mode::Swept => own,
+        retrieval::Mode::Verified => retrieval::PoseFilter {
+            distance: own.distance.max(default.distance),
+            angle: own.angle.max(default.angle),
+        },
+    }
 }
 
 /// Operator statistics: the index, the follower, the store (entries per tile, jobs, feedback),

@@ -167,6 +167,29 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
                     },
                 }
             }),
+            goal_tolerance: r.goal_tolerance.map(|t| {
+                let o = t.orientation.unwrap_or_default();
+                rest::GoalTolerance {
+                    position: t.position,
+                    orientation: rest::OrientationTolerance {
+                        absolute_x_axis_tolerance: o.absolute_x_axis_tolerance,
+                        absolute_y_axis_tolerance: o.absolute_y_axis_tolerance,
+                        absolute_z_axis_tolerance: o.absolute_z_axis_tolerance,
+                    },
+                }
+            }),
+            pre_grasp_approach: r
+                .pre_grasp_approach
+                .map(|a| -> Result<_, ApiError> {
+                    Ok(rest::GripperTranslation {
+                        direction: required(a.direction, "pre_grasp_approach.direction")?.into(),
+                        desired_distance: a.desired_distance,
+                        min_distance: a.min_distance,
+                    })
+                })
+                .transpose()?,
+            max_velocity_scaling_factor: r.max_velocity_scaling_factor,
+            max_acceleration_scaling_factor: r.max_acceleration_scaling_factor,
         })
     }
 }
@@ -193,6 +216,21 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
                     position: s.joint_state.position,
                 }),
             }),
+            goal_tolerance: r.goal_tolerance.map(|t| pb::GoalTolerance {
+                position: t.position,
+                orientation: Some(pb::OrientationTolerance {
+                    absolute_x_axis_tolerance: t.orientation.absolute_x_axis_tolerance,
+                    absolute_y_axis_tolerance: t.orientation.absolute_y_axis_tolerance,
+                    absolute_z_axis_tolerance: t.orientation.absolute_z_axis_tolerance,
+                }),
+            }),
+            pre_grasp_approach: r.pre_grasp_approach.map(|a| pb::GripperTranslation {
+                direction: Some(a.direction.into()),
+                desired_distance: a.desired_distance,
+                min_distance: a.min_distance,
+            }),
+            max_velocity_scaling_factor: r.max_velocity_scaling_factor,
+            max_acceleration_scaling_factor: r.max_acceleration_scaling_factor,
         }
     }
 }
@@ -248,6 +286,12 @@ impl From<rest::PlanResponse> for pb::PlanResponse {
             similarity: r.similarity.unwrap_or(0.0),
             checked: r.checked,
             diagnostics_json: r.diagnostics.to_string(),
+            reached_pose: r.reached_pose.map(Into::into),
+            goal_error: r.goal_error.map(|e| pb::GoalError {
+                position: e.position,
+                orientation: Some(e.orientation.into()),
+            }),
+            approach_distance: r.approach_distance,
         }
     }
 }
@@ -268,6 +312,14 @@ impl From<pb::PlanResponse> for rest::PlanResponse {
             ordinal: (ok && r.entry != 0).then_some(r.ordinal),
             similarity: (ok && r.entry != 0).then_some(r.similarity),
             checked: r.checked,
+            reached_pose: r
+                .reached_pose
+                .and_then(|p| pose(Some(p), "reached_pose").ok()),
+            goal_error: r.goal_error.map(|e| rest::GoalError {
+                position: e.position,
+                orientation: e.orientation.unwrap_or_default().into(),
+            }),
+            approach_distance: r.approach_distance,
             diagnostics: serde_json::from_str(&r.diagnostics_json)
                 .unwrap_or(serde_json::Value::Null),
         }

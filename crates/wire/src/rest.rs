@@ -151,6 +151,73 @@ pub struct PlanRequest {
     /// pose —, and, when `start` is absent, the group's joints as the start state.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub robot_state: Option<RobotState>,
+    /// How close to `goal` the trajectory must end (MoveIt's goal constraints); default exact.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_tolerance: Option<GoalTolerance>,
+    /// The straight approach into the grasp (moveit_msgs/Grasp's `pre_grasp_approach`);
+    /// default along the grasp frame's +z by 5 cm, as every stored trajectory.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pre_grasp_approach: Option<GripperTranslation>,
+    /// Fraction of every joint's velocity limit the trajectory may use, in (0, 1] (MoveIt's
+    /// MotionPlanRequest); default 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_velocity_scaling_factor: Option<f64>,
+    /// Fraction of every joint's acceleration limit, in (0, 1]; default 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_acceleration_scaling_factor: Option<f64>,
+}
+
+/// Goal tolerances: a sphere about the goal position and, like moveit_msgs/OrientationConstraint
+/// with parameterization ROTATION_VECTOR, the largest rotation-vector component about each axis
+/// of the goal frame (a grasp that may turn freely about its approach axis: z = π).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalTolerance {
+    /// Metres (default 0).
+    #[serde(default)]
+    pub position: f64,
+    /// Radians per axis (default 0).
+    #[serde(default)]
+    pub orientation: OrientationTolerance,
+}
+
+/// The axis tolerances of moveit_msgs/OrientationConstraint (radians, each in [0, π]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrientationTolerance {
+    /// About the goal frame's x axis.
+    #[serde(default)]
+    pub absolute_x_axis_tolerance: f64,
+    /// About its y axis.
+    #[serde(default)]
+    pub absolute_y_axis_tolerance: f64,
+    /// About its z axis.
+    #[serde(default)]
+    pub absolute_z_axis_tolerance: f64,
+}
+
+/// moveit_msgs/GripperTranslation: the hand moves along `direction` (in the grasp frame) by
+/// `desired_distance`, or by less when that is blocked, but not by less than `min_distance`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GripperTranslation {
+    /// Direction of the motion in the grasp frame (normalised by the server).
+    pub direction: Vector3,
+    /// Metres.
+    pub desired_distance: f64,
+    /// Metres, at most `desired_distance`.
+    pub min_distance: f64,
+}
+
+/// How far the reached pose is from the goal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalError {
+    /// Distance between the positions (metres).
+    pub position: f64,
+    /// The rotation vector from the goal orientation to the reached one, in the goal frame
+    /// (radians; compare each component with its axis tolerance).
+    pub orientation: Vector3,
 }
 
 impl PlanRequest {
@@ -166,6 +233,10 @@ impl PlanRequest {
             deadline: None,
             fix_start_state: None,
             robot_state: None,
+            goal_tolerance: None,
+            pre_grasp_approach: None,
+            max_velocity_scaling_factor: None,
+            max_acceleration_scaling_factor: None,
         }
     }
 }
@@ -246,6 +317,16 @@ pub struct PlanResponse {
     pub similarity: Option<f64>,
     /// Whether the trajectory was checked against the request's scene.
     pub checked: bool,
+    /// The grasp pose the trajectory ends at (on success).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reached_pose: Option<Pose>,
+    /// How far that is from the requested goal (on success).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_error: Option<GoalError>,
+    /// Length of the approach into the grasp (metres; mode `verified`): the desired distance, or
+    /// less when that was blocked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub approach_distance: Option<f64>,
     /// The retrieval engine's diagnostics: mode, candidate counts per stage, per-stage times
     /// (seconds), rejected candidates.
     pub diagnostics: serde_json::Value,

@@ -1,0 +1,373 @@
+//! Goals as MoveIt states them (issue 15, part 1): goal tolerances, the approach per request
+//! (direction, desired and minimum distance, shortened when blocked), velocity and acceleration
+//! scaling factors, the reached pose and its error in the answer, old-format requests, and bad
+//! values named by field — over REST and gRPC against the real server.
+
+use std::sync::Arc;
+
+use client::Client;
+use robot::ik::{IkBounds, IkOptions, solve};
+use robot::{Iso, Robot};
+use wire::ErrorCode;
+use wire::rest::{self, PlanRequest};
+
+use crate::server::{example_request, fresh_dir, start};
+
+fn iso(p: &rest::Pose) -> Iso {
+    server::convert::pose(p, "pose").unwrap()
+}
+
+fn rest_iso(p: &Iso) -> rest::Pose {
+    server::convert::rest_pose(&robot::Pose::from_iso(p))
+}
+
+/// Every point within the scaled limits (1e-9 relative slack for rounding).
+fn within_scaled_limits(robot: &Robot, t: &rest::JointTrajectory, v: f64, a: f64) -> bool {
+    let limits = &robot.group().limits;
+    t.points.iter().all(|p| {
+        p.velocities
+            .iter()
+            .zip(limits)
+            .all(|(x, l)| x.abs() <= v * l.velocity * (1.0 + 1e-9))
+            && p.accelerations
+                .iter()
+                .zip(limits)
+                .all(|(x, l)| x.abs() <= a * l.acceleration.unwrap() * (1.0 + 1e-9))
+    })
+}
+
+fn duration(t: &rest::JointTrajectory) -> f64 {
+    t.points.last().unwrap().time_from_start
+}
+
+/// The answer's reached pose is the FK of its last point, and its error is measured from the
+/// goal: position and rotation vector.
+fn check_reached(robot: &Robot, goal: &Iso, r: &rest::PlanResponse) -> planner::PoseError {
+    let t = r.trajectory.as_ref().unwrap();
+    let fk = robot
+        .grasp_pose(&t.points.last().unwrap().positions)
+        .unwrap();
+    let reached = iso(r.reached_pose.as_ref().expect("reached_pose on success"));
+    assert!((fk.translation.vector - reached.translation.vector).norm() < 1e-6);
+    assert!(fk.rotation.angle_to(&reached.rotation) < 1e-6);
+    let e = planner::PoseError::between(goal, &fk);
+    let said = r.goal_error.as_ref().expect("goal_error on success");
+    assert!((said.position - e.position).abs() < 1e-6, "{said:?} {e:?}");
+    let o = [said.orientation.x, said.orientation.y, said.orientation.z];
+    assert!((0..3).all(|i| (o[i] - e.orientation[i]).abs() < 1e-6));
+    e
+}
+
+/// The hand's last stretch: from the point where it is `distance` from the end (within 1 mm),
+/// the displacement to the end in the reached grasp frame, and the largest distance of the hand
+/// from that straight line over the stretch's points.
+fn last_stretch(
+    robot: &Robot,
+    t: &rest::JointTrajectory,
+    distance: f64,
+) -> (nalgebra::Vector3<f64>, f64) {
+    let poses: Vec<Iso> = t
+        .points
+        .iter()
+        .map(|p| robot.grasp_pose(&p.positions).unwrap())
+        .collect();
+    let end = *poses.last().unwrap();
+    let i = poses
+        .iter()
+        .rposition(|p| (p.translation.vector - end.translation.vector).norm() >= distance - 1e-3)
+        .expect("a point the approach distance away");
+    let d = end.translation.vector - poses[i].translation.vector;
+    let axis = d.normalize();
+    let off = poses[i..]
+        .iter()
+        .map(|p| {
+            let r = p.translation.vector - poses[i].translation.vector;
+            (r - axis * r.dot(&axis)).norm()
+        })
+        .fold(0.0, f64::max);
+    (end.rotation.inverse() * d, off)
+}
+
+#[test]
+fn bounded_ik_ends_anywhere_within_the_tolerances() {
+    use rand::SeedableRng;
+    let robot = Robot::hiro(&aad_tests::assets()).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15_001);
+    let bounds = IkBounds {
+        position: 0.03,
+        orientation: [0.02, 0.02, 0.6],
+    };
+    let mut found = 0;
+    for _ in 0..20 {
+        let q = robot.random_configuration(&mut rng);
+        let p = robot.grasp_pose(&q).unwrap();
+        // 2.5 cm away and turned 0.5 rad about the grasp axis: within the bounds of a pose the
+        // arm reaches (q itself is a solution).
+        let dir = nalgebra::Vector3::new(0.3, -0.5, 0.8).normalize();
+        let target = Iso::from_parts(
+            nalgebra::Translation3::from(p.translation.vector + dir * 0.025),
+            p.rotation * nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::z() * 0.5),
+        );
+        let opts = IkOptions {
+            bounds: Some(bounds),
+            initial: Some(q.clone()),
+            ..IkOptions::default()
+        };
+        let sols = solve(&robot, &target, &opts, None).unwrap();
+        let Some(s) = sols.first() else { continue };
+        found += 1;
+        let e = planner::PoseError::between(&target, &robot.grasp_pose(&s.joints).unwrap());
+        assert!(e.position <= 0.03 + 1e-4, "{e:?}");
+        for i in 0..3 {
+            assert!(
+                e.orientation[i].abs() <= bounds.orientation[i] + 0.1f64.to_radians(),
+                "{e:?}"
+            );
+        }
+    }
+    // Started at a configuration inside the bounds, the descent is done at once.
+    assert_eq!(found, 20);
+}
+
+#[test]
+fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let req = example_request();
+    let goal = iso(&req.goal);
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 1,
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = start(&fresh_dir("goals"), config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+
+        // An old-format request: as before, now with the reached pose and its error.
+        let plain = http.plan(&req).await.unwrap();
+        assert_eq!(plain.outcome.name, "SUCCESS", "{:?}", plain.outcome);
+        let e = check_reached(&robot, &goal, &plain);
+        assert!(e.position < 1e-3, "{e:?}");
+        assert_eq!(plain.approach_distance, Some(0.05));
+        let unscaled = plain.trajectory.clone().unwrap();
+        assert!(within_scaled_limits(&robot, &unscaled, 1.0, 1.0));
+
+        // Scaling factors: every point within the scaled limits, in every mode.
+        for mode in [rest::Mode::Verified, rest::Mode::Paper] {
+            let r = http
+                .plan(&PlanRequest {
+                    mode: Some(mode),
+                    max_velocity_scaling_factor: Some(0.25),
+                    max_acceleration_scaling_factor: Some(0.5),
+                    ..req.clone()
+                })
+                .await
+                .unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS", "{mode:?}: {:?}", r.outcome);
+            let t = r.trajectory.unwrap();
+            assert!(within_scaled_limits(&robot, &t, 0.25, 0.5), "{mode:?}");
+            assert!(
+                duration(&t) > 1.3 * duration(&unscaled),
+                "{mode:?}: {} s against {} s unscaled",
+                duration(&t),
+                duration(&unscaled)
+            );
+        }
+
+        // A goal beyond the arm's reach: refused exactly, reached within a position tolerance.
+        // Pushed out from the shoulder until this test's own IK (no collisions) finds nothing.
+        let shoulder = robot.fk(robot.named_pose("home").unwrap()).unwrap()
+            [robot.model().link_id("LARM_JOINT0_Link").unwrap()]
+        .translation
+        .vector;
+        // Horizontally: the goal is just above the table.
+        let mut out = goal.translation.vector - shoulder;
+        out.z = 0.0;
+        let out = out.normalize();
+        let unreachable = |t: f64| {
+            let target = Iso::from_parts(
+                nalgebra::Translation3::from(goal.translation.vector + out * t),
+                goal.rotation,
+            );
+            let opts = IkOptions {
+                attempts: 256,
+                ..IkOptions::default()
+            };
+            solve(&robot, &target, &opts, None).unwrap().is_empty()
+        };
+        let t = (1..60)
+            .map(|k| f64::from(k) * 0.005)
+            .find(|&t| unreachable(t))
+            .expect("the reach ends within 30 cm");
+        let far = Iso::from_parts(
+            nalgebra::Translation3::from(goal.translation.vector + out * (t + 0.01)),
+            goal.rotation,
+        );
+        let far_req = PlanRequest {
+            goal: rest_iso(&far),
+            // The goal object stays where the original goal is; this goal is elsewhere.
+            goal_object: None,
+            ..req.clone()
+        };
+        let exact = http.plan(&far_req).await.unwrap();
+        assert_eq!(exact.outcome.name, "NO_IK_SOLUTION", "{:?}", exact.outcome);
+        let tolerant = PlanRequest {
+            goal_tolerance: Some(rest::GoalTolerance {
+                position: 0.03,
+                orientation: rest::OrientationTolerance::default(),
+            }),
+            ..far_req.clone()
+        };
+        for c in [&http, &grpc] {
+            let r = c.plan(&tolerant).await.unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+            let e = check_reached(&robot, &far, &r);
+            assert!(
+                e.position <= 0.03 + 1e-4 && e.position > 0.005,
+                "reached {e:?} of a goal {:.0} mm beyond the reach",
+                10.0 + 0.0
+            );
+            assert!(e.orientation.iter().all(|a| a.abs() < 0.1f64.to_radians()));
+            assert!(crate::server::free_at_1mm(
+                &robot,
+                &far_req,
+                r.trajectory.as_ref().unwrap()
+            ));
+        }
+
+        // The approach: a tilted direction, followed in a straight line.
+        let dir = nalgebra::Vector3::new(0.2, 0.0, 1.0).normalize();
+        let tilted = PlanRequest {
+            pre_grasp_approach: Some(rest::GripperTranslation {
+                direction: rest::Vector3 {
+                    x: 0.2,
+                    y: 0.0,
+                    z: 1.0,
+                },
+                desired_distance: 0.06,
+                min_distance: 0.04,
+            }),
+            ..req.clone()
+        };
+        let r = http.plan(&tilted).await.unwrap();
+        let d = r.approach_distance.unwrap();
+        assert!((0.04 - 1e-9..=0.06 + 1e-9).contains(&d), "{d}");
+        let (moved, off) = last_stretch(&robot, r.trajectory.as_ref().unwrap(), d);
+        assert!(
+            moved.normalize().angle(&dir) < 2f64.to_radians(),
+            "the hand came in along {moved:?}, not {dir:?}"
+        );
+        assert!(off < 1.5e-3, "{off} m off the line");
+        assert!(crate::server::free_at_1mm(
+            &robot,
+            &tilted,
+            r.trajectory.as_ref().unwrap()
+        ));
+
+        // A long approach: blocked at its desired distance (the arm folds into the body or IK
+        // loses the line), planned shortened when a minimum allows it.
+        let approach = |desired: f64, min: f64| PlanRequest {
+            pre_grasp_approach: Some(rest::GripperTranslation {
+                direction: rest::Vector3 {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 1.0,
+                },
+                desired_distance: desired,
+                min_distance: min,
+            }),
+            ..req.clone()
+        };
+        let mut blocked = None;
+        for desired in [0.2, 0.3, 0.4, 0.5] {
+            let r = http.plan(&approach(desired, desired)).await.unwrap();
+            if r.outcome.name != "SUCCESS" {
+                println!(
+                    "{desired} m approach required: {} ({})",
+                    r.outcome.name, r.outcome.message
+                );
+                blocked = Some(desired);
+                break;
+            }
+        }
+        let desired = blocked.expect("an approach of up to 50 cm that is blocked");
+        let r = http.plan(&approach(desired, 0.02)).await.unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let d = r.approach_distance.unwrap();
+        assert!(d >= 0.02 - 1e-9 && d < desired, "{d}");
+        println!("{desired} m desired, 2 cm minimum: {d:.3} m");
+        let (moved, off) = last_stretch(&robot, r.trajectory.as_ref().unwrap(), d);
+        assert!(moved.normalize().angle(&nalgebra::Vector3::z()) < 2f64.to_radians());
+        assert!((moved.norm() - d).abs() < 2e-3, "{moved:?} against {d}");
+        assert!(off < 1.5e-3, "{off} m off the line");
+
+        // Bad values name their field, over both transports.
+        let bad: Vec<(PlanRequest, &str)> = vec![
+            (
+                PlanRequest {
+                    goal_tolerance: Some(rest::GoalTolerance {
+                        position: -0.01,
+                        orientation: rest::OrientationTolerance::default(),
+                    }),
+                    ..req.clone()
+                },
+                "goal_tolerance.position",
+            ),
+            (
+                PlanRequest {
+                    goal_tolerance: Some(rest::GoalTolerance {
+                        position: 0.0,
+                        orientation: rest::OrientationTolerance {
+                            absolute_z_axis_tolerance: 4.0,
+                            ..Default::default()
+                        },
+                    }),
+                    ..req.clone()
+                },
+                "goal_tolerance.orientation.absolute_z_axis_tolerance",
+            ),
+            (approach(0.05, 0.06), "pre_grasp_approach.min_distance"),
+            (approach(20.0, 0.02), "pre_grasp_approach.desired_distance"),
+            (
+                PlanRequest {
+                    pre_grasp_approach: Some(rest::GripperTranslation {
+                        direction: rest::Vector3 {
+                            x: 0.0,
+                            y: 0.0,
+                            z: 0.0,
+                        },
+                        desired_distance: 0.05,
+                        min_distance: 0.05,
+                    }),
+                    ..req.clone()
+                },
+                "pre_grasp_approach.direction",
+            ),
+            (
+                PlanRequest {
+                    max_velocity_scaling_factor: Some(0.0),
+                    ..req.clone()
+                },
+                "max_velocity_scaling_factor",
+            ),
+            (
+                PlanRequest {
+                    max_acceleration_scaling_factor: Some(1.5),
+                    ..req.clone()
+                },
+                "max_acceleration_scaling_factor",
+            ),
+        ];
+        for (b, field) in bad {
+            for c in [&http, &grpc] {
+                let e = c.plan(&b).await.unwrap_err();
+                let e = e.api().unwrap();
+                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
+                assert_eq!(e.field.as_deref(), Some(field), "{e}");
+            }
+        }
+        s.stop().await;
+    });
+}
