@@ -88,6 +88,37 @@ fn last_stretch(
     (end.rotation.inverse() * d, off)
 }
 
+/// `goal` pushed out horizontally from the left shoulder until this test's own IK (no
+/// collisions, 256 restarts) finds nothing, then `beyond` further.
+fn beyond_reach(robot: &Robot, goal: &Iso, beyond: f64) -> Iso {
+    let shoulder = robot.fk(robot.named_pose("home").unwrap()).unwrap()
+        [robot.model().link_id("LARM_JOINT0_Link").unwrap()]
+    .translation
+    .vector;
+    // Horizontally: the goal is just above the table.
+    let mut out = goal.translation.vector - shoulder;
+    out.z = 0.0;
+    let out = out.normalize();
+    let at = |t: f64| {
+        Iso::from_parts(
+            nalgebra::Translation3::from(goal.translation.vector + out * t),
+            goal.rotation,
+        )
+    };
+    let unreachable = |t: f64| {
+        let opts = IkOptions {
+            attempts: 256,
+            ..IkOptions::default()
+        };
+        solve(robot, &at(t), &opts, None).unwrap().is_empty()
+    };
+    let t = (1..60)
+        .map(|k| f64::from(k) * 0.005)
+        .find(|&t| unreachable(t))
+        .expect("the reach ends within 30 cm");
+    at(t + beyond)
+}
+
 #[test]
 fn bounded_ik_ends_anywhere_within_the_tolerances() {
     use rand::SeedableRng;
@@ -133,7 +164,7 @@ fn bounded_ik_ends_anywhere_within_the_tolerances() {
 fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
     let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
     let req = example_request();
-    let goal = iso(&req.goal);
+    let goal = iso(req.goal.as_ref().unwrap());
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
         let config = server::Config {
@@ -177,36 +208,9 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
         }
 
         // A goal beyond the arm's reach: refused exactly, reached within a position tolerance.
-        // Pushed out from the shoulder until this test's own IK (no collisions) finds nothing.
-        let shoulder = robot.fk(robot.named_pose("home").unwrap()).unwrap()
-            [robot.model().link_id("LARM_JOINT0_Link").unwrap()]
-        .translation
-        .vector;
-        // Horizontally: the goal is just above the table.
-        let mut out = goal.translation.vector - shoulder;
-        out.z = 0.0;
-        let out = out.normalize();
-        let unreachable = |t: f64| {
-            let target = Iso::from_parts(
-                nalgebra::Translation3::from(goal.translation.vector + out * t),
-                goal.rotation,
-            );
-            let opts = IkOptions {
-                attempts: 256,
-                ..IkOptions::default()
-            };
-            solve(&robot, &target, &opts, None).unwrap().is_empty()
-        };
-        let t = (1..60)
-            .map(|k| f64::from(k) * 0.005)
-            .find(|&t| unreachable(t))
-            .expect("the reach ends within 30 cm");
-        let far = Iso::from_parts(
-            nalgebra::Translation3::from(goal.translation.vector + out * (t + 0.01)),
-            goal.rotation,
-        );
+        let far = beyond_reach(&robot, &goal, 0.01);
         let far_req = PlanRequest {
-            goal: rest_iso(&far),
+            goal: Some(rest_iso(&far)),
             // The goal object stays where the original goal is; this goal is elsewhere.
             goal_object: None,
             ..req.clone()
@@ -362,6 +366,196 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
         ];
         for (b, field) in bad {
             for c in [&http, &grpc] {
+                let e = c.plan(&b).await.unwrap_err();
+                let e = e.api().unwrap();
+                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
+                assert_eq!(e.field.as_deref(), Some(field), "{e}");
+            }
+        }
+        s.stop().await;
+    });
+}
+
+#[test]
+fn a_grasp_set_is_answered_with_the_best_goal_served_stored_first() {
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let req = example_request();
+    let goal = iso(req.goal.as_ref().unwrap());
+    let far = beyond_reach(&robot, &goal, 0.02);
+    let grasp = |p: &Iso, id: &str, quality: Option<f64>| rest::Grasp {
+        id: Some(id.into()),
+        grasp_pose: rest_iso(p),
+        grasp_quality: quality,
+        pre_grasp_approach: None,
+        goal_tolerance: None,
+    };
+    let set = |grasps: Vec<rest::Grasp>| PlanRequest {
+        goal: None,
+        possible_grasps: Some(grasps),
+        ..req.clone()
+    };
+    // A goal no stored trajectory ends near (4 cm above: beyond the pose filter) that planning
+    // reaches on its own.
+    let aside = Iso::from_parts(
+        nalgebra::Translation3::from(
+            goal.translation.vector + nalgebra::Vector3::new(0.0, 0.0, 0.04),
+        ),
+        goal.rotation,
+    );
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 1,
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = start(&fresh_dir("grasp-set"), config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        let alone = http
+            .plan(&PlanRequest {
+                goal: Some(rest_iso(&aside)),
+                goal_object: None,
+                ..req.clone()
+            })
+            .await
+            .unwrap();
+        assert_eq!(
+            (alone.outcome.name.as_str(), alone.provenance.as_deref()),
+            ("SUCCESS", Some("planned")),
+            "{:?}",
+            alone.outcome
+        );
+
+        // Unreachable first, the stored goal second: the second, over both transports.
+        for c in [&http, &grpc] {
+            let r = c
+                .plan(&set(vec![
+                    grasp(&far, "far", None),
+                    grasp(&goal, "stored", None),
+                ]))
+                .await
+                .unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+            assert_eq!(
+                (r.grasp_index, r.grasp_id.as_deref()),
+                (Some(1), Some("stored"))
+            );
+            assert_eq!(r.provenance.as_deref(), Some("retrieved"));
+            let tries = r.diagnostics["grasps"].as_array().unwrap();
+            assert_eq!(tries[0]["grasp_index"], 0);
+            assert_eq!(tries[0]["outcome"], "no_stored_candidate");
+            assert_eq!(tries[1]["outcome"], "served");
+        }
+
+        // A goal planning reaches, listed first, and the stored one: stored trajectories first.
+        let r = http
+            .plan(&set(vec![
+                grasp(&aside, "aside", None),
+                grasp(&goal, "stored", None),
+            ]))
+            .await
+            .unwrap();
+        assert_eq!(
+            (r.grasp_index, r.provenance.as_deref()),
+            (Some(1), Some("retrieved"))
+        );
+
+        // Quality decides the order: the higher one is tried first, whatever the list says.
+        let r = http
+            .plan(&set(vec![
+                grasp(&goal, "stored", Some(0.2)),
+                grasp(&aside, "aside", Some(0.9)),
+            ]))
+            .await
+            .unwrap();
+        let tries = r.diagnostics["grasps"].as_array().unwrap();
+        assert_eq!(tries[0]["grasp_index"], 1, "{tries:?}");
+        // (`aside` has no stored candidate: the stored goal is still served in the first phase.)
+        assert_eq!(
+            (r.grasp_index, r.grasp_id.as_deref()),
+            (Some(0), Some("stored"))
+        );
+
+        // Nothing stored for either: planned, the first that planning reaches.
+        let r = http
+            .plan(&set(vec![
+                grasp(&far, "far", None),
+                grasp(&aside, "aside", None),
+            ]))
+            .await
+            .unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        assert_eq!(
+            (r.grasp_index, r.provenance.as_deref()),
+            (Some(1), Some("planned"))
+        );
+        let phases: Vec<(&str, &str)> = r.diagnostics["grasps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| (t["phase"].as_str().unwrap(), t["outcome"].as_str().unwrap()))
+            .collect();
+        assert_eq!(
+            phases,
+            [
+                ("stored", "no_stored_candidate"),
+                ("stored", "no_stored_candidate"),
+                ("planned", "no_ik"),
+                ("planned", "served")
+            ]
+        );
+        assert!(crate::server::free_at_1mm(
+            &robot,
+            &PlanRequest {
+                goal: Some(rest_iso(&aside)),
+                ..req.clone()
+            },
+            r.trajectory.as_ref().unwrap()
+        ));
+
+        // None served: the failure of the goals, every try listed.
+        let far2 = beyond_reach(&robot, &aside, 0.02);
+        let r = http
+            .plan(&set(vec![
+                grasp(&far, "far", None),
+                grasp(&far2, "far2", None),
+            ]))
+            .await
+            .unwrap();
+        assert_eq!(r.outcome.name, "NO_IK_SOLUTION", "{:?}", r.outcome);
+        assert_eq!(r.grasp_index, None);
+        assert_eq!(r.diagnostics["grasps"].as_array().unwrap().len(), 4);
+
+        // Bad sets name their field.
+        let mut both = set(vec![grasp(&goal, "g", None)]);
+        both.goal = Some(rest_iso(&goal));
+        let mut bad_tolerance = vec![grasp(&goal, "g", None), grasp(&aside, "a", None)];
+        bad_tolerance[1].goal_tolerance = Some(rest::GoalTolerance {
+            position: -1.0,
+            orientation: rest::OrientationTolerance::default(),
+        });
+        // (gRPC cannot tell an empty repeated field from an absent one: no goal at all.)
+        let cases = vec![
+            (both, ["possible_grasps", "possible_grasps"]),
+            (set(vec![]), ["possible_grasps", "goal"]),
+            (
+                PlanRequest {
+                    goal: None,
+                    ..req.clone()
+                },
+                ["goal", "goal"],
+            ),
+            (
+                set(bad_tolerance),
+                [
+                    "possible_grasps[1].goal_tolerance.position",
+                    "possible_grasps[1].goal_tolerance.position",
+                ],
+            ),
+        ];
+        for (b, fields) in cases {
+            for (c, field) in [&http, &grpc].into_iter().zip(fields) {
                 let e = c.plan(&b).await.unwrap_err();
                 let e = e.api().unwrap();
                 assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");

@@ -257,14 +257,15 @@ fn bad_json_bodies_get_4xx_naming_the_field_and_never_a_panic() {
             c.send(&post("/v1/plan", &valid, Some(ct), "")).await;
             assert_eq!(c.answer().await.unwrap().status, 200, "{ct}");
         }
-        // 3. A missing or unknown top-level field is named.
-        for (drop, field) in [("goal", "goal"), ("scene", "scene")] {
+        // 3. A missing or unknown top-level field is named (`goal` may be replaced by
+        // `possible_grasps`: without either, the request is well-formed but unusable, 422).
+        for (drop, field, status) in [("goal", "goal", 422), ("scene", "scene", 400)] {
             let mut v = serde_json::to_value(&req).unwrap();
             v.as_object_mut().unwrap().remove(drop);
             c.send(&post("/v1/plan", v.to_string().as_bytes(), JSON, ""))
                 .await;
             let a = c.answer().await.unwrap();
-            assert_eq!(a.status, 400);
+            assert_eq!(a.status, status);
             assert_eq!(a.json()["error"]["field"], field, "{:?}", a.json());
         }
         let mut v = serde_json::to_value(&req).unwrap();
@@ -318,11 +319,11 @@ fn bad_json_bodies_get_4xx_naming_the_field_and_never_a_panic() {
         }
         // 12. The quaternion norm tolerance is 1e-3, as documented.
         let mut near = req.clone();
-        let q = &mut near.goal.orientation;
+        let q = &mut near.goal.as_mut().unwrap().orientation;
         let k = 1.0005 / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
         (q.x, q.y, q.z, q.w) = (q.x * k, q.y * k, q.z * k, q.w * k);
         assert_eq!(grpc.plan(&near).await.unwrap().outcome.name, "SUCCESS");
-        let q = &mut near.goal.orientation;
+        let q = &mut near.goal.as_mut().unwrap().orientation;
         (q.x, q.y, q.z, q.w) = (q.x * 1.002, q.y * 1.002, q.z * 1.002, q.w * 1.002);
         let e = grpc.plan(&near).await.unwrap_err();
         assert!(e.to_string().contains("within 1e-3"), "{e}");
@@ -339,8 +340,8 @@ fn bad_json_bodies_get_4xx_naming_the_field_and_never_a_panic() {
         ] {
             let mut fresh = req.clone();
             fresh.scene = rest::Scene::Objects(Vec::new());
-            fresh.goal.position.x += dx;
-            fresh.goal.position.y += dy;
+            fresh.goal.as_mut().unwrap().position.x += dx;
+            fresh.goal.as_mut().unwrap().position.y += dy;
             for o in fresh.goal_object.iter_mut().flatten() {
                 o.pose.position.x += dx;
                 o.pose.position.y += dy;

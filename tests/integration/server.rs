@@ -225,7 +225,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             assert_eq!((p.entry, p.checked), (Some(entry.id), false), "{name}");
             // A goal off the table: a planning outcome, not a transport error.
             let mut off = request.clone();
-            off.goal.position.x += 2.0;
+            off.goal.as_mut().unwrap().position.x += 2.0;
             off.mode = Some(rest::Mode::Paper);
             let f = c.plan(&off).await.unwrap();
             assert_eq!(
@@ -245,7 +245,10 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             r
         };
         let cases: Vec<(PlanRequest, &str)> = vec![
-            (bad(&|r| r.goal.orientation.w += 0.3), "goal.orientation"),
+            (
+                bad(&|r| r.goal.as_mut().unwrap().orientation.w += 0.3),
+                "goal.orientation",
+            ),
             (bad(&|r| r.start = Some(vec![0.0; 6])), "start"),
             (bad(&|r| r.start = Some(vec![9.0; 7])), "start"),
             (bad(&|r| r.deadline = Some(-1.0)), "deadline"),
@@ -289,13 +292,13 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
             .unwrap();
         assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
         let mut v = serde_json::to_value(&request).unwrap();
-        v.as_object_mut().unwrap().remove("goal");
+        v.as_object_mut().unwrap().remove("scene");
         let (status, body) = http
             .raw("POST", "/v1/plan", Some(v.to_string().into_bytes()))
             .await
             .unwrap();
         assert_eq!(status, 400);
-        assert!(String::from_utf8_lossy(&body).contains("goal"));
+        assert!(String::from_utf8_lossy(&body).contains("scene"));
         // A body over the limit: refused with 413 from its Content-Length, before it is read.
         // (Sent as headers only: a client still writing a large body when the server answers
         // and closes may see its write fail instead of the answer, on a loaded machine.)
@@ -457,7 +460,7 @@ fn the_server_answers_plans_over_rest_and_grpc_and_refuses_bad_input_by_field() 
         let (objects, goal_object) = request_parts(&sc, &scene);
         let fresh = PlanRequest {
             scene: rest::Scene::Objects(objects),
-            goal: rest_pose(&newest.trajectories[0].goal),
+            goal: Some(rest_pose(&newest.trajectories[0].goal)),
             goal_object: Some(goal_object),
             mode: Some(rest::Mode::Paper),
             ..request.clone()

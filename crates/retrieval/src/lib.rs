@@ -12,10 +12,12 @@
 //! **Architecture Invariant:** synchronous and free of I/O: the index is built from
 //! `store::StoredEntry`-shaped data handed in by the caller, never from SQL.
 
+pub mod grasps;
 pub mod index;
 pub mod pose;
 pub mod verify;
 
+pub use grasps::{GraspAnswer, GraspChoice, GraspTry};
 pub use index::{
     Answer, Diagnostics, Index, IndexEntry, IndexTrajectory, Mode, NoUsableSample, QueryOptions,
     RetrievalError, Stage,

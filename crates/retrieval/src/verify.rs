@@ -58,6 +58,10 @@ use serde::Serialize;
 use crate::RetrievalError;
 use crate::index::{Answer, Diagnostics, Index, Mode, NoUsableSample, QueryOptions};
 
+/// [`Failure::NoSolution`]'s planner code when [`VerifyOptions::plan_from_scratch`] is off and
+/// nothing stored was usable.
+pub const NO_STORED_CANDIDATE: &str = "no_stored_candidate";
+
 /// Mode `verified` reorders at most this many of the index's best candidates (the ones stored for
 /// the very goal first) before it checks the first [`VerifyOptions::candidates`]: materialising
 /// every candidate of a large class (k-NN skipped) would cost more than checking them.
@@ -90,6 +94,10 @@ pub struct VerifyOptions {
     /// `grasp.pregrasp_distance`, as every stored trajectory). A stored approach is used only
     /// when it is one of these; otherwise the approach is refined.
     pub approach: Option<Approach>,
+    /// Mode `verified`: try the stored candidates (default true).
+    pub use_stored: bool,
+    /// Mode `verified`: plan from scratch when no stored candidate is usable (default true).
+    pub plan_from_scratch: bool,
 }
 
 impl VerifyOptions {
@@ -128,6 +136,8 @@ impl Default for VerifyOptions {
             escape: Some(EscapeOptions::default()),
             tolerance: GoalTolerance::default(),
             approach: None,
+            use_stored: true,
+            plan_from_scratch: true,
         }
     }
 }
@@ -616,9 +626,13 @@ impl Engine {
         // overlap is a conservative proxy, so an overlapping one is often free); the others need
         // refinement. Then the first `candidates`.
         let pool = opts.k.min(RANKED_POOL).max(verify.candidates);
-        let (ranked, rd) = index.ranked(req.map, &req.goal, opts, pool)?;
-        d.retrieval = rd;
-        let mut candidates = ranked.unwrap_or_default();
+        let mut candidates = if verify.use_stored {
+            let (ranked, rd) = index.ranked(req.map, &req.goal, opts, pool)?;
+            d.retrieval = rd;
+            ranked.unwrap_or_default()
+        } else {
+            Vec::new()
+        };
         candidates.sort_by_key(|a| {
             let same = a
                 .goal
@@ -687,6 +701,13 @@ impl Engine {
             }
         }
         d.repair_time = tr.elapsed();
+        if !verify.plan_from_scratch {
+            return Ok(Err(Failure::NoSolution {
+                planner: NO_STORED_CANDIDATE,
+                reason: "no stored candidate is usable (planning from scratch not asked for)"
+                    .into(),
+            }));
+        }
         // Nothing stored is usable: plan from scratch in the time left.
         let tp = Instant::now();
         let left = deadline.saturating_duration_since(tp);

@@ -48,7 +48,15 @@ pub struct Prepared {
     pub approach: Option<planner::Approach>,
     /// `max_velocity_scaling_factor` and `max_acceleration_scaling_factor` (default 1).
     pub scaling: (f64, f64),
+    /// The goals in the order to try them (`goal` alone, or `possible_grasps` by quality),
+    /// each with its index in `possible_grasps` and its id.
+    pub grasps: Vec<(retrieval::GraspChoice, usize, Option<String>)>,
+    /// Whether the request gave `possible_grasps`.
+    pub grasp_set: bool,
 }
+
+/// Most grasps one request may carry.
+pub const MAX_GRASPS: usize = 64;
 
 /// A scaling factor: in (0, 1], 1 when absent.
 fn scaling_factor(field: &str, v: Option<f64>) -> Result<f64, ApiError> {
@@ -62,14 +70,14 @@ fn scaling_factor(field: &str, v: Option<f64>) -> Result<f64, ApiError> {
     }
 }
 
-/// The goal tolerances and approach of a request, validated.
+/// Goal tolerances and an approach, validated; `prefix` names their fields.
 #[allow(clippy::type_complexity)]
 fn goal_options(
-    r: &PlanRequest,
+    tolerance: Option<&rest::GoalTolerance>,
+    approach: Option<&rest::GripperTranslation>,
+    prefix: &str,
 ) -> Result<(Option<planner::GoalTolerance>, Option<planner::Approach>), ApiError> {
-    let tolerance = r
-        .goal_tolerance
-        .as_ref()
+    let tolerance = tolerance
         .map(|t| {
             let o = &t.orientation;
             let g = planner::GoalTolerance {
@@ -80,21 +88,19 @@ fn goal_options(
                     o.absolute_z_axis_tolerance,
                 ],
             };
-            g.validate("goal_tolerance")
+            g.validate(&format!("{prefix}goal_tolerance"))
                 .map(|()| g)
                 .map_err(|(f, m)| ApiError::invalid(f, m))
         })
         .transpose()?;
-    let approach = r
-        .pre_grasp_approach
-        .as_ref()
+    let approach = approach
         .map(|a| {
             planner::Approach {
                 direction: nalgebra::Vector3::new(a.direction.x, a.direction.y, a.direction.z),
                 desired_distance: a.desired_distance,
                 min_distance: a.min_distance,
             }
-            .validated("pre_grasp_approach")
+            .validated(&format!("{prefix}pre_grasp_approach"))
             .map_err(|(f, m)| ApiError::invalid(f, m))
         })
         .transpose()?;
@@ -299,8 +305,64 @@ pub fn scene_inputs(
 
 /// Validates a plan request and builds the engine's inputs.
 pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
-    let goal = pose(&r.goal, "goal")?;
-    let (tolerance, approach) = goal_options(r)?;
+    let (tolerance, approach) =
+        goal_options(r.goal_tolerance.as_ref(), r.pre_grasp_approach.as_ref(), "")?;
+    let grasps: Vec<(retrieval::GraspChoice, usize, Option<String>)> =
+        match (&r.goal, &r.possible_grasps) {
+            (Some(g), None) => vec![(
+                retrieval::GraspChoice {
+                    pose: pose(g, "goal")?,
+                    tolerance: tolerance.unwrap_or_default(),
+                    approach,
+                },
+                0,
+                None,
+            )],
+            (None, Some(list)) => {
+                if list.is_empty() || list.len() > MAX_GRASPS {
+                    return Err(ApiError::invalid(
+                        "possible_grasps",
+                        format!("1 to {MAX_GRASPS} grasps, got {}", list.len()),
+                    ));
+                }
+                let mut out = Vec::new();
+                for (i, g) in list.iter().enumerate() {
+                    let field = format!("possible_grasps[{i}].");
+                    let (t, a) = goal_options(
+                        g.goal_tolerance.as_ref(),
+                        g.pre_grasp_approach.as_ref(),
+                        &field,
+                    )?;
+                    if let Some(q) = g.grasp_quality {
+                        finite(&format!("{field}grasp_quality"), q)?;
+                    }
+                    if g.id.as_ref().is_some_and(|id| id.len() > 200) {
+                        return Err(ApiError::invalid(format!("{field}id"), "at most 200 bytes"));
+                    }
+                    out.push((
+                        g.grasp_quality.unwrap_or(0.0),
+                        retrieval::GraspChoice {
+                            pose: pose(&g.grasp_pose, &format!("{field}grasp_pose"))?,
+                            tolerance: t.or(tolerance).unwrap_or_default(),
+                            approach: a.or(approach),
+                        },
+                        i,
+                        g.id.clone(),
+                    ));
+                }
+                // Higher quality first; equal ones as given (a stable sort).
+                out.sort_by(|a, b| b.0.total_cmp(&a.0));
+                out.into_iter().map(|(_, c, i, id)| (c, i, id)).collect()
+            }
+            (Some(_), Some(_)) => {
+                return Err(ApiError::invalid(
+                    "possible_grasps",
+                    "give either `goal` or `possible_grasps`, not both",
+                ));
+            }
+            (None, None) => return Err(ApiError::invalid("goal", "required")),
+        };
+    let goal = grasps[0].0.pose;
     let scaling = (
         scaling_factor("max_velocity_scaling_factor", r.max_velocity_scaling_factor)?,
         scaling_factor(
@@ -405,6 +467,8 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         tolerance,
         approach,
         scaling,
+        grasps,
+        grasp_set: r.possible_grasps.is_some(),
     })
 }
 
@@ -446,6 +510,8 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
                 },
             }),
             approach_distance: p.approach_distance,
+            grasp_index: None,
+            grasp_id: None,
             diagnostics,
         },
         Err(f) => {
@@ -469,6 +535,8 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
                 reached_pose: None,
                 goal_error: None,
                 approach_distance: None,
+                grasp_index: None,
+                grasp_id: None,
                 diagnostics,
             }
         }

@@ -4,7 +4,7 @@ use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
-use retrieval::{QueryOptions, Request, VerifyOptions};
+use retrieval::{QueryOptions, VerifyOptions};
 use wire::rest::{
     FeedbackRequest, FeedbackResponse, Job, PlanRequest, PlanResponse, SubmitSceneRequest,
     UploadRequest, UploadResponse,
@@ -150,20 +150,15 @@ pub fn plan_blocking(
 ) -> Result<PlanResponse, ApiError> {
     let p = crate::convert::prepare(&st.scenario, &st.robot, req)?;
     let index = st.index.read();
-    let mut opts = QueryOptions {
+    let opts = QueryOptions {
         mode: p.mode,
         ..QueryOptions::default()
     };
-    if let Some(t) = &p.tolerance {
-        opts.pose = pose_filter(p.mode, t, opts.pose);
-    }
     let defaults = VerifyOptions::default();
     let verify = VerifyOptions {
         seed: p.seed,
         deadline,
         escape: defaults.escape.clone().filter(|_| p.fix_start_state),
-        tolerance: p.tolerance.unwrap_or_default(),
-        approach: p.approach,
         grasp: planner::GraspOptions {
             timing: planner::TimingOptions {
                 velocity_scale: p.scaling.0,
@@ -173,12 +168,6 @@ pub fn plan_blocking(
             ..defaults.grasp.clone()
         },
         ..defaults
-    };
-    let request = Request {
-        map: &p.map,
-        environment: Some(&p.environment),
-        goal: p.goal,
-        start: p.start.as_deref(),
     };
     // A robot state with other values for the joints outside the group: this request's robot
     // (its stored paths were self-checked with the fixed pose: every segment is checked in full).
@@ -199,8 +188,15 @@ pub fn plan_blocking(
             .stored_self_checked(false);
         &own
     };
-    let (r, d) = engine
-        .plan(&index, &request, &opts, &verify)
+    let choices: Vec<retrieval::GraspChoice> = p.grasps.iter().map(|g| g.0.clone()).collect();
+    let (r, d, tries) = engine
+        .plan_grasps(
+            &index,
+            (&p.map, Some(&p.environment), p.start.as_deref()),
+            &choices,
+            &opts,
+            &verify,
+        )
         .map_err(|e| match e {
             retrieval::RetrievalError::Invalid { field, message } => {
                 ApiError::invalid(field, message)
@@ -209,7 +205,27 @@ pub fn plan_blocking(
             retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
         })?;
     drop(index);
-    let mut response = crate::convert::response(r, &d);
+    let served = r.as_ref().ok().map(|(i, _)| *i);
+    let mut response = crate::convert::response(r.map(|(_, plan)| plan), &d);
+    if p.grasp_set {
+        if let Some(i) = served {
+            response.grasp_index = u32::try_from(p.grasps[i].1).ok();
+            response.grasp_id = p.grasps[i].2.clone();
+        }
+        // Per try: the index in the request's list.
+        let tries: Vec<serde_json::Value> = tries
+            .iter()
+            .map(|t| {
+                serde_json::json!({
+                    "grasp_index": p.grasps[t.index].1,
+                    "phase": t.phase,
+                    "outcome": t.outcome,
+                    "time": t.time.as_secs_f64(),
+                })
+            })
+            .collect();
+        response.diagnostics["grasps"] = tries.into();
+    }
     if p.points_outside > 0 {
         response.diagnostics["points_outside_voxel_space"] = p.points_outside.into();
     }
@@ -217,29 +233,6 @@ pub fn plan_blocking(
         response.diagnostics["start_clamped"] = true.into();
     }
     Ok(response)
-}
-
-/// The index's pose filter for a request with goal tolerances: in modes `paper` and `swept`
-/// (which return a stored path as it is) the tolerances — the position tolerance and the largest
-/// axis tolerance as the filter's angle —; in mode `verified` (which re-aims a stored approach
-/// at the requested pose) whichever of them and the default filter is wider.
-fn pose_filter(
-    mode: retrieval::Mode,
-    t: &planner::GoalTolerance,
-    default: retrieval::PoseFilter,
-) -> retrieval::PoseFilter {
-    // The filter's comparisons are strict; a tolerance includes its bound.
-    let own = retrieval::PoseFilter {
-        distance: t.position + 1e-9,
-        angle: t.orientation.iter().copied().fold(0.0, f64::max) + 1e-9,
-    };
-    match mode {
-        retrieval::Mode::Paper | retrieval::Mode::Swept => own,
-        retrieval::Mode::Verified => retrieval::PoseFilter {
-            distance: own.distance.max(default.distance),
-            angle: own.angle.max(default.angle),
-        },
-    }
 }
 
 /// Operator statistics: the index, the follower, the store (entries per tile, jobs, feedback),

@@ -136,6 +136,61 @@ pub fn pb_scene(s: rest::Scene) -> pb::Scene {
     }
 }
 
+fn goal_tolerance(t: pb::GoalTolerance) -> rest::GoalTolerance {
+    let o = t.orientation.unwrap_or_default();
+    rest::GoalTolerance {
+        position: t.position,
+        orientation: rest::OrientationTolerance {
+            absolute_x_axis_tolerance: o.absolute_x_axis_tolerance,
+            absolute_y_axis_tolerance: o.absolute_y_axis_tolerance,
+            absolute_z_axis_tolerance: o.absolute_z_axis_tolerance,
+        },
+    }
+}
+
+fn pb_goal_tolerance(t: rest::GoalTolerance) -> pb::GoalTolerance {
+    pb::GoalTolerance {
+        position: t.position,
+        orientation: Some(pb::OrientationTolerance {
+            absolute_x_axis_tolerance: t.orientation.absolute_x_axis_tolerance,
+            absolute_y_axis_tolerance: t.orientation.absolute_y_axis_tolerance,
+            absolute_z_axis_tolerance: t.orientation.absolute_z_axis_tolerance,
+        }),
+    }
+}
+
+fn gripper_translation(
+    a: pb::GripperTranslation,
+    field: &str,
+) -> Result<rest::GripperTranslation, ApiError> {
+    Ok(rest::GripperTranslation {
+        direction: required(a.direction, &format!("{field}.direction"))?.into(),
+        desired_distance: a.desired_distance,
+        min_distance: a.min_distance,
+    })
+}
+
+fn pb_gripper_translation(a: rest::GripperTranslation) -> pb::GripperTranslation {
+    pb::GripperTranslation {
+        direction: Some(a.direction.into()),
+        desired_distance: a.desired_distance,
+        min_distance: a.min_distance,
+    }
+}
+
+fn grasp(g: pb::Grasp, field: &str) -> Result<rest::Grasp, ApiError> {
+    Ok(rest::Grasp {
+        id: (!g.id.is_empty()).then_some(g.id),
+        grasp_pose: pose(g.grasp_pose, &format!("{field}.grasp_pose"))?,
+        grasp_quality: g.grasp_quality,
+        pre_grasp_approach: g
+            .pre_grasp_approach
+            .map(|a| gripper_translation(a, &format!("{field}.pre_grasp_approach")))
+            .transpose()?,
+        goal_tolerance: g.goal_tolerance.map(goal_tolerance),
+    })
+}
+
 impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
     type Error = ApiError;
     fn try_from(r: pb::PlanRequest) -> Result<Self, ApiError> {
@@ -148,7 +203,16 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
         };
         Ok(rest::PlanRequest {
             scene: scene(r.scene, "scene")?,
-            goal: pose(r.goal, "goal")?,
+            goal: r.goal.map(|g| pose(Some(g), "goal")).transpose()?,
+            possible_grasps: (!r.possible_grasps.is_empty())
+                .then(|| {
+                    r.possible_grasps
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, g)| grasp(g, &format!("possible_grasps[{i}]")))
+                        .collect::<Result<Vec<_>, _>>()
+                })
+                .transpose()?,
             goal_object: r
                 .goal_object
                 .map(|o| objects(o, "goal_object.objects"))
@@ -167,26 +231,10 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
                     },
                 }
             }),
-            goal_tolerance: r.goal_tolerance.map(|t| {
-                let o = t.orientation.unwrap_or_default();
-                rest::GoalTolerance {
-                    position: t.position,
-                    orientation: rest::OrientationTolerance {
-                        absolute_x_axis_tolerance: o.absolute_x_axis_tolerance,
-                        absolute_y_axis_tolerance: o.absolute_y_axis_tolerance,
-                        absolute_z_axis_tolerance: o.absolute_z_axis_tolerance,
-                    },
-                }
-            }),
+            goal_tolerance: r.goal_tolerance.map(goal_tolerance),
             pre_grasp_approach: r
                 .pre_grasp_approach
-                .map(|a| -> Result<_, ApiError> {
-                    Ok(rest::GripperTranslation {
-                        direction: required(a.direction, "pre_grasp_approach.direction")?.into(),
-                        desired_distance: a.desired_distance,
-                        min_distance: a.min_distance,
-                    })
-                })
+                .map(|a| gripper_translation(a, "pre_grasp_approach"))
                 .transpose()?,
             max_velocity_scaling_factor: r.max_velocity_scaling_factor,
             max_acceleration_scaling_factor: r.max_acceleration_scaling_factor,
@@ -198,7 +246,19 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
     fn from(r: rest::PlanRequest) -> Self {
         pb::PlanRequest {
             scene: Some(pb_scene(r.scene)),
-            goal: Some(r.goal.into()),
+            goal: r.goal.map(Into::into),
+            possible_grasps: r
+                .possible_grasps
+                .unwrap_or_default()
+                .into_iter()
+                .map(|g| pb::Grasp {
+                    id: g.id.unwrap_or_default(),
+                    grasp_pose: Some(g.grasp_pose.into()),
+                    grasp_quality: g.grasp_quality,
+                    pre_grasp_approach: g.pre_grasp_approach.map(pb_gripper_translation),
+                    goal_tolerance: g.goal_tolerance.map(pb_goal_tolerance),
+                })
+                .collect(),
             goal_object: r.goal_object.map(pb_objects),
             mode: match r.mode {
                 None => pb::Mode::Unspecified,
@@ -216,19 +276,8 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
                     position: s.joint_state.position,
                 }),
             }),
-            goal_tolerance: r.goal_tolerance.map(|t| pb::GoalTolerance {
-                position: t.position,
-                orientation: Some(pb::OrientationTolerance {
-                    absolute_x_axis_tolerance: t.orientation.absolute_x_axis_tolerance,
-                    absolute_y_axis_tolerance: t.orientation.absolute_y_axis_tolerance,
-                    absolute_z_axis_tolerance: t.orientation.absolute_z_axis_tolerance,
-                }),
-            }),
-            pre_grasp_approach: r.pre_grasp_approach.map(|a| pb::GripperTranslation {
-                direction: Some(a.direction.into()),
-                desired_distance: a.desired_distance,
-                min_distance: a.min_distance,
-            }),
+            goal_tolerance: r.goal_tolerance.map(pb_goal_tolerance),
+            pre_grasp_approach: r.pre_grasp_approach.map(pb_gripper_translation),
             max_velocity_scaling_factor: r.max_velocity_scaling_factor,
             max_acceleration_scaling_factor: r.max_acceleration_scaling_factor,
         }
@@ -292,6 +341,8 @@ impl From<rest::PlanResponse> for pb::PlanResponse {
                 orientation: Some(e.orientation.into()),
             }),
             approach_distance: r.approach_distance,
+            grasp_index: r.grasp_index,
+            grasp_id: r.grasp_id.unwrap_or_default(),
         }
     }
 }
@@ -320,6 +371,8 @@ impl From<pb::PlanResponse> for rest::PlanResponse {
                 orientation: e.orientation.unwrap_or_default().into(),
             }),
             approach_distance: r.approach_distance,
+            grasp_index: r.grasp_index,
+            grasp_id: (!r.grasp_id.is_empty()).then_some(r.grasp_id),
             diagnostics: serde_json::from_str(&r.diagnostics_json)
                 .unwrap_or(serde_json::Value::Null),
         }

@@ -124,8 +124,14 @@ pub enum Mode {
 pub struct PlanRequest {
     /// The scene.
     pub scene: Scene,
-    /// The grasp hand pose.
-    pub goal: Pose,
+    /// The grasp hand pose; exactly one of it and `possible_grasps`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<Pose>,
+    /// Several grasp goals (MoveIt's pick: `possible_grasps`): the answer is the best one the
+    /// server can serve — stored trajectories first, in the order of `grasp_quality` (higher
+    /// first; then as given) — and says which (`grasp_index`, `grasp_id`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub possible_grasps: Option<Vec<Grasp>>,
     /// The goal object, an obstacle for the approach in mode `verified` (default: none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal_object: Option<Vec<SceneObject>>,
@@ -165,6 +171,26 @@ pub struct PlanRequest {
     /// Fraction of every joint's acceleration limit, in (0, 1]; default 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_acceleration_scaling_factor: Option<f64>,
+}
+
+/// One grasp of `possible_grasps` (after moveit_msgs/Grasp).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Grasp {
+    /// The caller's name for it, returned as `grasp_id`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub id: Option<String>,
+    /// The grasp hand pose.
+    pub grasp_pose: Pose,
+    /// Higher is tried first (default 0; equal ones in the order given).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grasp_quality: Option<f64>,
+    /// Its approach (default: the request's `pre_grasp_approach`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pre_grasp_approach: Option<GripperTranslation>,
+    /// Its tolerances (default: the request's `goal_tolerance`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_tolerance: Option<GoalTolerance>,
 }
 
 /// Goal tolerances: a sphere about the goal position and, like moveit_msgs/OrientationConstraint
@@ -225,7 +251,8 @@ impl PlanRequest {
     pub fn new(scene: Scene, goal: Pose) -> PlanRequest {
         PlanRequest {
             scene,
-            goal,
+            goal: Some(goal),
+            possible_grasps: None,
             goal_object: None,
             mode: None,
             start: None,
@@ -327,6 +354,12 @@ pub struct PlanResponse {
     /// less when that was blocked.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub approach_distance: Option<f64>,
+    /// With `possible_grasps`: the index of the grasp served, in the request's list.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grasp_index: Option<u32>,
+    /// Its `id`, if it had one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grasp_id: Option<String>,
     /// The retrieval engine's diagnostics: mode, candidate counts per stage, per-stage times
     /// (seconds), rejected candidates.
     pub diagnostics: serde_json::Value,
