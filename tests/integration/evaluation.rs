@@ -88,7 +88,7 @@ fn test_scenes_are_seeded_solvable_and_ask_for_one_of_their_grasps() {
         assert_eq!(x.scene, y.scene);
         assert_eq!(x.goal, y.goal);
         // The goal is the chosen candidate of the scene, reachable without collision.
-        let cands = x.scene.grasp_candidates(&sc);
+        let cands = x.scene.grasp_candidates(&sc, &robot).unwrap();
         assert_eq!(cands[x.candidate].pose, x.goal);
         let world = CollisionWorld::new(robot.clone(), &x.environment).unwrap();
         let ik = robot::ik::IkOptions {

@@ -126,14 +126,14 @@ fn bounded_ik_ends_anywhere_within_the_tolerances() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15_001);
     let bounds = IkBounds {
         position: 0.03,
-        orientation: [0.02, 0.02, 0.6],
+        orientation: [0.02, 0.02, 0.3],
     };
     let mut found = 0;
     for _ in 0..20 {
         let q = robot.random_configuration(&mut rng);
         let p = robot.grasp_pose(&q).unwrap();
-        // 2.5 cm away and turned 0.5 rad about the grasp axis: within the bounds of a pose the
-        // arm reaches (q itself is a solution).
+        // 2.5 cm away and turned 0.5 rad about the grasp axis: the arm's own pose `q` is outside
+        // the z bound (0.3), so the solver must move into the tolerances from random starts.
         let dir = nalgebra::Vector3::new(0.3, -0.5, 0.8).normalize();
         let target = Iso::from_parts(
             nalgebra::Translation3::from(p.translation.vector + dir * 0.025),
@@ -141,7 +141,7 @@ fn bounded_ik_ends_anywhere_within_the_tolerances() {
         );
         let opts = IkOptions {
             bounds: Some(bounds),
-            initial: Some(q.clone()),
+            seed: found,
             ..IkOptions::default()
         };
         let sols = solve(&robot, &target, &opts, None).unwrap();
@@ -156,8 +156,9 @@ fn bounded_ik_ends_anywhere_within_the_tolerances() {
             );
         }
     }
-    // Started at a configuration inside the bounds, the descent is done at once.
-    assert_eq!(found, 20);
+    // Most poses of random configurations are reachable this way (a wrong sign in the bounded
+    // error would leave the solver with nothing).
+    assert!(found >= 15, "{found} of 20");
 }
 
 #[test]
@@ -255,20 +256,99 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
             }),
             ..req.clone()
         };
-        let r = http.plan(&tilted).await.unwrap();
-        let d = r.approach_distance.unwrap();
-        assert!((0.04 - 1e-9..=0.06 + 1e-9).contains(&d), "{d}");
-        let (moved, off) = last_stretch(&robot, r.trajectory.as_ref().unwrap(), d);
-        assert!(
-            moved.normalize().angle(&dir) < 2f64.to_radians(),
-            "the hand came in along {moved:?}, not {dir:?}"
+        for c in [&http, &grpc] {
+            let r = c.plan(&tilted).await.unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+            assert_ne!(
+                r.provenance.as_deref(),
+                Some("retrieved"),
+                "no stored approach has this direction"
+            );
+            // Nothing blocks it: the whole desired distance.
+            let d = r.approach_distance.unwrap();
+            assert!((d - 0.06).abs() < 1e-9, "{d}");
+            let (moved, off) = last_stretch(&robot, r.trajectory.as_ref().unwrap(), d);
+            assert!(
+                moved.normalize().angle(&dir) < 2f64.to_radians(),
+                "the hand came in along {moved:?}, not {dir:?}"
+            );
+            assert!(off < 1.5e-3, "{off} m off the line");
+            assert!(crate::server::free_at_1mm(
+                &robot,
+                &tilted,
+                r.trajectory.as_ref().unwrap()
+            ));
+        }
+
+        // A symmetric grasp: turned 1 rad about its approach axis from the stored goal, with a
+        // z tolerance of π, the stored trajectory is served as it is.
+        let turned = Iso::from_parts(
+            goal.translation,
+            goal.rotation
+                * nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::z() * 1.0),
         );
-        assert!(off < 1.5e-3, "{off} m off the line");
-        assert!(crate::server::free_at_1mm(
-            &robot,
-            &tilted,
-            r.trajectory.as_ref().unwrap()
-        ));
+        let symmetric = PlanRequest {
+            goal: Some(rest_iso(&turned)),
+            goal_tolerance: Some(rest::GoalTolerance {
+                position: 0.0,
+                orientation: rest::OrientationTolerance {
+                    absolute_z_axis_tolerance: std::f64::consts::PI,
+                    ..Default::default()
+                },
+            }),
+            ..req.clone()
+        };
+        let r = http.plan(&symmetric).await.unwrap();
+        assert_eq!(
+            r.provenance.as_deref(),
+            Some("retrieved"),
+            "{:?} {}",
+            r.outcome,
+            r.diagnostics
+        );
+        let e = check_reached(&robot, &turned, &r);
+        assert!(
+            (e.orientation[2] + 1.0).abs() < 1e-3 && e.position < 1e-4,
+            "{e:?}"
+        );
+
+        // Mode paper: a goal 5 mm from the stored one is beyond the paper's 3 mm filter, within a
+        // 1 cm tolerance; another approach than the stored one is refused there.
+        let moved = Iso::from_parts(
+            nalgebra::Translation3::from(goal.translation.vector + nalgebra::Vector3::x() * 0.005),
+            goal.rotation,
+        );
+        let paper = PlanRequest {
+            goal: Some(rest_iso(&moved)),
+            mode: Some(rest::Mode::Paper),
+            ..req.clone()
+        };
+        let r = http.plan(&paper).await.unwrap();
+        assert_eq!(r.outcome.name, "NO_USABLE_SAMPLE", "{:?}", r.outcome);
+        let r = http
+            .plan(&PlanRequest {
+                goal_tolerance: Some(rest::GoalTolerance {
+                    position: 0.01,
+                    orientation: rest::OrientationTolerance::default(),
+                }),
+                ..paper.clone()
+            })
+            .await
+            .unwrap();
+        assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+        let e = check_reached(&robot, &moved, &r);
+        assert!((e.position - 0.005).abs() < 1e-3, "{e:?}");
+        let e = http
+            .plan(&PlanRequest {
+                pre_grasp_approach: tilted.pre_grasp_approach.clone(),
+                ..paper.clone()
+            })
+            .await
+            .unwrap_err();
+        assert_eq!(
+            e.api().unwrap().field.as_deref(),
+            Some("pre_grasp_approach")
+        );
 
         // A long approach: blocked at its desired distance (the arm folds into the body or IK
         // loses the line), planned shortened when a minimum allows it.
@@ -351,7 +431,7 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
             ),
             (
                 PlanRequest {
-                    max_velocity_scaling_factor: Some(0.0),
+                    max_velocity_scaling_factor: Some(0.001),
                     ..req.clone()
                 },
                 "max_velocity_scaling_factor",

@@ -157,7 +157,12 @@ fn impossible_goals_fail_clearly_within_the_deadline() {
     let mut opts = GraspOptions::default();
     opts.plan.timeout = Duration::from_micros(1);
     let hurried = GraspPlanner::new(robot.clone(), &env, &home, opts).unwrap();
-    let target = scene.grasp_candidates(&sc).last().unwrap().pose;
+    let target = scene
+        .grasp_candidates(&sc, &robot)
+        .unwrap()
+        .last()
+        .unwrap()
+        .pose;
     let a = hurried.plan(&target, 1).unwrap();
     assert!(
         matches!(a.result, Err(GraspFailure::Deadline(_))),

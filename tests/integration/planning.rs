@@ -62,20 +62,24 @@ fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
         })
         .unwrap();
         assert!(world.is_valid(&home).unwrap());
-        let goal = s.grasp_candidates(&sc).iter().find_map(|c| {
-            solve(
-                &robot,
-                &c.pose,
-                &IkOptions {
-                    seed,
-                    ..IkOptions::default()
-                },
-                Some(&world),
-            )
+        let goal = s
+            .grasp_candidates(&sc, &robot)
             .unwrap()
-            .into_iter()
-            .next()
-        });
+            .iter()
+            .find_map(|c| {
+                solve(
+                    &robot,
+                    &c.pose,
+                    &IkOptions {
+                        seed,
+                        ..IkOptions::default()
+                    },
+                    Some(&world),
+                )
+                .unwrap()
+                .into_iter()
+                .next()
+            });
         let Some(goal) = goal else { continue };
         attempted += 1;
         let opts = PlanOptions {

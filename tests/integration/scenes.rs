@@ -76,7 +76,7 @@ fn random_scenes_are_reproducible_valid_and_never_overlap() {
                 seed: 99,
                 ..IkOptions::default()
             };
-            let found = bare.grasp_candidates(&sc).iter().any(|c| {
+            let found = bare.grasp_candidates(&sc, &robot).unwrap().iter().any(|c| {
                 !solve(&robot, &c.pose, &opts, Some(&world))
                     .unwrap()
                     .is_empty()
@@ -200,4 +200,112 @@ fn a_scenario_with_bad_sizes_or_names_is_rejected() {
             .to_string()
             .contains("conditions.2.goal_x")
     );
+}
+
+/// The scenario's grasp candidates are filtered by the hand's shapes (issue 15, part 3): a kept
+/// candidate's hand — our model's, and with `../shared` the reference meshes' — stays clear of
+/// the mug's handle at the grasp and along the approach; the old rule (no approach within 45° of
+/// the handle's direction) kept candidates whose reference fingers go into the handle.
+#[test]
+fn grasp_candidates_keep_the_hand_out_of_the_handle_by_its_shapes() {
+    let sc = scenario();
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let ours = scene::Hand::of(&robot);
+    assert!(ours.len() >= 4, "the hand: wrist, palm and fingers");
+    let reference =
+        aad_tests::shared_dir("grasp_candidates_keep_the_hand_out_of_the_handle").map(|shared| {
+            scene::Hand::of(&crate::start_states::reference_robot(
+                &shared,
+                "hand-reference-cache",
+            ))
+        });
+    let handle = |s: &Scene| {
+        let table = sc.table_pose();
+        let g = &s.goal;
+        let pose = table
+            * robot::Iso::from_parts(
+                nalgebra::Translation3::new(g.x, g.y, 0.0),
+                nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, g.yaw),
+            );
+        let (primitive, at) = sc.parts(&g.object).unwrap().remove(1);
+        robot::Environment {
+            obstacles: vec![robot::Obstacle {
+                name: "handle".into(),
+                shape: robot::SolidPrimitive::from_primitive(&primitive).unwrap(),
+                pose: robot::Pose::from_iso(&(pose * robot::Iso::translation(at[0], at[1], at[2]))),
+            }],
+        }
+        .prepare()
+        .unwrap()
+    };
+    let all_angles = |s: &Scene| {
+        // Every angle, with the clearance rule off.
+        let mut open = sc.clone();
+        open.grasp.finger_clearance = 0.0;
+        s.grasp_candidates_with(&open, &ours).unwrap()
+    };
+    let (mut kept, mut dropped, mut old_kept_touching, mut reference_min) =
+        (0, 0, 0, f64::INFINITY);
+    let d = sc.grasp.pregrasp_distance;
+    for seed in 0..200u64 {
+        let s = random_scene(
+            &sc,
+            &robot,
+            if seed == 0 { "1" } else { "2" },
+            15_300 + seed,
+        )
+        .unwrap();
+        let h = handle(&s);
+        let candidates = s.grasp_candidates(&sc, &robot).unwrap();
+        for c in all_angles(&s) {
+            let is_kept = candidates.iter().any(|k| k.angle == c.angle);
+            let mine = ours.clearance(&c.pose, d, 0.001, &h);
+            let theirs = reference
+                .as_ref()
+                .map(|r| r.clearance(&c.pose, d, 0.001, &h));
+            if seed == 0 {
+                println!(
+                    "condition 1, approach {:+4.0}°: {} (our hand {:.1} mm from the handle, the \
+                     reference's {})",
+                    c.angle.to_degrees(),
+                    if is_kept { "kept" } else { "dropped" },
+                    mine * 1e3,
+                    theirs.map_or("-".into(), |t| format!("{:.1} mm", t * 1e3))
+                );
+            }
+            // The old rule: the palm side within 45° of the handle's direction.
+            let g = &s.goal;
+            let a = nalgebra::Vector3::new(c.angle.cos(), c.angle.sin(), 0.0);
+            let dir = nalgebra::Vector3::new(g.yaw.cos(), g.yaw.sin(), 0.0);
+            let old_keeps = (-a).dot(&dir).acos() >= std::f64::consts::FRAC_PI_4;
+            if is_kept {
+                kept += 1;
+                // At 1 mm steps as at 2 mm (a finger cannot pass through the handle between).
+                assert!(mine >= sc.grasp.finger_clearance - 1e-3, "{mine}");
+                if let Some(t) = theirs {
+                    reference_min = reference_min.min(t);
+                }
+            } else {
+                dropped += 1;
+                assert!(mine < sc.grasp.finger_clearance);
+            }
+            if old_keeps && theirs.is_some_and(|t| t <= 0.0) {
+                old_kept_touching += 1;
+            }
+        }
+    }
+    println!(
+        "{kept} candidates kept, {dropped} dropped in 200 scenes; the reference hand keeps {:.1} \
+         mm from the handle in every kept one; the 45° rule kept {old_kept_touching} whose \
+         reference hand touches it",
+        reference_min * 1e3
+    );
+    assert!(kept > 0 && dropped > 0);
+    if reference.is_some() {
+        assert!(
+            reference_min > 0.0,
+            "a kept candidate's reference hand touches the handle"
+        );
+        assert!(old_kept_touching > 0, "the old rule was not wrong here");
+    }
 }

@@ -93,7 +93,7 @@ pub fn case(
         &crate::home(robot)?,
         crate::grasp_options(sc),
     )?;
-    for (candidate, g) in scene.grasp_candidates(sc).into_iter().enumerate() {
+    for (candidate, g) in scene.grasp_candidates(sc, robot)?.into_iter().enumerate() {
         let opts = IkOptions {
             seed,
             attempts: 32,

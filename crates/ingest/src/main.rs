@@ -511,7 +511,7 @@ fn run() -> Result<()> {
                 deadline: Duration::from_millis(deadline_ms),
                 ..retrieval::VerifyOptions::default()
             };
-            let grasps = s.grasp_candidates(&sc);
+            let grasps = s.grasp_candidates(&sc, &robot)?;
             if let Some(c) = candidate.filter(|&c| c >= grasps.len()) {
                 bail!(
                     "--candidate: the scene has {} grasp candidates, not {}",

@@ -107,7 +107,7 @@ pub fn plan_scene(
     let planner = GraspPlanner::new(robot.clone(), &env, start, opts)?;
     let prepare_time = t0.elapsed();
     let mut grasps = Vec::new();
-    for (index, candidate) in scene.grasp_candidates(sc).into_iter().enumerate() {
+    for (index, candidate) in scene.grasp_candidates(sc, robot)?.into_iter().enumerate() {
         let seed = target_seed(seed, index);
         let attempt = planner.plan(&candidate.pose, seed)?;
         grasps.push(GraspResult {

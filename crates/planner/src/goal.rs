@@ -70,7 +70,8 @@ impl GoalTolerance {
     /// An exact tolerance gives `goal` alone.
     pub fn samples(&self, goal: &Iso, n: usize, seed: u64) -> Vec<Iso> {
         let mut out = vec![*goal];
-        if self.is_exact() {
+        // (Unvalidated tolerances draw nothing rather than loop or panic.)
+        if self.is_exact() || self.validate("tolerance").is_err() {
             return out;
         }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
@@ -82,12 +83,11 @@ impl GoalTolerance {
             }
         };
         for _ in 0..n {
-            let offset = loop {
-                let v = Vector3::from_fn(|_, _| uniform(self.position, &mut rng));
-                if v.norm() <= self.position {
-                    break v;
-                }
-            };
+            // Rejection sampling in the ball: accepted with probability π/6 per draw.
+            let offset = (0..64)
+                .map(|_| Vector3::from_fn(|_, _| uniform(self.position, &mut rng)))
+                .find(|v| v.norm() <= self.position)
+                .unwrap_or_else(Vector3::zeros);
             let rv = Vector3::from_fn(|i, _| uniform(self.orientation[i], &mut rng));
             out.push(Iso::from_parts(
                 Translation3::from(goal.translation.vector + offset),
@@ -149,21 +149,29 @@ impl Approach {
             && (distance - self.desired_distance).abs() <= 1e-9
     }
 
-    /// Validates the approach, naming `field`'s parts in errors; the direction is normalised.
-    pub fn validated(mut self, field: &str) -> Result<Approach, (String, String)> {
-        let n = self.direction.norm();
-        if !(n.is_finite() && n > 1e-9) {
+    /// Validates the approach, naming `field`'s parts in errors (a desired distance at most
+    /// `max`: [`MAX_APPROACH_DISTANCE`] for a request); the direction is normalised.
+    pub fn validated(mut self, field: &str, max: f64) -> Result<Approach, (String, String)> {
+        // Scaled by its largest component first: a huge finite vector is a direction too.
+        let big = self.direction.amax();
+        let unit = if big.is_finite() && big > 0.0 {
+            let v = self.direction / big;
+            v / v.norm()
+        } else {
+            Vector3::zeros()
+        };
+        if !(unit.iter().all(|c| c.is_finite()) && unit.norm() > 0.5) {
             return Err((
                 format!("{field}.direction"),
                 "must be a finite non-zero vector".into(),
             ));
         }
-        self.direction /= n;
-        if !(self.desired_distance > 0.0 && self.desired_distance <= MAX_APPROACH_DISTANCE) {
+        self.direction = unit;
+        if !(self.desired_distance > 0.0 && self.desired_distance <= max) {
             return Err((
                 format!("{field}.desired_distance"),
                 format!(
-                    "must be in (0, {MAX_APPROACH_DISTANCE}] (metres), got {}",
+                    "must be in (0, {max}] (metres), got {}",
                     self.desired_distance
                 ),
             ));
@@ -262,14 +270,16 @@ mod tests {
             min_distance: 0.06,
         };
         assert_eq!(
-            a.validated("pre_grasp_approach").unwrap_err().0,
+            a.validated("pre_grasp_approach", MAX_APPROACH_DISTANCE)
+                .unwrap_err()
+                .0,
             "pre_grasp_approach.min_distance"
         );
         let ok = Approach {
             min_distance: 0.02,
             ..a
         }
-        .validated("a")
+        .validated("a", MAX_APPROACH_DISTANCE)
         .unwrap();
         assert!((ok.direction.norm() - 1.0).abs() < 1e-12);
         assert!(ok.admits_straight(0.05) && !ok.admits_straight(0.04));
@@ -277,6 +287,27 @@ mod tests {
             direction: Vector3::zeros(),
             ..ok
         };
-        assert_eq!(zero.validated("a").unwrap_err().0, "a.direction");
+        assert_eq!(
+            zero.validated("a", MAX_APPROACH_DISTANCE).unwrap_err().0,
+            "a.direction"
+        );
+        let huge = Approach {
+            direction: Vector3::new(1e300, 0.0, 1e300),
+            ..ok
+        };
+        let v = huge
+            .validated("a", MAX_APPROACH_DISTANCE)
+            .unwrap()
+            .direction;
+        assert!((v - Vector3::new(1.0, 0.0, 1.0).normalize()).norm() < 1e-12);
+        let nan = GoalTolerance {
+            position: f64::NAN,
+            orientation: [0.1, 0.0, 0.0],
+        };
+        assert_eq!(
+            nan.samples(&goal(), 10, 1).len(),
+            1,
+            "nothing drawn, no hang"
+        );
     }
 }

@@ -371,9 +371,11 @@ impl GraspPlanner {
         goal.tolerance
             .validate("goal_tolerance")
             .map_err(|(field, message)| GraspPlannerError::Options { field, message })?;
+        // (The caller's limits: a request's approach is checked against MAX_APPROACH_DISTANCE by
+        // whoever takes it in; options may ask for more.)
         let approach = goal
             .approach
-            .validated("approach")
+            .validated("approach", f64::INFINITY)
             .map_err(|(field, message)| GraspPlannerError::Options { field, message })?;
         let p = target.translation.vector;
         let r = target.rotation.coords;
@@ -550,7 +552,8 @@ impl GraspPlanner {
             } else {
                 *target
             };
-            let approach = self.approach_path(&reached, &sol.joints, approach_spec, stats);
+            let approach =
+                self.approach_path(&reached, &sol.joints, approach_spec, t0 + timeout, stats);
             stats.approach_time += ta.elapsed();
             let (approach, approach_distance) = match approach {
                 Ok(a) => a,
@@ -652,7 +655,7 @@ impl GraspPlanner {
         deadline: Instant,
     ) -> Result<(Vec<Vec<f64>>, usize, f64), GraspFailure> {
         let approach = approach
-            .validated("approach")
+            .validated("approach", f64::INFINITY)
             .map_err(|(f, m)| GraspFailure::Internal(format!("{f}: {m}")))?;
         self.robot
             .validate("near", near)
@@ -672,7 +675,7 @@ impl GraspPlanner {
             .ok_or(GraspFailure::NoIk)?;
         let mut stats = GraspStats::default();
         let (path, distance) = self
-            .approach_path(target, &sol.joints, &approach, &mut stats)
+            .approach_path(target, &sol.joints, &approach, deadline, &mut stats)
             .map_err(GraspFailure::Approach)?;
         let (free, checks) = self.self_collision_free(&path);
         if !free {
@@ -739,6 +742,7 @@ impl GraspPlanner {
         target: &Iso,
         grasp: &[f64],
         approach: &Approach,
+        deadline: Instant,
         stats: &mut GraspStats,
     ) -> Result<(Vec<Vec<f64>>, f64), String> {
         let robot = &*self.robot;
@@ -788,10 +792,34 @@ impl GraspPlanner {
             }
             chain.push(sol.joints);
         }
-        let walked = chain.len() - 1;
+        let mut walked = chain.len() - 1;
         let mut failure = failure.unwrap_or_default();
+        // With a shorter minimum: how far out from the grasp the step-by-step chain is free (a
+        // simplified approach is never longer than that), so that blocked lengths are not
+        // simplified and checked one by one.
+        if min_steps < walked {
+            let mut s = self.approach.scratch();
+            for k in 0..walked {
+                let m = self.approach.check_motion_unchecked(
+                    &chain[k],
+                    &chain[k + 1],
+                    opts.approach_resolution,
+                    &mut s,
+                );
+                stats.collision_checks += m.states_checked;
+                stats.approach_checks += m.states_checked;
+                if !m.valid {
+                    failure = "the approach collides".into();
+                    walked = k;
+                    break;
+                }
+            }
+        }
         // The longest free approach first.
         for n in (min_steps..=walked).rev() {
+            if Instant::now() >= deadline {
+                return Err("the deadline passed while shortening the approach".into());
+            }
             match self.approach_prefix(&chain[..=n], &along(n), target, stats) {
                 Ok(path) => return Ok((path, d * n as f64 / steps as f64)),
                 Err(e) => failure = e,

@@ -63,6 +63,9 @@ pub enum TimingError {
     Internal(String),
 }
 
+/// The most points a timed trajectory may have.
+pub const MAX_POINTS: usize = 100_000;
+
 /// Absolute tolerance of the position-integrates-velocity check (rad).
 const INTEGRATION_TOLERANCE: f64 = 1e-9;
 
@@ -129,7 +132,20 @@ pub fn time_parameterize(
             continue; // A repeated waypoint.
         }
         let profile = Profile::new(vmax, amax);
-        let steps = (profile.duration / opts.sample_period).ceil().max(1.0) as usize;
+        // Bounded before anything is allocated: a tiny scaling factor or sample period must not
+        // make a trajectory of billions of points.
+        let steps = (profile.duration / opts.sample_period).ceil().max(1.0);
+        if steps + points.len() as f64 > MAX_POINTS as f64 {
+            return Err(TimingError::Invalid {
+                field: "sample_period".into(),
+                message: format!(
+                    "the trajectory would have more than {MAX_POINTS} points ({:.0} s at {} s \
+                     per point)",
+                    profile.duration, opts.sample_period
+                ),
+            });
+        }
+        let steps = steps as usize;
         let mut times: Vec<f64> = (1..steps)
             .map(|k| profile.duration * k as f64 / steps as f64)
             .chain([profile.accel_end, profile.cruise_end])

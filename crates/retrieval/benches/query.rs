@@ -58,7 +58,8 @@ fn templates(sc: &Scenario, robot: &Arc<Robot>, home: &[f64]) -> Vec<Template> {
             let planner = GraspPlanner::new(robot.clone(), &env, home, GraspOptions::default())
                 .expect("planner");
             let trajectories: Vec<IndexTrajectory> = scene
-                .grasp_candidates(sc)
+                .grasp_candidates(sc, robot)
+                .expect("candidates")
                 .iter()
                 .enumerate()
                 .filter_map(|(k, g)| {

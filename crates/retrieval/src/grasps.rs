@@ -4,7 +4,8 @@
 //!
 //! Mode `verified`, two phases within the request's deadline:
 //! 1. **Stored**: for each goal in order, the stored candidates (checked, refined, repaired as for
-//!    one goal) without planning from scratch; the first usable one is the answer.
+//!    one goal) without planning from scratch, each goal with an equal share of half the time
+//!    left; the first usable one is the answer.
 //! 2. **Planned**: for each goal in order, planning from scratch alone, with an equal share of the
 //!    time left (what one goal leaves goes to the next).
 //!
@@ -87,7 +88,7 @@ impl Engine {
                 start,
             };
             let o = QueryOptions {
-                pose: opts.pose.for_tolerance(opts.mode, &g.tolerance),
+                tolerance: g.tolerance,
                 ..*opts
             };
             let v = VerifyOptions {
@@ -104,8 +105,15 @@ impl Engine {
             if now >= end {
                 break;
             }
+            // Phase 1 leaves phase 2 at least half of the time: each grasp gets an equal share
+            // of half what is left (all of it when there is no second phase).
+            let deadline = if two_phases {
+                (end - now) / u32::try_from(2 * (grasps.len() - i)).unwrap_or(u32::MAX)
+            } else {
+                end - now
+            };
             let v = VerifyOptions {
-                deadline: end - now,
+                deadline,
                 plan_from_scratch: !two_phases,
                 ..verify.clone()
             };

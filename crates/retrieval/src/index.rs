@@ -141,6 +141,10 @@ pub struct QueryOptions {
     pub k: usize,
     /// The pose filter (Eq. 2–4).
     pub pose: PoseFilter,
+    /// The request's goal tolerances: a stored goal within them passes the pose filter too
+    /// (default exact: the paper's filter alone).
+    #[serde(skip)]
+    pub tolerance: planner::GoalTolerance,
     /// `swept` mode: dilate the current map by this many voxels before meeting swept volumes.
     pub swept_margin: usize,
 }
@@ -151,6 +155,7 @@ impl Default for QueryOptions {
             mode: Mode::default(),
             k: 64,
             pose: PoseFilter::default(),
+            tolerance: planner::GoalTolerance::default(),
             swept_margin: 0,
         }
     }
@@ -548,6 +553,8 @@ impl Index {
             .filter(|&(e, k)| {
                 let stored = &self.entries[e as usize].trajectories[k as usize].goal;
                 pose_filter_accepts(&opts.pose, goal, stored)
+                    || (!opts.tolerance.is_exact()
+                        && opts.tolerance.accepts(goal, stored, (1e-6, 1e-6)))
             })
             .collect();
         d.after_pose_filter = candidates.len();

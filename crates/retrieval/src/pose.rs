@@ -23,30 +23,6 @@ impl Default for PoseFilter {
     }
 }
 
-impl PoseFilter {
-    /// The filter for a request with goal tolerances: in modes `paper` and `swept` (which return
-    /// a stored path as it is) the tolerances — the position tolerance, and the largest axis
-    /// tolerance as the filter's angle —; in mode `verified` (which re-aims a stored approach at
-    /// the requested pose) whichever of them and `self` is wider. Exact tolerances keep `self`.
-    pub fn for_tolerance(&self, mode: crate::Mode, t: &planner::GoalTolerance) -> PoseFilter {
-        if t.is_exact() {
-            return *self;
-        }
-        // The filter's comparisons are strict; a tolerance includes its bound.
-        let own = PoseFilter {
-            distance: t.position + 1e-9,
-            angle: t.orientation.iter().copied().fold(0.0, f64::max) + 1e-9,
-        };
-        match mode {
-            crate::Mode::Paper | crate::Mode::Swept => own,
-            crate::Mode::Verified => PoseFilter {
-                distance: own.distance.max(self.distance),
-                angle: own.angle.max(self.angle),
-            },
-        }
-    }
-}
-
 /// Whether a stored goal pose `stored` passes the filter for the requested `goal` (Eq. 2–4,
 /// strict inequalities as in the paper).
 pub fn pose_filter_accepts(filter: &PoseFilter, goal: &Iso, stored: &Iso) -> bool {

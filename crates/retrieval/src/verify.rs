@@ -114,7 +114,8 @@ impl VerifyOptions {
         self.approach()
             .admits_straight(self.grasp.pregrasp_distance)
             && (same_goal(stored, goal, self.goal_tolerance)
-                || (!self.tolerance.is_exact() && self.tolerance.accepts(goal, stored, (0.0, 0.0))))
+                || (!self.tolerance.is_exact()
+                    && self.tolerance.accepts(goal, stored, (1e-6, 1e-6))))
     }
 }
 
@@ -716,12 +717,7 @@ impl Engine {
             tolerance: verify.tolerance,
             approach: verify.approach(),
         };
-        let attempt = match planner.plan_goal_within(&goal, verify.seed, left) {
-            Err(GraspPlannerError::Options { field, message }) => {
-                return Err(RetrievalError::Invalid { field, message });
-            }
-            a => a,
-        };
+        let attempt = planner.plan_goal_within(&goal, verify.seed, left);
         d.plan_time = tp.elapsed();
         let attempt = match attempt {
             Ok(a) => a,

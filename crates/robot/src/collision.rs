@@ -491,9 +491,146 @@ fn intersects(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> bool {
 }
 
 fn distance(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
+    shape_distance(p1, s1, p2, s2)
+}
+
+/// The distance between two posed shapes (metres; 0 when they touch or an unsupported pair).
+/// Two boxes are measured exactly ([`box_distance`]): parry's own `query::distance` (0.25)
+/// overestimates the gap between two boxes in some poses — by 30 mm where HIRO's finger boxes
+/// were 3.6 mm from the mug's handle (dimforge/parry#431, fixed after 0.29) —, and its GJK by up to
+/// 4 mm on random pairs (`box_distances_are_the_gap_between_the_boxes`). Other pairs: parry.
+pub fn shape_distance(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
+    if let (Some(c1), Some(c2)) = (s1.as_cuboid(), s2.as_cuboid()) {
+        let h = |c: &parry3d::shape::Cuboid| {
+            Vector3::new(
+                f64::from(c.half_extents.x),
+                f64::from(c.half_extents.y),
+                f64::from(c.half_extents.z),
+            )
+        };
+        return box_distance(p1, &h(c1), p2, &h(c2));
+    }
     parry3d::query::distance(&to_parry(p1), s1.as_ref(), &to_parry(p2), s2.as_ref())
         .map(f64::from)
         .unwrap_or(0.0)
+}
+
+/// The exact distance between two boxes (centred at their poses, half-extents `h1`, `h2`), in
+/// f64; 0 when they overlap (separating axes). Apart, the closest points of two convex
+/// polyhedra lie on a vertex and a face or on two edges: the smallest of the corners' distances
+/// to the other box and of the edges' distances to each other.
+pub fn box_distance(p1: &Iso, h1: &Vector3<f64>, p2: &Iso, h2: &Vector3<f64>) -> f64 {
+    let r1 = p1.rotation.to_rotation_matrix();
+    let r2 = p2.rotation.to_rotation_matrix();
+    let (a, b) = (r1.matrix(), r2.matrix());
+    let d = p2.translation.vector - p1.translation.vector;
+    // Overlap: no separating axis among the 15.
+    let separated = (0..15).any(|k| {
+        let ax: Vector3<f64> = match k {
+            0..=2 => a.column(k).into(),
+            3..=5 => b.column(k - 3).into(),
+            _ => a.column((k - 6) / 3).cross(&b.column((k - 6) % 3)),
+        };
+        let n = ax.norm();
+        if n < 1e-12 {
+            return false;
+        }
+        let ax = ax / n;
+        let e1: f64 = (0..3).map(|i| h1[i] * a.column(i).dot(&ax).abs()).sum();
+        let e2: f64 = (0..3).map(|i| h2[i] * b.column(i).dot(&ax).abs()).sum();
+        d.dot(&ax).abs() > e1 + e2
+    });
+    if !separated {
+        return 0.0;
+    }
+    let corners = |p: &Iso, h: &Vector3<f64>| -> [Vector3<f64>; 8] {
+        std::array::from_fn(|k| {
+            let l = Vector3::new(
+                if k & 1 == 0 { -h.x } else { h.x },
+                if k & 2 == 0 { -h.y } else { h.y },
+                if k & 4 == 0 { -h.z } else { h.z },
+            );
+            p * nalgebra::Point3::from(l)
+        })
+        .map(|p| p.coords)
+    };
+    let to_box = |q: &Vector3<f64>, p: &Iso, h: &Vector3<f64>| {
+        let l = p
+            .inverse_transform_point(&nalgebra::Point3::from(*q))
+            .coords;
+        (l - Vector3::new(
+            l.x.clamp(-h.x, h.x),
+            l.y.clamp(-h.y, h.y),
+            l.z.clamp(-h.z, h.z),
+        ))
+        .norm()
+    };
+    let (c1, c2) = (corners(p1, h1), corners(p2, h2));
+    let mut best = f64::INFINITY;
+    for q in &c1 {
+        best = best.min(to_box(q, p2, h2));
+    }
+    for q in &c2 {
+        best = best.min(to_box(q, p1, h1));
+    }
+    // The 12 edges: corner pairs differing in one bit.
+    let edges = |c: &[Vector3<f64>; 8]| -> Vec<(Vector3<f64>, Vector3<f64>)> {
+        let mut e = Vec::with_capacity(12);
+        for k in 0..8usize {
+            for bit in [1usize, 2, 4] {
+                if k & bit == 0 {
+                    e.push((c[k], c[k | bit]));
+                }
+            }
+        }
+        e
+    };
+    for (a0, a1) in edges(&c1) {
+        for (b0, b1) in edges(&c2) {
+            best = best.min(segment_distance(&a0, &a1, &b0, &b1));
+        }
+    }
+    best
+}
+
+/// Distance between segments `p0`–`p1` and `q0`–`q1` (Ericson, Real-Time Collision Detection,
+/// 5.1.9).
+fn segment_distance(
+    p0: &Vector3<f64>,
+    p1: &Vector3<f64>,
+    q0: &Vector3<f64>,
+    q1: &Vector3<f64>,
+) -> f64 {
+    let (d1, d2, r) = (p1 - p0, q1 - q0, p0 - q0);
+    let (a, e, f) = (d1.dot(&d1), d2.dot(&d2), d2.dot(&r));
+    let (s, t) = if a <= 1e-18 && e <= 1e-18 {
+        (0.0, 0.0)
+    } else if a <= 1e-18 {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = d1.dot(&r);
+        if e <= 1e-18 {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = d1.dot(&d2);
+            let denom = a * e - b * b;
+            let mut s = if denom > 1e-18 {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    ((p0 + d1 * s) - (q0 + d2 * t)).norm()
 }
 
 /// How deep a colliding pair interpenetrates.
@@ -1010,6 +1147,10 @@ impl CollisionWorld {
         // does not rule out is measured as `distance` measures it (GJK's answer near `d` is
         // approximate, and parry measures two boxes exactly).
         let near = |p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape| {
+            // Two boxes: measured exactly (parry's box queries can overestimate the gap).
+            if s1.as_cuboid().is_some() && s2.as_cuboid().is_some() {
+                return shape_distance(p1, s1, p2, s2) < d;
+            }
             !matches!(
                 parry3d::query::closest_points(
                     &to_parry(p1),
@@ -1532,6 +1673,154 @@ mod tests {
     }
 
     /// The shipped HIRO.
+    /// Two boxes: `shape_distance` agrees with the smallest distance from points on one box's
+    /// surface to the other (a dense grid: an upper bound within half a grid cell), where
+    /// parry's `query::distance` overestimates in some poses (dimforge/parry#431).
+    #[test]
+    fn box_distances_are_the_gap_between_the_boxes() {
+        let mut rng = ChaCha8Rng::seed_from_u64(431);
+        let (mut worst_theirs, mut worst_gjk) = (0.0f64, 0.0f64);
+        for _ in 0..300 {
+            let half =
+                |rng: &mut ChaCha8Rng| Vector3::from_fn(|_, _| rng.random_range(0.003..0.05));
+            let (h1, h2) = (half(&mut rng), half(&mut rng));
+            let pose = |rng: &mut ChaCha8Rng| {
+                Iso::from_parts(
+                    nalgebra::Translation3::from(Vector3::from_fn(|_, _| {
+                        rng.random_range(-0.08..0.08)
+                    })),
+                    nalgebra::UnitQuaternion::from_scaled_axis(Vector3::from_fn(|_, _| {
+                        rng.random_range(-3.0..3.0)
+                    })),
+                )
+            };
+            let (p1, p2) = (pose(&mut rng), pose(&mut rng));
+            // Half-extents exactly representable in f32, as the shapes hold them.
+            let (h1, h2) = (
+                h1.map(|v| f64::from(v as f32)),
+                h2.map(|v| f64::from(v as f32)),
+            );
+            let s1 = SharedShape::cuboid(h1.x as f32, h1.y as f32, h1.z as f32);
+            let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
+            let ours = shape_distance(&p1, &s1, &p2, &s2);
+            if ours == 0.0 {
+                continue;
+            }
+            // Points on box 1's surface, distances to box 2.
+            let n = 24;
+            let mut brute = f64::INFINITY;
+            for i in 0..=n {
+                for j in 0..=n {
+                    for f in 0..6 {
+                        let (u, v) = (
+                            2.0 * i as f64 / n as f64 - 1.0,
+                            2.0 * j as f64 / n as f64 - 1.0,
+                        );
+                        let l = match f {
+                            0 => [1.0, u, v],
+                            1 => [-1.0, u, v],
+                            2 => [u, 1.0, v],
+                            3 => [u, -1.0, v],
+                            4 => [u, v, 1.0],
+                            _ => [u, v, -1.0],
+                        };
+                        let p = p1 * nalgebra::Point3::new(l[0] * h1.x, l[1] * h1.y, l[2] * h1.z);
+                        // Exact point-to-box distance in f64.
+                        let q = p2.inverse_transform_point(&p).coords;
+                        let c = Vector3::from_fn(|i, _| q[i].clamp(-h2[i], h2[i]));
+                        brute = brute.min((q - c).norm());
+                    }
+                }
+            }
+            // The grid's points are at most one cell's diagonal from the true closest point.
+            let cell = 2.0 * h1.max() / n as f64 * 2f64.sqrt();
+            let theirs = f64::from(
+                parry3d::query::distance(&to_parry(&p1), s1.as_ref(), &to_parry(&p2), s2.as_ref())
+                    .unwrap(),
+            );
+            let pos12 = to_parry(&p1).inv_mul(&to_parry(&p2));
+            let gjk = f64::from(parry3d::query::details::distance_support_map_support_map(
+                &pos12,
+                s1.as_cuboid().unwrap(),
+                s2.as_cuboid().unwrap(),
+            ));
+            assert!(ours <= brute + 1e-9, "{ours} above the sampled {brute}");
+            assert!(
+                ours >= brute - cell - 1e-9,
+                "{ours} below the sampled {brute}"
+            );
+            worst_theirs = worst_theirs.max(theirs - brute);
+            worst_gjk = worst_gjk.max(gjk - brute);
+        }
+        // What parry gives on the same pairs (the reason for `box_distance`).
+        println!(
+            "parry on 300 box pairs, most above the sampled gap: query::distance {:.2} mm, GJK \
+             {:.2} mm",
+            worst_theirs * 1e3,
+            worst_gjk * 1e3
+        );
+    }
+
+    /// Whether two boxes overlap, by the separating-axis theorem in f64 (15 axes).
+    fn boxes_intersect_exact(p1: &Iso, h1: &Vector3<f64>, p2: &Iso, h2: &Vector3<f64>) -> bool {
+        let a = p1.rotation.to_rotation_matrix();
+        let b = p2.rotation.to_rotation_matrix();
+        let (a, b) = (a.matrix(), b.matrix());
+        let d = p2.translation.vector - p1.translation.vector;
+        let mut axes: Vec<Vector3<f64>> = Vec::new();
+        for i in 0..3 {
+            axes.push(a.column(i).into());
+            axes.push(b.column(i).into());
+            for j in 0..3 {
+                let c: Vector3<f64> = a.column(i).cross(&b.column(j));
+                if c.norm() > 1e-9 {
+                    axes.push(c.normalize());
+                }
+            }
+        }
+        axes.iter().all(|ax| {
+            let r1: f64 = (0..3).map(|i| h1[i] * a.column(i).dot(ax).abs()).sum();
+            let r2: f64 = (0..3).map(|i| h2[i] * b.column(i).dot(ax).abs()).sum();
+            d.dot(ax).abs() <= r1 + r2
+        })
+    }
+
+    /// parry's box-box intersection test (the hot path) against an exact separating-axis test:
+    /// no pair the exact test calls overlapping by more than a micrometre is called apart.
+    #[test]
+    fn box_intersection_tests_agree_with_the_separating_axis_theorem() {
+        let mut rng = ChaCha8Rng::seed_from_u64(436);
+        let (mut missed, mut near) = (0, 0);
+        for _ in 0..20_000 {
+            let half =
+                |rng: &mut ChaCha8Rng| Vector3::from_fn(|_, _| rng.random_range(0.003..0.05));
+            let (h1, h2) = (half(&mut rng), half(&mut rng));
+            let pose = |rng: &mut ChaCha8Rng| {
+                Iso::from_parts(
+                    nalgebra::Translation3::from(Vector3::from_fn(|_, _| {
+                        rng.random_range(-0.06..0.06)
+                    })),
+                    nalgebra::UnitQuaternion::from_scaled_axis(Vector3::from_fn(|_, _| {
+                        rng.random_range(-3.0..3.0)
+                    })),
+                )
+            };
+            let (p1, p2) = (pose(&mut rng), pose(&mut rng));
+            let s1 = SharedShape::cuboid(h1.x as f32, h1.y as f32, h1.z as f32);
+            let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
+            // Overlapping even with each box shrunk by 1 µm: parry must say so.
+            let shrink = Vector3::repeat(1e-6);
+            if boxes_intersect_exact(&p1, &(h1 - shrink), &p2, &(h2 - shrink)) {
+                near += 1;
+                if !intersects(&p1, &s1, &p2, &s2) {
+                    missed += 1;
+                }
+            }
+        }
+        assert!(near > 1000, "{near}");
+        assert_eq!(missed, 0, "of {near} overlapping pairs");
+    }
+
     fn hiro() -> Arc<Robot> {
         let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
         Arc::new(Robot::hiro(assets).unwrap())

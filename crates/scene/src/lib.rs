@@ -17,6 +17,7 @@
 pub mod codec;
 pub mod error;
 pub mod grid;
+pub mod hand;
 pub mod rasterize;
 pub mod scenario;
 pub mod scene;
@@ -26,6 +27,7 @@ pub mod tiles;
 
 pub use error::{Result, SceneError};
 pub use grid::{GridSpec, VoxelMap};
+pub use hand::Hand;
 pub use rasterize::{Solid, rasterize};
 pub use scenario::Scenario;
 pub use scene::{GraspCandidate, Placed, Scene, random_scene};

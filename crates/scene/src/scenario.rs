@@ -101,9 +101,12 @@ pub struct GraspSpec {
     pub height: f64,
     /// Approach directions, as rotations of the nominal (+x of TABLE) about the mug's axis.
     pub approach_angles: Vec<f64>,
-    /// Approaches within this angle of the handle's direction (seen from the mug axis, on the
-    /// palm side) are skipped.
-    pub handle_clearance: f64,
+    /// The goal object's part the fingers close on (index in its `parts`).
+    pub grasped_part: usize,
+    /// A candidate is kept only when the robot's hand (every collider on the planning group's
+    /// last frame) stays at least this far (metres) from every other part of the goal object, at
+    /// the grasp and along the straight approach into it ([`crate::hand::Hand`]).
+    pub finger_clearance: f64,
     /// Pre-grasp stand-off along the approach axis.
     pub pregrasp_distance: f64,
 }
@@ -175,6 +178,19 @@ impl Scenario {
         if goals.len() != 1 {
             return Err(SceneError::Scenario(format!(
                 "exactly one goal object expected, found {goals:?}"
+            )));
+        }
+        let parts = self.objects[goals[0]].parts.len();
+        if self.grasp.grasped_part >= parts {
+            return Err(SceneError::Scenario(format!(
+                "grasp.grasped_part: the goal object has {parts} parts, no part {}",
+                self.grasp.grasped_part
+            )));
+        }
+        if !(self.grasp.finger_clearance.is_finite() && self.grasp.finger_clearance >= 0.0) {
+            return Err(SceneError::Scenario(format!(
+                "grasp.finger_clearance: need a finite distance >= 0, got {}",
+                self.grasp.finger_clearance
             )));
         }
         for n in &self.placement.obstacles {

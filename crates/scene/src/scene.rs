@@ -161,33 +161,60 @@ impl Scene {
         Ok(Environment { obstacles })
     }
 
-    /// The grasp candidates of the goal (WAIST frame), skipping approaches from the handle side.
-    pub fn grasp_candidates(&self, sc: &Scenario) -> Vec<GraspCandidate> {
+    /// The grasp candidates of the goal (WAIST frame): one per approach angle of the scenario,
+    /// kept when `robot`'s hand stays [`crate::scenario::GraspSpec::finger_clearance`] away from
+    /// every part of the goal object but the grasped one, at the grasp and along its approach.
+    pub fn grasp_candidates(&self, sc: &Scenario, robot: &Robot) -> Result<Vec<GraspCandidate>> {
+        let hand = crate::hand::Hand::of(robot);
+        self.grasp_candidates_with(sc, &hand)
+    }
+
+    /// [`Scene::grasp_candidates`] with the hand of the robot already taken out.
+    pub fn grasp_candidates_with(
+        &self,
+        sc: &Scenario,
+        hand: &crate::hand::Hand,
+    ) -> Result<Vec<GraspCandidate>> {
         let g = &self.goal;
-        let handle = Vector3::new(g.yaw.cos(), g.yaw.sin(), 0.0);
-        sc.grasp
-            .approach_angles
-            .iter()
-            .filter_map(|&angle| {
-                let a = Vector3::new(angle.cos(), angle.sin(), 0.0); // approach direction
-                // The palm sits on the −a side of the mug's axis.
-                if (-a).dot(&handle).acos() < sc.grasp.handle_clearance {
-                    return None;
-                }
-                let y = Vector3::new(-angle.sin(), angle.cos(), 0.0); // closing direction
-                let x = y.cross(&a);
-                let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
-                    Matrix3::from_columns(&[x, y, a]),
-                ));
-                let local = Iso::from_parts(Translation3::new(g.x, g.y, sc.grasp.height), rot);
-                Some(GraspCandidate {
-                    angle,
-                    pose: sc.table_pose() * local,
-                })
-            })
-            .collect()
+        let table = sc.table_pose();
+        let goal_pose = table * object_pose(g);
+        // The goal object's parts the hand must keep clear of: all but the grasped one.
+        let mut others = Vec::new();
+        for (k, (primitive, at)) in sc.parts(&g.object)?.into_iter().enumerate() {
+            if k == sc.grasp.grasped_part {
+                continue;
+            }
+            let shape = SolidPrimitive::from_primitive(&primitive)
+                .ok_or_else(|| SceneError::Scenario("capsules are not scene primitives".into()))?;
+            others.push(Obstacle {
+                name: format!("goal/{}/{k}", g.object),
+                shape,
+                pose: Pose::from_iso(&(goal_pose * Iso::translation(at[0], at[1], at[2]))),
+            });
+        }
+        let others = Environment { obstacles: others }.prepare()?;
+        let mut out = Vec::new();
+        for &angle in &sc.grasp.approach_angles {
+            let a = Vector3::new(angle.cos(), angle.sin(), 0.0); // approach direction
+            let y = Vector3::new(-angle.sin(), angle.cos(), 0.0); // closing direction
+            let x = y.cross(&a);
+            let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+                Matrix3::from_columns(&[x, y, a]),
+            ));
+            let local = Iso::from_parts(Translation3::new(g.x, g.y, sc.grasp.height), rot);
+            let pose = table * local;
+            let clear = hand.clearance(&pose, sc.grasp.pregrasp_distance, HAND_STEP, &others);
+            if clear >= sc.grasp.finger_clearance {
+                out.push(GraspCandidate { angle, pose });
+            }
+        }
+        Ok(out)
     }
 }
+
+/// Step (metres) along the approach at which the hand's clearance is measured: with the mug's
+/// handle 12 mm thick, a finger cannot pass through it between two steps.
+const HAND_STEP: f64 = 0.002;
 
 /// Draws a random scene for `condition` with `seed`: the goal from the condition's ranges, redrawn
 /// until the left arm has a collision-free IK solution (against the table and the goal) for one of
@@ -291,7 +318,7 @@ pub fn reachable(sc: &Scenario, robot: &Arc<Robot>, scene: &Scene, seed: u64) ->
         obstacles: vec![],
     };
     let world = CollisionWorld::new(robot.clone(), &bare.environment(sc)?)?;
-    for c in bare.grasp_candidates(sc) {
+    for c in bare.grasp_candidates(sc, robot)? {
         let opts = IkOptions {
             seed,
             attempts: 32,

@@ -58,14 +58,17 @@ pub struct Prepared {
 /// Most grasps one request may carry.
 pub const MAX_GRASPS: usize = 64;
 
-/// A scaling factor: in (0, 1], 1 when absent.
+/// The smallest scaling factor: a trajectory at most 100 times slower than at full speed.
+pub const MIN_SCALING_FACTOR: f64 = 0.01;
+
+/// A scaling factor: in [`MIN_SCALING_FACTOR`], 1], 1 when absent.
 fn scaling_factor(field: &str, v: Option<f64>) -> Result<f64, ApiError> {
     match v {
         None => Ok(1.0),
-        Some(x) if x > 0.0 && x <= 1.0 => Ok(x),
+        Some(x) if (MIN_SCALING_FACTOR..=1.0).contains(&x) => Ok(x),
         Some(x) => Err(ApiError::invalid(
             field,
-            format!("must be in (0, 1], got {x}"),
+            format!("must be in [{MIN_SCALING_FACTOR}, 1], got {x}"),
         )),
     }
 }
@@ -100,7 +103,10 @@ fn goal_options(
                 desired_distance: a.desired_distance,
                 min_distance: a.min_distance,
             }
-            .validated(&format!("{prefix}pre_grasp_approach"))
+            .validated(
+                &format!("{prefix}pre_grasp_approach"),
+                planner::goal::MAX_APPROACH_DISTANCE,
+            )
             .map_err(|(f, m)| ApiError::invalid(f, m))
         })
         .transpose()?;
@@ -453,6 +459,30 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         rest::Mode::Swept => Mode::Swept,
         rest::Mode::Verified => Mode::Verified,
     };
+    // Modes paper and swept return stored trajectories as they are: their approach is the stored
+    // one (+z by the pre-grasp distance) or none.
+    if mode != Mode::Verified {
+        let stored = sc.grasp.pregrasp_distance;
+        let asks_other =
+            |a: &Option<planner::Approach>| a.is_some_and(|a| !a.admits_straight(stored));
+        let field = if asks_other(&approach) {
+            Some("pre_grasp_approach".to_string())
+        } else {
+            grasps
+                .iter()
+                .find(|g| asks_other(&g.0.approach))
+                .map(|g| format!("possible_grasps[{}].pre_grasp_approach", g.1))
+        };
+        if let Some(field) = field {
+            return Err(ApiError::invalid(
+                field,
+                format!(
+                    "modes paper and swept return stored trajectories as they are (approach +z, \
+                     {stored} m): ask mode verified for another approach"
+                ),
+            ));
+        }
+    }
     Ok(Prepared {
         map,
         environment,
