@@ -645,3 +645,144 @@ fn a_grasp_set_is_answered_with_the_best_goal_served_stored_first() {
         s.stop().await;
     });
 }
+
+#[test]
+fn a_joint_space_goal_is_planned_to_and_bad_ones_are_named() {
+    use rand::SeedableRng;
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let req = example_request();
+    let names = robot.group().joint_names.clone();
+    let constraints = |q: &[f64]| -> Vec<rest::JointConstraint> {
+        names
+            .iter()
+            .zip(q)
+            .map(|(n, v)| rest::JointConstraint {
+                joint_name: n.clone(),
+                position: *v,
+                tolerance_above: 1e-3,
+                tolerance_below: 1e-3,
+            })
+            .collect()
+    };
+    let to = |q: &[f64]| PlanRequest {
+        goal: None,
+        joint_constraints: Some(constraints(q)),
+        ..req.clone()
+    };
+    let sc = scene::Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let env = server::convert::prepare(&sc, &robot, &req)
+        .unwrap()
+        .environment;
+    let world = robot::CollisionWorld::new(robot.clone(), &env).unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let config = server::Config {
+            seed_entries: 1,
+            deadline: std::time::Duration::from_secs(30),
+            ..server::Config::default()
+        };
+        let s = start(&fresh_dir("joint-goal"), config).await;
+        let http = Client::http(&s.http);
+        let grpc = Client::grpc(&s.grpc).unwrap();
+        // A configuration the stored trajectory passes through (free in this scene).
+        let stored = http.plan(&req).await.unwrap().trajectory.unwrap();
+        let target = stored.points[stored.points.len() / 2].positions.clone();
+        for c in [&http, &grpc] {
+            let r = c
+                .plan(&PlanRequest {
+                    max_velocity_scaling_factor: Some(0.5),
+                    ..to(&target)
+                })
+                .await
+                .unwrap();
+            assert_eq!(r.outcome.name, "SUCCESS", "{:?}", r.outcome);
+            assert_eq!(r.provenance.as_deref(), Some("planned"));
+            let t = r.trajectory.as_ref().unwrap();
+            let last = &t.points.last().unwrap().positions;
+            assert!(last.iter().zip(&target).all(|(a, b)| (a - b).abs() < 1e-9));
+            assert!(within_scaled_limits(&robot, t, 0.5, 1.0));
+            assert!(crate::server::free_at_1mm(&robot, &req, t));
+            check_reached(&robot, &robot.grasp_pose(&target).unwrap(), &r);
+        }
+        // A configuration in the table: GOAL_IN_COLLISION, naming the pair.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15_400);
+        let colliding = (0..10_000)
+            .map(|_| robot.random_configuration(&mut rng))
+            .find(|q| {
+                world
+                    .contacts(q)
+                    .unwrap()
+                    .iter()
+                    .any(|c| c.b.starts_with("table"))
+            })
+            .expect("a configuration in the table");
+        let r = http.plan(&to(&colliding)).await.unwrap();
+        assert_eq!(
+            (r.outcome.code, r.outcome.name.as_str()),
+            (-12, "GOAL_IN_COLLISION"),
+            "{:?}",
+            r.outcome
+        );
+        assert!(r.outcome.message.contains("table"), "{}", r.outcome.message);
+        // Bad joint goals name their field.
+        let mut unknown = constraints(&target);
+        unknown[0].joint_name = "NO_SUCH_JOINT".into();
+        let mut twice = constraints(&target);
+        twice[1].joint_name = twice[0].joint_name.clone();
+        let mut out = constraints(&target);
+        out[2].position = 9.0;
+        let cases = vec![
+            (
+                PlanRequest {
+                    joint_constraints: Some(unknown),
+                    ..to(&target)
+                },
+                "joint_constraints[0].joint_name",
+            ),
+            (
+                PlanRequest {
+                    joint_constraints: Some(twice),
+                    ..to(&target)
+                },
+                "joint_constraints[1].joint_name",
+            ),
+            (
+                PlanRequest {
+                    joint_constraints: Some(out),
+                    ..to(&target)
+                },
+                "joint_constraints[2].position",
+            ),
+            (
+                PlanRequest {
+                    joint_constraints: Some(constraints(&target)[1..].to_vec()),
+                    ..to(&target)
+                },
+                "joint_constraints",
+            ),
+            (
+                PlanRequest {
+                    goal: req.goal,
+                    ..to(&target)
+                },
+                "joint_constraints",
+            ),
+            (
+                PlanRequest {
+                    mode: Some(rest::Mode::Paper),
+                    ..to(&target)
+                },
+                "joint_constraints",
+            ),
+        ];
+        for (b, field) in cases {
+            for c in [&http, &grpc] {
+                let e = c.plan(&b).await.unwrap_err();
+                let e = e.api().unwrap();
+                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
+                assert_eq!(e.field.as_deref(), Some(field), "{e}");
+            }
+        }
+        s.stop().await;
+    });
+}

@@ -14,6 +14,7 @@
 
 pub mod grasps;
 pub mod index;
+pub mod joints;
 pub mod pose;
 pub mod verify;
 

@@ -53,6 +53,71 @@ pub struct Prepared {
     pub grasps: Vec<(retrieval::GraspChoice, usize, Option<String>)>,
     /// Whether the request gave `possible_grasps`.
     pub grasp_set: bool,
+    /// A joint-space goal (`joint_constraints`): the group's target configuration.
+    pub joint_goal: Option<Vec<f64>>,
+}
+
+/// The target configuration of `joint_constraints` (group order), validated: every group joint
+/// once, finite values and tolerances; a target outside its joint's limits but within its
+/// tolerance of them is moved onto the limit.
+fn joint_goal(robot: &Robot, list: &[rest::JointConstraint]) -> Result<Vec<f64>, ApiError> {
+    let group = robot.group();
+    let mut target: Vec<Option<f64>> = vec![None; group.joint_names.len()];
+    for (i, c) in list.iter().enumerate() {
+        let field = format!("joint_constraints[{i}]");
+        let Some(k) = group.joint_names.iter().position(|n| *n == c.joint_name) else {
+            return Err(ApiError::invalid(
+                format!("{field}.joint_name"),
+                format!(
+                    "`{}` is not a joint of the planning group {:?}",
+                    c.joint_name, group.joint_names
+                ),
+            ));
+        };
+        if target[k].is_some() {
+            return Err(ApiError::invalid(
+                format!("{field}.joint_name"),
+                format!("`{}` is given twice", c.joint_name),
+            ));
+        }
+        finite(&format!("{field}.position"), c.position)?;
+        for (f, v) in [
+            ("tolerance_above", c.tolerance_above),
+            ("tolerance_below", c.tolerance_below),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ApiError::invalid(
+                    format!("{field}.{f}"),
+                    format!("must be finite and >= 0, got {v}"),
+                ));
+            }
+        }
+        let l = &group.limits[k];
+        let v = c.position;
+        if v + c.tolerance_above < l.lower || v - c.tolerance_below > l.upper {
+            return Err(ApiError::invalid(
+                format!("{field}.position"),
+                format!(
+                    "{v} is outside {}'s limits [{}, {}] by more than its tolerance",
+                    c.joint_name, l.lower, l.upper
+                ),
+            ));
+        }
+        target[k] = Some(v.clamp(l.lower, l.upper));
+    }
+    let missing: Vec<&str> = target
+        .iter()
+        .zip(&group.joint_names)
+        .filter(|(v, _)| v.is_none())
+        .map(|(_, n)| n.as_str())
+        .collect();
+    if !missing.is_empty() {
+        return Err(ApiError::invalid(
+            "joint_constraints",
+            format!("every planning-group joint needs a target; missing {missing:?}"),
+        ));
+    }
+    Ok(target.into_iter().flatten().collect())
 }
 
 /// Most grasps one request may carry.
@@ -313,8 +378,32 @@ pub fn scene_inputs(
 pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared, ApiError> {
     let (tolerance, approach) =
         goal_options(r.goal_tolerance.as_ref(), r.pre_grasp_approach.as_ref(), "")?;
+    let joint_target = match (&r.joint_constraints, &r.goal, &r.possible_grasps) {
+        (None, _, _) => None,
+        (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+            return Err(ApiError::invalid(
+                "joint_constraints",
+                "give one of `goal`, `possible_grasps` and `joint_constraints`",
+            ));
+        }
+        (Some(list), None, None) => Some(joint_goal(robot, list)?),
+    };
+    let joint_pose = joint_target
+        .as_ref()
+        .map(|t| robot.grasp_pose(t))
+        .transpose()
+        .map_err(|e| robot_error(&e, "joint_constraints"))?;
     let grasps: Vec<(retrieval::GraspChoice, usize, Option<String>)> =
         match (&r.goal, &r.possible_grasps) {
+            (None, None) if joint_pose.is_some() => vec![(
+                retrieval::GraspChoice {
+                    pose: joint_pose.unwrap_or_else(Iso::identity),
+                    tolerance: planner::GoalTolerance::default(),
+                    approach: None,
+                },
+                0,
+                None,
+            )],
             (Some(g), None) => vec![(
                 retrieval::GraspChoice {
                     pose: pose(g, "goal")?,
@@ -459,6 +548,13 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         rest::Mode::Swept => Mode::Swept,
         rest::Mode::Verified => Mode::Verified,
     };
+    if mode != Mode::Verified && joint_target.is_some() {
+        return Err(ApiError::invalid(
+            "joint_constraints",
+            "modes paper and swept return stored grasp trajectories: a joint-space goal is \
+             planned in mode verified",
+        ));
+    }
     // Modes paper and swept return stored trajectories as they are: their approach is the stored
     // one (+z by the pre-grasp distance) or none.
     if mode != Mode::Verified {
@@ -499,6 +595,7 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
         scaling,
         grasps,
         grasp_set: r.possible_grasps.is_some(),
+        joint_goal: joint_target,
     })
 }
 
@@ -550,6 +647,7 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
                 Failure::StartInCollision { .. } => outcome::START_STATE_IN_COLLISION,
                 Failure::NoSolution { planner, .. } => match *planner {
                     "no_ik" => outcome::NO_IK_SOLUTION,
+                    retrieval::joints::GOAL_IN_COLLISION => outcome::GOAL_IN_COLLISION,
                     "deadline" => outcome::TIMED_OUT,
                     _ => outcome::PLANNING_FAILED,
                 },

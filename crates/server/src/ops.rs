@@ -189,21 +189,23 @@ pub fn plan_blocking(
         &own
     };
     let choices: Vec<retrieval::GraspChoice> = p.grasps.iter().map(|g| g.0.clone()).collect();
-    let (r, d, tries) = engine
-        .plan_grasps(
+    let answer = match &p.joint_goal {
+        Some(target) => engine
+            .plan_to_joints(&p.environment, p.start.as_deref(), target, &verify)
+            .map(|(r, d)| (r.map(|plan| (0, plan)), d, Vec::new())),
+        None => engine.plan_grasps(
             &index,
             (&p.map, Some(&p.environment), p.start.as_deref()),
             &choices,
             &opts,
             &verify,
-        )
-        .map_err(|e| match e {
-            retrieval::RetrievalError::Invalid { field, message } => {
-                ApiError::invalid(field, message)
-            }
-            retrieval::RetrievalError::Robot(e) => crate::convert::robot_error(&e, "request"),
-            retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
-        })?;
+        ),
+    };
+    let (r, d, tries) = answer.map_err(|e| match e {
+        retrieval::RetrievalError::Invalid { field, message } => ApiError::invalid(field, message),
+        retrieval::RetrievalError::Robot(e) => crate::convert::robot_error(&e, "request"),
+        retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
+    })?;
     drop(index);
     let served = r.as_ref().ok().map(|(i, _)| *i);
     let mut response = crate::convert::response(r.map(|(_, plan)| plan), &d);

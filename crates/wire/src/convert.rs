@@ -213,6 +213,17 @@ impl TryFrom<pb::PlanRequest> for rest::PlanRequest {
                         .collect::<Result<Vec<_>, _>>()
                 })
                 .transpose()?,
+            joint_constraints: (!r.joint_constraints.is_empty()).then(|| {
+                r.joint_constraints
+                    .into_iter()
+                    .map(|j| rest::JointConstraint {
+                        joint_name: j.joint_name,
+                        position: j.position,
+                        tolerance_above: j.tolerance_above,
+                        tolerance_below: j.tolerance_below,
+                    })
+                    .collect()
+            }),
             goal_object: r
                 .goal_object
                 .map(|o| objects(o, "goal_object.objects"))
@@ -257,6 +268,17 @@ impl From<rest::PlanRequest> for pb::PlanRequest {
                     grasp_quality: g.grasp_quality,
                     pre_grasp_approach: g.pre_grasp_approach.map(pb_gripper_translation),
                     goal_tolerance: g.goal_tolerance.map(pb_goal_tolerance),
+                })
+                .collect(),
+            joint_constraints: r
+                .joint_constraints
+                .unwrap_or_default()
+                .into_iter()
+                .map(|j| pb::JointConstraint {
+                    joint_name: j.joint_name,
+                    position: j.position,
+                    tolerance_above: j.tolerance_above,
+                    tolerance_below: j.tolerance_below,
                 })
                 .collect(),
             goal_object: r.goal_object.map(pb_objects),

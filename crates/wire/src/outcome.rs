@@ -16,6 +16,8 @@ pub const TIMED_OUT: (i32, &str) = (-6, "TIMED_OUT");
 pub const START_STATE_IN_COLLISION: (i32, &str) = (-10, "START_STATE_IN_COLLISION");
 /// The goal pose has no collision-free IK solution.
 pub const NO_IK_SOLUTION: (i32, &str) = (-31, "NO_IK_SOLUTION");
+/// A joint-space goal collides (or is within the transit margin of an obstacle).
+pub const GOAL_IN_COLLISION: (i32, &str) = (-12, "GOAL_IN_COLLISION");
 
 /// An outcome from one of the constants and a message.
 pub fn outcome((code, name): (i32, &str), message: impl Into<String>) -> Outcome {

@@ -132,6 +132,10 @@ pub struct PlanRequest {
     /// first; then as given) — and says which (`grasp_index`, `grasp_id`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub possible_grasps: Option<Vec<Grasp>>,
+    /// A joint-space goal instead (moveit_msgs/Constraints' `joint_constraints`): a target for
+    /// every planning-group joint; mode `verified` plans the motion to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_constraints: Option<Vec<JointConstraint>>,
     /// The goal object, an obstacle for the approach in mode `verified` (default: none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal_object: Option<Vec<SceneObject>>,
@@ -171,6 +175,23 @@ pub struct PlanRequest {
     /// Fraction of every joint's acceleration limit, in (0, 1]; default 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_acceleration_scaling_factor: Option<f64>,
+}
+
+/// moveit_msgs/JointConstraint: a joint's target position and how far above and below it the
+/// motion may end (radians or metres).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointConstraint {
+    /// The joint.
+    pub joint_name: String,
+    /// Its target.
+    pub position: f64,
+    /// Default 0.
+    #[serde(default)]
+    pub tolerance_above: f64,
+    /// Default 0.
+    #[serde(default)]
+    pub tolerance_below: f64,
 }
 
 /// One grasp of `possible_grasps` (after moveit_msgs/Grasp).
@@ -253,6 +274,7 @@ impl PlanRequest {
             scene,
             goal: Some(goal),
             possible_grasps: None,
+            joint_constraints: None,
             goal_object: None,
             mode: None,
             start: None,
