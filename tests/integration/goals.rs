@@ -119,6 +119,19 @@ fn beyond_reach(robot: &Robot, goal: &Iso, beyond: f64) -> Iso {
     at(t + beyond)
 }
 
+/// Every request of `cases` is refused over both transports as bad input naming its field
+/// (REST's first, gRPC's second).
+async fn assert_refused(clients: [&Client; 2], cases: Vec<(PlanRequest, [&str; 2])>) {
+    for (b, fields) in cases {
+        for (c, field) in clients.into_iter().zip(fields) {
+            let e = c.plan(&b).await.unwrap_err();
+            let e = e.api().unwrap();
+            assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
+            assert_eq!(e.field.as_deref(), Some(field), "{e}");
+        }
+    }
+}
+
 #[test]
 fn bounded_ik_ends_anywhere_within_the_tolerances() {
     use rand::SeedableRng;
@@ -444,14 +457,11 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
                 "max_acceleration_scaling_factor",
             ),
         ];
-        for (b, field) in bad {
-            for c in [&http, &grpc] {
-                let e = c.plan(&b).await.unwrap_err();
-                let e = e.api().unwrap();
-                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
-                assert_eq!(e.field.as_deref(), Some(field), "{e}");
-            }
-        }
+        assert_refused(
+            [&http, &grpc],
+            bad.into_iter().map(|(b, f)| (b, [f, f])).collect(),
+        )
+        .await;
         s.stop().await;
     });
 }
@@ -634,14 +644,7 @@ fn a_grasp_set_is_answered_with_the_best_goal_served_stored_first() {
                 ],
             ),
         ];
-        for (b, fields) in cases {
-            for (c, field) in [&http, &grpc].into_iter().zip(fields) {
-                let e = c.plan(&b).await.unwrap_err();
-                let e = e.api().unwrap();
-                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
-                assert_eq!(e.field.as_deref(), Some(field), "{e}");
-            }
-        }
+        assert_refused([&http, &grpc], cases).await;
         s.stop().await;
     });
 }
@@ -775,14 +778,11 @@ fn a_joint_space_goal_is_planned_to_and_bad_ones_are_named() {
                 "joint_constraints",
             ),
         ];
-        for (b, field) in cases {
-            for c in [&http, &grpc] {
-                let e = c.plan(&b).await.unwrap_err();
-                let e = e.api().unwrap();
-                assert_eq!(e.code, ErrorCode::InvalidArgument, "{field}: {e}");
-                assert_eq!(e.field.as_deref(), Some(field), "{e}");
-            }
-        }
+        assert_refused(
+            [&http, &grpc],
+            cases.into_iter().map(|(b, f)| (b, [f, f])).collect(),
+        )
+        .await;
         s.stop().await;
     });
 }

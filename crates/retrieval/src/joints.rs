@@ -104,13 +104,7 @@ impl Engine {
                         }
                     };
                     let end = e.path[1].clone();
-                    d.start_escape = Some(StartEscape {
-                        penetration: e.penetration,
-                        clearance: e.clearance,
-                        length: e.length,
-                        to: end.clone(),
-                        tried: e.tried,
-                    });
+                    d.start_escape = Some(StartEscape::of(&e));
                     let p = GraspPlanner::new(robot.clone(), environment, &end, grasp.clone())
                         .map_err(|e| RetrievalError::Internal(format!("after the escape: {e}")))?;
                     (p, Some(start.clone()))

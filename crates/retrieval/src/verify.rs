@@ -238,6 +238,19 @@ fn serialize_pose_error<S: serde::Serializer>(e: &PoseError, s: S) -> Result<S::
     st.end()
 }
 
+impl StartEscape {
+    /// What the diagnostics say of escape `e`.
+    pub fn of(e: &planner::Escape) -> StartEscape {
+        StartEscape {
+            penetration: e.penetration,
+            clearance: e.clearance,
+            length: e.length,
+            to: e.path[1].clone(),
+            tried: e.tried,
+        }
+    }
+}
+
 /// Why a request got no trajectory (an outcome, not an error).
 #[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
 #[serde(tag = "code", rename_all = "snake_case")]
@@ -518,13 +531,7 @@ impl Engine {
             }
         };
         let end = e.path[1].clone();
-        d.start_escape = Some(StartEscape {
-            penetration: e.penetration,
-            clearance: e.clearance,
-            length: e.length,
-            to: end.clone(),
-            tried: e.tried,
-        });
+        d.start_escape = Some(StartEscape::of(&e));
         // The escape's end is free of the margin: this cannot come back here.
         let verify = VerifyOptions {
             escape: None,

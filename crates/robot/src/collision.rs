@@ -1672,7 +1672,25 @@ mod tests {
         }
     }
 
-    /// The shipped HIRO.
+    /// Two boxes of random half-extents (3–50 mm) at random poses within `spread` of the origin.
+    fn random_box_pair(
+        rng: &mut ChaCha8Rng,
+        spread: f64,
+    ) -> (Vector3<f64>, Vector3<f64>, Iso, Iso) {
+        let half = |rng: &mut ChaCha8Rng| Vector3::from_fn(|_, _| rng.random_range(0.003..0.05));
+        let pose = |rng: &mut ChaCha8Rng| {
+            Iso::from_parts(
+                nalgebra::Translation3::from(Vector3::from_fn(|_, _| {
+                    rng.random_range(-spread..spread)
+                })),
+                nalgebra::UnitQuaternion::from_scaled_axis(Vector3::from_fn(|_, _| {
+                    rng.random_range(-3.0..3.0)
+                })),
+            )
+        };
+        (half(rng), half(rng), pose(rng), pose(rng))
+    }
+
     /// Two boxes: `shape_distance` agrees with the smallest distance from points on one box's
     /// surface to the other (a dense grid: an upper bound within half a grid cell), where
     /// parry's `query::distance` overestimates in some poses (dimforge/parry#431).
@@ -1681,20 +1699,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(431);
         let (mut worst_theirs, mut worst_gjk) = (0.0f64, 0.0f64);
         for _ in 0..300 {
-            let half =
-                |rng: &mut ChaCha8Rng| Vector3::from_fn(|_, _| rng.random_range(0.003..0.05));
-            let (h1, h2) = (half(&mut rng), half(&mut rng));
-            let pose = |rng: &mut ChaCha8Rng| {
-                Iso::from_parts(
-                    nalgebra::Translation3::from(Vector3::from_fn(|_, _| {
-                        rng.random_range(-0.08..0.08)
-                    })),
-                    nalgebra::UnitQuaternion::from_scaled_axis(Vector3::from_fn(|_, _| {
-                        rng.random_range(-3.0..3.0)
-                    })),
-                )
-            };
-            let (p1, p2) = (pose(&mut rng), pose(&mut rng));
+            let (h1, h2, p1, p2) = random_box_pair(&mut rng, 0.08);
             // Half-extents exactly representable in f32, as the shapes hold them.
             let (h1, h2) = (
                 h1.map(|v| f64::from(v as f32)),
@@ -1792,20 +1797,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(436);
         let (mut missed, mut near) = (0, 0);
         for _ in 0..20_000 {
-            let half =
-                |rng: &mut ChaCha8Rng| Vector3::from_fn(|_, _| rng.random_range(0.003..0.05));
-            let (h1, h2) = (half(&mut rng), half(&mut rng));
-            let pose = |rng: &mut ChaCha8Rng| {
-                Iso::from_parts(
-                    nalgebra::Translation3::from(Vector3::from_fn(|_, _| {
-                        rng.random_range(-0.06..0.06)
-                    })),
-                    nalgebra::UnitQuaternion::from_scaled_axis(Vector3::from_fn(|_, _| {
-                        rng.random_range(-3.0..3.0)
-                    })),
-                )
-            };
-            let (p1, p2) = (pose(&mut rng), pose(&mut rng));
+            let (h1, h2, p1, p2) = random_box_pair(&mut rng, 0.06);
             let s1 = SharedShape::cuboid(h1.x as f32, h1.y as f32, h1.z as f32);
             let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
             // Overlapping even with each box shrunk by 1 µm: parry must say so.
@@ -1821,6 +1813,7 @@ mod tests {
         assert_eq!(missed, 0, "of {near} overlapping pairs");
     }
 
+    /// The shipped HIRO.
     fn hiro() -> Arc<Robot> {
         let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
         Arc::new(Robot::hiro(assets).unwrap())
