@@ -777,6 +777,13 @@ fn a_joint_space_goal_is_planned_to_and_bad_ones_are_named() {
                 },
                 "joint_constraints",
             ),
+            (
+                PlanRequest {
+                    goal_tolerance: Some(rest::GoalTolerance::default()),
+                    ..to(&target)
+                },
+                "goal_tolerance",
+            ),
         ];
         assert_refused(
             [&http, &grpc],

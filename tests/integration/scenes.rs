@@ -246,6 +246,7 @@ fn grasp_candidates_keep_the_hand_out_of_the_handle_by_its_shapes() {
     };
     let (mut kept, mut dropped, mut old_kept_touching, mut reference_min) =
         (0, 0, 0, f64::INFINITY);
+    let mut old_candidates = 0;
     let d = sc.grasp.pregrasp_distance;
     for seed in 0..200u64 {
         let s = random_scene(
@@ -289,15 +290,23 @@ fn grasp_candidates_keep_the_hand_out_of_the_handle_by_its_shapes() {
                 dropped += 1;
                 assert!(mine < sc.grasp.finger_clearance);
             }
-            if old_keeps && theirs.is_some_and(|t| t <= 0.0) {
-                old_kept_touching += 1;
+            // The old rule saw the old list only: every 30° from -90° to +90°.
+            let old_list = {
+                let k = c.angle.to_degrees() / 30.0;
+                (k - k.round()).abs() < 1e-3
+            };
+            if old_list {
+                old_candidates += 1;
+                if old_keeps && theirs.is_some_and(|t| t <= 0.0) {
+                    old_kept_touching += 1;
+                }
             }
         }
     }
     println!(
         "{kept} candidates kept, {dropped} dropped in 200 scenes; the reference hand keeps {:.1} \
-         mm from the handle in every kept one; the 45° rule kept {old_kept_touching} whose \
-         reference hand touches it",
+         mm from the handle in every kept one; of the old list's {old_candidates} approaches, \
+         the 45° rule kept {old_kept_touching} whose reference hand touches it",
         reference_min * 1e3
     );
     assert!(kept > 0 && dropped > 0);

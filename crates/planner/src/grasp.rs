@@ -794,9 +794,10 @@ impl GraspPlanner {
         }
         let mut walked = chain.len() - 1;
         let mut failure = failure.unwrap_or_default();
-        // With a shorter minimum: how far out from the grasp the step-by-step chain is free (a
-        // simplified approach is never longer than that), so that blocked lengths are not
-        // simplified and checked one by one.
+        // With a shorter minimum: how far out from the grasp the step-by-step chain is free, so
+        // that blocked lengths are not simplified and checked one by one. (Conservative: a
+        // simplified path past the chain's first colliding step is not tried even where its
+        // joint interpolation would have been free.)
         if min_steps < walked {
             let mut s = self.approach.scratch();
             for k in 0..walked {

@@ -135,13 +135,17 @@ pub fn time_parameterize(
         // Bounded before anything is allocated: a tiny scaling factor or sample period must not
         // make a trajectory of billions of points.
         let steps = (profile.duration / opts.sample_period).ceil().max(1.0);
-        if steps + points.len() as f64 > MAX_POINTS as f64 {
+        // (A segment adds its samples, the ends of its acceleration and cruise, and its end.)
+        if steps + points.len() as f64 + 3.0 > MAX_POINTS as f64 {
             return Err(TimingError::Invalid {
-                field: "sample_period".into(),
+                field: "velocity_scale".into(),
                 message: format!(
                     "the trajectory would have more than {MAX_POINTS} points ({:.0} s at {} s \
-                     per point)",
-                    profile.duration, opts.sample_period
+                     per point; scaling {} / {})",
+                    profile.duration,
+                    opts.sample_period,
+                    opts.velocity_scale,
+                    opts.acceleration_scale
                 ),
             });
         }

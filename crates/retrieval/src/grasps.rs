@@ -4,8 +4,8 @@
 //!
 //! Mode `verified`, two phases within the request's deadline:
 //! 1. **Stored**: for each goal in order, the stored candidates (checked, refined, repaired as for
-//!    one goal) without planning from scratch, each goal with an equal share of half the time
-//!    left; the first usable one is the answer.
+//!    one goal) without planning from scratch, within the first half of the deadline, each goal
+//!    with an equal share of what is left of it; the first usable one is the answer.
 //! 2. **Planned**: for each goal in order, planning from scratch alone, with an equal share of the
 //!    time left (what one goal leaves goes to the next).
 //!
@@ -99,16 +99,21 @@ impl Engine {
             self.plan(index, &req, &o, &v)
         };
         let two_phases = opts.mode == Mode::Verified && grasps.len() > 1;
+        // Phase 1 ends at half the deadline at the latest (all of it without a second phase).
+        let phase1_end = if two_phases {
+            t0 + verify.deadline / 2
+        } else {
+            end
+        };
         // Phase 1 (or the only one): stored first.
         for (i, g) in grasps.iter().enumerate() {
             let now = Instant::now();
-            if now >= end {
+            if now >= phase1_end {
                 break;
             }
-            // Phase 1 leaves phase 2 at least half of the time: each grasp gets an equal share
-            // of half what is left (all of it when there is no second phase).
+            // An equal share of what is left of phase 1 each.
             let deadline = if two_phases {
-                (end - now) / u32::try_from(2 * (grasps.len() - i)).unwrap_or(u32::MAX)
+                (phase1_end - now) / u32::try_from(grasps.len() - i).unwrap_or(u32::MAX)
             } else {
                 end - now
             };

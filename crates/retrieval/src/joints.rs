@@ -118,7 +118,7 @@ impl Engine {
         if !from.transit_world().is_valid(target)? {
             let pairs = CollisionWorld::new(robot.clone(), environment)?.penetrations(target)?;
             let what = if pairs.is_empty() {
-                format!("within {margin} m of an obstacle (the transit margin)")
+                format!("within {margin} m of an obstacle (the transit margin; no pair touches)")
             } else {
                 format!(
                     "in collision ({})",

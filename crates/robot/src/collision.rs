@@ -1709,6 +1709,8 @@ mod tests {
             let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
             let ours = shape_distance(&p1, &s1, &p2, &s2);
             if ours == 0.0 {
+                // Touching: the exact separating-axis test agrees.
+                assert!(boxes_intersect_exact(&p1, &h1, &p2, &h2));
                 continue;
             }
             // Points on box 1's surface, distances to box 2.

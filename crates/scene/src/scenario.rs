@@ -187,6 +187,18 @@ impl Scenario {
                 self.grasp.grasped_part
             )));
         }
+        let g = &self.grasp;
+        if !(g.pregrasp_distance > 0.0 && g.pregrasp_distance <= 0.5) {
+            return Err(SceneError::Scenario(format!(
+                "grasp.pregrasp_distance: need (0, 0.5] m, got {}",
+                g.pregrasp_distance
+            )));
+        }
+        if let Some(a) = g.approach_angles.iter().find(|a| !a.is_finite()) {
+            return Err(SceneError::Scenario(format!(
+                "grasp.approach_angles: need finite angles, got {a}"
+            )));
+        }
         if !(self.grasp.finger_clearance.is_finite() && self.grasp.finger_clearance >= 0.0) {
             return Err(SceneError::Scenario(format!(
                 "grasp.finger_clearance: need a finite distance >= 0, got {}",

@@ -386,7 +386,22 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
                 "give one of `goal`, `possible_grasps` and `joint_constraints`",
             ));
         }
-        (Some(list), None, None) => Some(joint_goal(robot, list)?),
+        (Some(list), None, None) => {
+            // A motion to a configuration has neither a pose to be near nor an approach.
+            for (given, field) in [
+                (r.goal_tolerance.is_some(), "goal_tolerance"),
+                (r.pre_grasp_approach.is_some(), "pre_grasp_approach"),
+            ] {
+                if given {
+                    return Err(ApiError::invalid(
+                        field,
+                        "applies to a goal pose, not to `joint_constraints` (their tolerances \
+                         are tolerance_above and tolerance_below)",
+                    ));
+                }
+            }
+            Some(joint_goal(robot, list)?)
+        }
     };
     let joint_pose = joint_target
         .as_ref()

@@ -149,7 +149,6 @@ pub fn plan_blocking(
     deadline: Duration,
 ) -> Result<PlanResponse, ApiError> {
     let p = crate::convert::prepare(&st.scenario, &st.robot, req)?;
-    let index = st.index.read();
     let opts = QueryOptions {
         mode: p.mode,
         ..QueryOptions::default()
@@ -193,8 +192,9 @@ pub fn plan_blocking(
         Some(target) => engine
             .plan_to_joints(&p.environment, p.start.as_deref(), target, &verify)
             .map(|(r, d)| (r.map(|plan| (0, plan)), d, Vec::new())),
+        // (A joint goal uses no stored trajectory: the index is read for grasps only.)
         None => engine.plan_grasps(
-            &index,
+            &st.index.read(),
             (&p.map, Some(&p.environment), p.start.as_deref()),
             &choices,
             &opts,
@@ -206,7 +206,6 @@ pub fn plan_blocking(
         retrieval::RetrievalError::Robot(e) => crate::convert::robot_error(&e, "request"),
         retrieval::RetrievalError::Internal(m) => ApiError::new(ErrorCode::Internal, m),
     })?;
-    drop(index);
     let served = r.as_ref().ok().map(|(i, _)| *i);
     let mut response = crate::convert::response(r.map(|(_, plan)| plan), &d);
     if p.grasp_set {
