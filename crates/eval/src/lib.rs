@@ -21,6 +21,7 @@
 //! database through `store`, the answers through `retrieval::Engine`. It never looks at a test
 //! scene while building the database, and test seeds never overlap the database's.
 
+pub mod goalgen;
 pub mod output;
 pub mod plot;
 pub mod simulate;
@@ -70,6 +71,16 @@ pub enum EvalError {
     /// The output does not pass its own sanity check.
     #[error("output check: {0}")]
     Check(String),
+    /// A test-case generator found nothing within its bounds.
+    #[error("{what}: none found in {attempts} attempts (seed {seed})")]
+    Exhausted {
+        /// What was sought.
+        what: String,
+        /// The seed it was sought with.
+        seed: u64,
+        /// How many attempts were made.
+        attempts: usize,
+    },
 }
 
 /// The robot's `home`, where every stored trajectory and every test request starts.
