@@ -145,3 +145,60 @@ fn database_sizes_parse_as_the_paper_lists_them() {
         assert!(e.starts_with("sizes:"), "{bad}: {e}");
     }
 }
+
+/// The reach benchmark end to end on a small database (issue 15, part 4): independent cases
+/// (eval::goalgen, qualified here on our own model; the benchmark qualifies them on the
+/// reference HIRO when `../shared` is there), every mode asked, every answer executed at 1 mm;
+/// mode `verified` never returns a trajectory that touches anything, and every case is counted
+/// once.
+#[test]
+fn the_reach_benchmark_asks_independent_goals_and_checks_every_answer() {
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = robot();
+    let dir = crate::server::fresh_dir("reach-benchmark");
+    let db = dir.join("c2.sqlite");
+    let mut st = store::Store::open(&db).unwrap();
+    let spec = ingest::GenerateSpec {
+        condition: "2".into(),
+        count: 12,
+        seed: 0,
+        batch: 4,
+    };
+    ingest::generate(
+        &mut st,
+        &sc,
+        &robot,
+        &planner::GraspOptions::default(),
+        &spec,
+        |_| {},
+    )
+    .unwrap();
+    drop(st);
+    let index = eval::reach::index_of(&sc, &robot, &db, 12).unwrap();
+    let engine = retrieval::Engine::new(robot.clone()).unwrap();
+    for set in [
+        eval::goalgen::ReachSet::Condition2,
+        eval::goalgen::ReachSet::Anywhere,
+    ] {
+        let cases = eval::goalgen::draw(&sc, &robot, set, 15_500, 4, 0.005).unwrap();
+        for mode in [retrieval::Mode::Paper, retrieval::Mode::Verified] {
+            let runs = eval::reach::ask(
+                &sc,
+                &engine,
+                &robot,
+                &index,
+                &cases,
+                mode,
+                std::time::Duration::from_secs(2),
+            )
+            .unwrap();
+            let row = eval::reach::row(set, mode, 12, &runs);
+            println!("{set:?} {}: {row:?}", mode.name());
+            let failures: usize = row.failures.values().sum();
+            assert_eq!(row.solved + row.collided + failures, cases.len());
+            if mode == retrieval::Mode::Verified {
+                assert_eq!(row.collided, 0, "{runs:?}");
+            }
+        }
+    }
+}

@@ -24,6 +24,7 @@
 pub mod goalgen;
 pub mod output;
 pub mod plot;
+pub mod reach;
 pub mod simulate;
 pub mod sweep;
 pub mod testset;

@@ -146,6 +146,46 @@ enum Command {
         #[command(flatten)]
         which: Which,
     },
+    /// The reach benchmark: goals from the independent generator (eval::goalgen), qualified on
+    /// the reference HIRO of `--shared` (our own model when it is absent, and the report says
+    /// so), asked in every mode against the condition databases, every answer executed at 1 mm
+    /// on our model and on the reference.
+    Reach {
+        /// Sets, comma-separated: 1, 2, anywhere.
+        #[arg(long, default_value = "1,2,anywhere", value_delimiter = ',')]
+        sets: Vec<String>,
+        /// Cases per set.
+        #[arg(long, default_value_t = 200)]
+        cases: usize,
+        /// First seed of the cases.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        first_seed: u64,
+        /// Entries of condition 1's database asked (set 1).
+        #[arg(long, default_value_t = 2000)]
+        entries_1: usize,
+        /// Entries of condition 2's database asked (sets 2 and anywhere).
+        #[arg(long, default_value_t = 5000)]
+        entries_2: usize,
+        /// Where the databases are (`c1-s0.sqlite`, `c2-s0.sqlite`, built by `aad-ingest
+        /// generate --seed 0` or a sweep).
+        #[arg(long, default_value = "data/eval")]
+        data_dir: PathBuf,
+        /// The directory holding `reference/hiro/` (HiroNX.urdf and its meshes).
+        #[arg(long, default_value = "../shared")]
+        shared: PathBuf,
+        /// A goal qualifies when the reference reaches it this far (m) from everything.
+        #[arg(long, default_value_t = 0.005)]
+        min_clearance: f64,
+        /// Retrieval modes, comma-separated.
+        #[arg(long, default_value = "paper,swept,verified", value_delimiter = ',')]
+        modes: Vec<Mode>,
+        /// Deadline of one request (milliseconds).
+        #[arg(long, default_value_t = 1000)]
+        deadline_ms: u64,
+        /// Where the report goes (`reach.md`, `reach.json`).
+        #[arg(long, default_value = "docs/evaluation")]
+        out: PathBuf,
+    },
 }
 
 fn main() {
@@ -281,6 +321,102 @@ fn run() -> Result<()> {
                 "elapsed_s": result.elapsed_s,
             });
             println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Command::Reach {
+            sets,
+            cases,
+            first_seed,
+            entries_1,
+            entries_2,
+            data_dir,
+            shared,
+            min_clearance,
+            modes,
+            deadline_ms,
+            out,
+        } => {
+            use eval::goalgen::ReachSet;
+            let robot = Arc::new(
+                Robot::from_spec(&cli.robot.spec(
+                    &cli.assets_dir,
+                    cli.mesh_cache.clone(),
+                    cli.acm_samples,
+                ))?
+                .0,
+            );
+            let cache = data_dir.join("mesh-cache");
+            let reference = eval::reach::reference_robot(&shared, &cli.assets_dir, &cache)?;
+            let (reference, which) = match reference {
+                Some(r) => (r, format!("the reference HIRO ({})", shared.display())),
+                None => {
+                    eprintln!(
+                        "reach: {} has no reference HIRO: goals qualified and answers checked on \
+                         our own model only",
+                        shared.display()
+                    );
+                    (
+                        robot.clone(),
+                        "our own model (no reference available)".to_string(),
+                    )
+                }
+            };
+            let engine = retrieval::Engine::new(robot.clone())?;
+            let meta = meta();
+            let mut rows = Vec::new();
+            let mut all_runs = Vec::new();
+            for name in &sets {
+                let (set, db, entries) = match name.as_str() {
+                    "1" => (ReachSet::Condition1, "c1-s0.sqlite", entries_1),
+                    "2" => (ReachSet::Condition2, "c2-s0.sqlite", entries_2),
+                    "anywhere" => (ReachSet::Anywhere, "c2-s0.sqlite", entries_2),
+                    other => bail!("--sets: no set `{other}` (1, 2, anywhere)"),
+                };
+                let t = std::time::Instant::now();
+                let drawn =
+                    eval::goalgen::draw(&sc, &reference, set, first_seed, cases, min_clearance)?;
+                eprintln!(
+                    "{name}: {} cases drawn in {:.0} s",
+                    drawn.len(),
+                    t.elapsed().as_secs_f64()
+                );
+                let index = eval::reach::index_of(&sc, &robot, &data_dir.join(db), entries)?;
+                for &mode in &modes {
+                    let runs = eval::reach::ask(
+                        &sc,
+                        &engine,
+                        &reference,
+                        &index,
+                        &drawn,
+                        mode,
+                        Duration::from_millis(deadline_ms),
+                    )?;
+                    let row = eval::reach::row(set, mode, entries, &runs);
+                    eprintln!(
+                        "{name} {:<8} solved {}/{} collided {} ({} ours, {} reference) {:?}",
+                        mode.name(),
+                        row.solved,
+                        row.cases,
+                        row.collided,
+                        row.collided_ours,
+                        row.collided_reference,
+                        row.failures
+                    );
+                    all_runs.push(json!({"set": set, "mode": mode.name(), "runs": runs}));
+                    rows.push(row);
+                }
+            }
+            std::fs::create_dir_all(&out)?;
+            let md = eval::reach::markdown(&rows, &which);
+            std::fs::write(out.join("reach.md"), &md)?;
+            let report = json!({"meta": meta, "checked_on": which, "min_clearance": min_clearance, "rows": rows, "runs": all_runs});
+            std::fs::write(
+                out.join("reach.json"),
+                serde_json::to_string_pretty(&report)?,
+            )?;
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&json!({"rows": rows, "checked_on": which}))?
+            );
         }
         Command::Check { which } => {
             let sizes = which.sizes()?;

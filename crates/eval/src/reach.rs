@@ -1,0 +1,313 @@
+//! The reach benchmark (issue 15, part 4): the retrieval engine on goals it did not choose.
+//!
+//! Cases come from [`crate::goalgen`], a generator that shares nothing with the planner's grasp
+//! list or the scene generator's reachability: random grasp-frame poses about the goal object's
+//! body that the *reference* robot (HiroNX.urdf's meshes from `../shared`, or our own model when
+//! it is absent — the report says which) reaches with a collision-free IK solution clear by
+//! `min_clearance`. Each case is asked in every mode against a database of the scenario's own
+//! trajectories (built by the ingest pipeline, as the paper's sweep does), and every returned
+//! trajectory is executed at 1 mm on our model and on the reference.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use retrieval::{Engine, Index, Mode, QueryOptions, Request, VerifyOptions};
+use robot::{CollisionWorld, Environment, Robot};
+use scene::{Scenario, Solid};
+use serde::Serialize;
+
+use crate::EvalError;
+use crate::goalgen::{ReachCase, ReachSet};
+use crate::simulate::{Outcome, execute_trajectory};
+
+/// What one case gave in one mode.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReachRun {
+    /// The case's seed.
+    pub seed: u64,
+    /// The reference solution's clearance (m).
+    pub clearance: f64,
+    /// `solved`, `collided`, or the engine's failure code.
+    pub outcome: String,
+    /// Where the answer came from (on success).
+    pub provenance: Option<String>,
+    /// Executed on our model at 1 mm: free.
+    pub free_ours: Option<bool>,
+    /// Executed on the reference at 1 mm: free.
+    pub free_reference: Option<bool>,
+    /// The engine's time (ms).
+    pub answer_ms: f64,
+}
+
+/// One set in one mode.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReachRow {
+    /// The set.
+    pub set: ReachSet,
+    /// The mode.
+    pub mode: &'static str,
+    /// Entries in the database asked.
+    pub entries: usize,
+    /// Cases asked.
+    pub cases: usize,
+    /// Returned and free on both models.
+    pub solved: usize,
+    /// Returned, but touching something on our model or on the reference.
+    pub collided: usize,
+    /// Of those, touching on our model.
+    pub collided_ours: usize,
+    /// Of those, touching on the reference.
+    pub collided_reference: usize,
+    /// No trajectory, by the engine's failure code.
+    pub failures: BTreeMap<String, usize>,
+    /// Median engine time (ms).
+    pub median_ms: f64,
+    /// Cases whose reference clearance is below 5 mm (reported apart), and how many of them
+    /// were solved.
+    pub low_clearance: (usize, usize),
+}
+
+/// Builds the index of the first `entries` entries of the database at `db`.
+pub fn index_of(
+    sc: &Scenario,
+    robot: &Arc<Robot>,
+    db: &Path,
+    entries: usize,
+) -> Result<Index, EvalError> {
+    let st = store::Store::open(db)?;
+    let mut index = ingest::index::new_index(sc, robot)?;
+    while index.len() < entries {
+        let page = st.load_page(index.last_id(), (entries - index.len()).min(1024))?;
+        if page.is_empty() {
+            return Err(EvalError::Invalid {
+                field: "entries".into(),
+                message: format!("{} holds only {} entries", db.display(), index.len()),
+            });
+        }
+        for e in &page {
+            let entry = ingest::index::index_entry(e).map_err(|message| EvalError::Invalid {
+                field: "database".into(),
+                message,
+            })?;
+            index.insert(entry)?;
+        }
+    }
+    Ok(index)
+}
+
+/// The scene of a case as the engine receives it: the arrangement map (obstacles, not the table
+/// or the goal object, in the TABLE frame) and the exact obstacles (the goal object's parts
+/// named `goal/…`, as a scene's are).
+pub fn inputs(
+    sc: &Scenario,
+    case: &ReachCase,
+) -> Result<(scene::VoxelMap, Environment), EvalError> {
+    let table = sc.table_pose();
+    let inv = table.inverse();
+    let mut solids = Vec::new();
+    for o in case.obstacles.iter().filter(|o| o.name != "table") {
+        let primitive = o.shape.to_primitive(&o.name)?;
+        let pose = o.pose.to_iso(&o.name)?;
+        solids.push(Solid {
+            primitive,
+            pose: inv * pose,
+        });
+    }
+    let map = scene::rasterize(sc.grid()?, &solids);
+    let mut env = Environment {
+        obstacles: case.obstacles.clone(),
+    };
+    env.obstacles
+        .extend(case.goal_object.iter().map(|o| robot::Obstacle {
+            name: format!("goal/{}", o.name),
+            ..o.clone()
+        }));
+    Ok((map, env))
+}
+
+/// Asks every case in `mode` and executes every answer on `ours` and `reference`.
+pub fn ask(
+    sc: &Scenario,
+    engine: &Engine,
+    reference: &Arc<Robot>,
+    index: &Index,
+    cases: &[ReachCase],
+    mode: Mode,
+    deadline: Duration,
+) -> Result<Vec<ReachRun>, EvalError> {
+    let opts = QueryOptions {
+        mode,
+        ..QueryOptions::default()
+    };
+    let mut out = Vec::with_capacity(cases.len());
+    for c in cases {
+        let (map, env) = inputs(sc, c)?;
+        let req = Request {
+            map: &map,
+            environment: Some(&env),
+            goal: c.goal,
+            start: Some(&c.start),
+        };
+        let verify = VerifyOptions {
+            seed: c.seed,
+            deadline,
+            ..VerifyOptions::default()
+        };
+        let t = Instant::now();
+        let (answer, _) = engine.plan(index, &req, &opts, &verify)?;
+        let answer_ms = 1e3 * t.elapsed().as_secs_f64();
+        let run = match answer {
+            Ok(p) => {
+                let ours = CollisionWorld::new(engine.robot().clone(), &env)?;
+                let theirs = CollisionWorld::new(reference.clone(), &env)?;
+                let free_ours =
+                    execute_trajectory(&ours, &p.trajectory)?.outcome == Outcome::Success;
+                let free_reference =
+                    execute_trajectory(&theirs, &p.trajectory)?.outcome == Outcome::Success;
+                ReachRun {
+                    seed: c.seed,
+                    clearance: c.clearance,
+                    outcome: if free_ours && free_reference {
+                        "solved"
+                    } else {
+                        "collided"
+                    }
+                    .into(),
+                    provenance: serde_json::to_value(p.provenance)
+                        .ok()
+                        .and_then(|v| v.as_str().map(str::to_string)),
+                    free_ours: Some(free_ours),
+                    free_reference: Some(free_reference),
+                    answer_ms,
+                }
+            }
+            Err(f) => ReachRun {
+                seed: c.seed,
+                clearance: c.clearance,
+                outcome: match &f {
+                    retrieval::Failure::NoSolution { planner, .. } => (*planner).to_string(),
+                    f => f.code().to_string(),
+                },
+                provenance: None,
+                free_ours: None,
+                free_reference: None,
+                answer_ms,
+            },
+        };
+        out.push(run);
+    }
+    Ok(out)
+}
+
+/// The row of `runs`.
+pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> ReachRow {
+    let mut failures = BTreeMap::new();
+    for r in runs.iter().filter(|r| r.free_ours.is_none()) {
+        *failures.entry(r.outcome.clone()).or_default() += 1;
+    }
+    let mut ms: Vec<f64> = runs.iter().map(|r| r.answer_ms).collect();
+    ms.sort_by(f64::total_cmp);
+    let low: Vec<&ReachRun> = runs.iter().filter(|r| r.clearance < 0.005).collect();
+    ReachRow {
+        set,
+        mode: mode.name(),
+        entries,
+        cases: runs.len(),
+        solved: runs.iter().filter(|r| r.outcome == "solved").count(),
+        collided: runs.iter().filter(|r| r.outcome == "collided").count(),
+        collided_ours: runs.iter().filter(|r| r.free_ours == Some(false)).count(),
+        collided_reference: runs
+            .iter()
+            .filter(|r| r.free_reference == Some(false))
+            .count(),
+        failures,
+        median_ms: ms.get(ms.len() / 2).copied().unwrap_or(f64::NAN),
+        low_clearance: (
+            low.len(),
+            low.iter().filter(|r| r.outcome == "solved").count(),
+        ),
+    }
+}
+
+/// A Markdown table of `rows`.
+pub fn markdown(rows: &[ReachRow], reference: &str) -> String {
+    let mut s = format!(
+        "Executed on our model and on {reference} at 1 mm.\n\n| set | mode | entries | cases | \
+         solved | collided (ours / reference) | no trajectory, by code | median ms |\n| --- | \
+         --- | --- | --- | --- | --- | --- | --- |\n"
+    );
+    for r in rows {
+        let fails: Vec<String> = r.failures.iter().map(|(k, v)| format!("{k} {v}")).collect();
+        s.push_str(&format!(
+            "| {:?} | {} | {} | {} | **{}** ({:.1} %) | {} ({} / {}) | {} | {:.2} |\n",
+            r.set,
+            r.mode,
+            r.entries,
+            r.cases,
+            r.solved,
+            100.0 * r.solved as f64 / r.cases.max(1) as f64,
+            r.collided,
+            r.collided_ours,
+            r.collided_reference,
+            if fails.is_empty() {
+                "—".into()
+            } else {
+                fails.join(", ")
+            },
+            r.median_ms
+        ));
+    }
+    s
+}
+
+/// The reference HIRO from `../shared` (HiroNX.urdf with its meshes as convex parts, its own
+/// SRDF's disabled pairs as the allowed-collision matrix, our grasp frames adopted), parts
+/// cached in `cache`; `None` when the files are absent.
+pub fn reference_robot(
+    shared: &Path,
+    assets: &Path,
+    cache: &Path,
+) -> Result<Option<Arc<Robot>>, EvalError> {
+    let models = shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config");
+    let urdf = models.join("models/HiroNX.urdf");
+    let srdf = models.join("config/HiroNX.srdf");
+    if !urdf.exists() || !srdf.exists() {
+        return Ok(None);
+    }
+    let opts = robot::mesh::MeshOptions {
+        package_path: robot::mesh::PackagePath::new(vec![
+            shared.join("reference/hiro/rtmros_hironx"),
+        ]),
+        cache_dir: Some(cache.to_path_buf()),
+        ..robot::mesh::MeshOptions::default()
+    };
+    let (mut model, _) = robot::RobotModel::from_urdf_file_with_meshes(&urdf, &opts)?;
+    model.adopt_frames(&robot::RobotModel::from_urdf_file(
+        &assets.join("hiro/hiro.urdf"),
+    )?);
+    let text = std::fs::read_to_string(&srdf).map_err(|e| EvalError::Output {
+        path: srdf.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let k = format!("{name}=\"");
+        let i = tag.find(&k)? + k.len();
+        Some(tag[i..i + tag[i..].find('"')?].to_string())
+    };
+    let mut acm = robot::Acm::empty();
+    for tag in text.split("<disable_collisions").skip(1) {
+        let (Some(a), Some(b)) = (attr(tag, "link1"), attr(tag, "link2")) else {
+            continue;
+        };
+        let reason = match attr(tag, "reason").as_deref() {
+            Some("Adjacent") => robot::acm::Reason::Adjacent,
+            Some("Default" | "Always") => robot::acm::Reason::Always,
+            _ => robot::acm::Reason::Never,
+        };
+        acm.allow(&a, &b, reason);
+    }
+    let config = robot::RobotConfig::from_file(&assets.join("hiro/robot.toml"))?;
+    Ok(Some(Arc::new(Robot::from_parts(model, &config, acm)?)))
+}
