@@ -392,14 +392,17 @@ fn run() -> Result<()> {
                     )?;
                     let row = eval::reach::row(set, mode, entries, &runs);
                     eprintln!(
-                        "{name} {:<8} solved {}/{} collided {} ({} ours, {} reference) {:?}",
+                        "{name} {:<8} solved {}/{} collided {} ({} ours, {} reference) {:?}; \
+                         reference solution colliding in our model in {} failures: {:?}",
                         mode.name(),
                         row.solved,
                         row.cases,
                         row.collided,
                         row.collided_ours,
                         row.collided_reference,
-                        row.failures
+                        row.failures,
+                        row.ours_refuses_reference,
+                        row.refusing_pairs
                     );
                     all_runs.push(json!({"set": set, "mode": mode.name(), "runs": runs}));
                     rows.push(row);

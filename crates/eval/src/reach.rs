@@ -39,6 +39,9 @@ pub struct ReachRun {
     pub free_reference: Option<bool>,
     /// The engine's time (ms).
     pub answer_ms: f64,
+    /// When no trajectory came back: what our exact model (no margin) says of the reference's
+    /// own solution — the colliding pairs (`a|b`), empty when it is free there.
+    pub ours_at_reference: Option<Vec<String>>,
 }
 
 /// One set in one mode.
@@ -67,6 +70,11 @@ pub struct ReachRow {
     /// Cases whose reference clearance is below 5 mm (reported apart), and how many of them
     /// were solved.
     pub low_clearance: (usize, usize),
+    /// Cases without a trajectory whose reference solution collides in our exact model, and the
+    /// pairs most often named there (link or obstacle names, counted once per case).
+    pub ours_refuses_reference: usize,
+    /// Those pairs.
+    pub refusing_pairs: BTreeMap<String, usize>,
 }
 
 /// Builds the index of the first `entries` entries of the database at `db`.
@@ -181,9 +189,25 @@ pub fn ask(
                     free_ours: Some(free_ours),
                     free_reference: Some(free_reference),
                     answer_ms,
+                    ours_at_reference: None,
                 }
             }
             Err(f) => ReachRun {
+                ours_at_reference: Some({
+                    let exact = CollisionWorld::new(engine.robot().clone(), &env)?;
+                    let mut pairs: Vec<String> = exact
+                        .contacts(&c.reference_solution)?
+                        .iter()
+                        .map(|k| {
+                            // Obstacles by kind (`pet_bottle#0` → `pet_bottle`, `goal/mug.0`).
+                            let b = k.b.split('#').next().unwrap_or(&k.b);
+                            format!("{}|{b}", k.a)
+                        })
+                        .collect();
+                    pairs.sort();
+                    pairs.dedup();
+                    pairs
+                }),
                 seed: c.seed,
                 clearance: c.clearance,
                 outcome: match &f {
@@ -210,6 +234,16 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
     let mut ms: Vec<f64> = runs.iter().map(|r| r.answer_ms).collect();
     ms.sort_by(f64::total_cmp);
     let low: Vec<&ReachRun> = runs.iter().filter(|r| r.clearance < 0.005).collect();
+    let mut refusing_pairs = BTreeMap::new();
+    let mut ours_refuses_reference = 0;
+    for r in runs {
+        if let Some(p) = r.ours_at_reference.as_ref().filter(|p| !p.is_empty()) {
+            ours_refuses_reference += 1;
+            for x in p {
+                *refusing_pairs.entry(x.clone()).or_default() += 1;
+            }
+        }
+    }
     ReachRow {
         set,
         mode: mode.name(),
@@ -228,6 +262,8 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
             low.len(),
             low.iter().filter(|r| r.outcome == "solved").count(),
         ),
+        ours_refuses_reference,
+        refusing_pairs,
     }
 }
 
