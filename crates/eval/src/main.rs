@@ -254,6 +254,17 @@ fn run() -> Result<()> {
             .clone()
             .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
     )?;
+    // The robot the flags name (ours, or `--urdf`'s); the closure borrows only those flags.
+    let make_robot = || -> Result<Arc<Robot>> {
+        Ok(Arc::new(
+            Robot::from_spec(&cli.robot.spec(
+                &cli.assets_dir,
+                cli.mesh_cache.clone(),
+                cli.acm_samples,
+            ))?
+            .0,
+        ))
+    };
     match cli.command {
         Command::Sweep {
             which,
@@ -279,14 +290,7 @@ fn run() -> Result<()> {
                     .build_global()
                     .context("--threads")?;
             }
-            let robot = Arc::new(
-                Robot::from_spec(&cli.robot.spec(
-                    &cli.assets_dir,
-                    cli.mesh_cache.clone(),
-                    cli.acm_samples,
-                ))?
-                .0,
-            );
+            let robot = make_robot()?;
             let mut cfg = SweepConfig::new(&which.condition, which.sizes()?, data_dir);
             cfg.modes = which.modes.clone();
             cfg.scenes = which.scenes;
@@ -336,14 +340,7 @@ fn run() -> Result<()> {
             out,
         } => {
             use eval::goalgen::ReachSet;
-            let robot = Arc::new(
-                Robot::from_spec(&cli.robot.spec(
-                    &cli.assets_dir,
-                    cli.mesh_cache.clone(),
-                    cli.acm_samples,
-                ))?
-                .0,
-            );
+            let robot = make_robot()?;
             let cache = data_dir.join("mesh-cache");
             let reference = eval::reach::reference_robot(&shared, &cli.assets_dir, &cache)?;
             let (reference, which) = match reference {
