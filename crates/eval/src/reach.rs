@@ -29,6 +29,9 @@ pub struct ReachRun {
     pub seed: u64,
     /// The reference solution's clearance (m).
     pub clearance: f64,
+    /// The reference solution's distance (m) to the goal object's body (the part it grasps),
+    /// which the clearance leaves out: how tight the hand is around it.
+    pub body_clearance: f64,
     /// `solved`, `collided`, or the engine's failure code.
     pub outcome: String,
     /// Where the answer came from (on success).
@@ -70,12 +73,19 @@ pub struct ReachRow {
     /// Cases whose reference clearance is below 5 mm (reported apart), and how many of them
     /// were solved.
     pub low_clearance: (usize, usize),
+    /// Cases whose reference hand keeps at least [`BODY_SPLIT`] from the grasped body, and how
+    /// many of them were solved.
+    pub body_clear: (usize, usize),
     /// Cases without a trajectory whose reference solution collides in our exact model, and the
     /// pairs most often named there (link or obstacle names, counted once per case).
     pub ours_refuses_reference: usize,
     /// Those pairs.
     pub refusing_pairs: BTreeMap<String, usize>,
 }
+
+/// The hand–body distance (m) above which a case counts as clear of the body in
+/// [`ReachRow::body_clear`]: twice the planner's approach margin (obstacles grown by 1 mm).
+pub const BODY_SPLIT: f64 = 0.002;
 
 /// Builds the index of the first `entries` entries of the database at `db`.
 pub fn index_of(
@@ -135,6 +145,11 @@ pub fn inputs(
     Ok((map, env))
 }
 
+/// The goal object's grasped part (its first), alone.
+fn case_body(c: &ReachCase) -> Vec<robot::Obstacle> {
+    c.goal_object.iter().take(1).cloned().collect()
+}
+
 /// Asks every case in `mode` and executes every answer on `ours` and `reference`.
 pub fn ask(
     sc: &Scenario,
@@ -152,6 +167,12 @@ pub fn ask(
     let mut out = Vec::with_capacity(cases.len());
     for c in cases {
         let (map, env) = inputs(sc, c)?;
+        let body = Environment {
+            obstacles: case_body(c),
+        };
+        let body_clearance = CollisionWorld::new(reference.clone(), &body)?
+            .obstacle_distance(&c.reference_solution)?
+            .distance;
         let req = Request {
             map: &map,
             environment: Some(&env),
@@ -177,6 +198,7 @@ pub fn ask(
                 ReachRun {
                     seed: c.seed,
                     clearance: c.clearance,
+                    body_clearance,
                     outcome: if free_ours && free_reference {
                         "solved"
                     } else {
@@ -210,6 +232,7 @@ pub fn ask(
                 }),
                 seed: c.seed,
                 clearance: c.clearance,
+                body_clearance,
                 outcome: match &f {
                     retrieval::Failure::NoSolution { planner, .. } => (*planner).to_string(),
                     f => f.code().to_string(),
@@ -262,6 +285,14 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
             low.len(),
             low.iter().filter(|r| r.outcome == "solved").count(),
         ),
+        body_clear: (
+            runs.iter()
+                .filter(|r| r.body_clearance >= BODY_SPLIT)
+                .count(),
+            runs.iter()
+                .filter(|r| r.body_clearance >= BODY_SPLIT && r.outcome == "solved")
+                .count(),
+        ),
         ours_refuses_reference,
         refusing_pairs,
     }
@@ -271,13 +302,14 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
 pub fn markdown(rows: &[ReachRow], reference: &str) -> String {
     let mut s = format!(
         "Executed on our model and on {reference} at 1 mm.\n\n| set | mode | entries | cases | \
-         solved | collided (ours / reference) | no trajectory, by code | median ms |\n| --- | \
-         --- | --- | --- | --- | --- | --- | --- |\n"
+         solved | collided (ours / reference) | no trajectory, by code | median ms | hand ≥ 2 mm \
+         from the body: solved / cases |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- \
+         |\n"
     );
     for r in rows {
         let fails: Vec<String> = r.failures.iter().map(|(k, v)| format!("{k} {v}")).collect();
         s.push_str(&format!(
-            "| {:?} | {} | {} | {} | **{}** ({:.1} %) | {} ({} / {}) | {} | {:.2} |\n",
+            "| {:?} | {} | {} | {} | **{}** ({:.1} %) | {} ({} / {}) | {} | {:.2} | {} / {} |\n",
             r.set,
             r.mode,
             r.entries,
@@ -292,7 +324,9 @@ pub fn markdown(rows: &[ReachRow], reference: &str) -> String {
             } else {
                 fails.join(", ")
             },
-            r.median_ms
+            r.median_ms,
+            r.body_clear.1,
+            r.body_clear.0
         ));
     }
     s
