@@ -11,7 +11,7 @@ use robot::{Iso, Robot};
 use wire::ErrorCode;
 use wire::rest::{self, PlanRequest};
 
-use crate::server::{example_request, fresh_dir, start};
+use crate::server::{example_request, start_seeded};
 
 fn iso(p: &rest::Pose) -> Iso {
     server::convert::pose(p, "pose").unwrap()
@@ -181,12 +181,7 @@ fn moveit_style_goals_tolerances_approaches_and_scaling_over_rest_and_grpc() {
     let goal = iso(req.goal.as_ref().unwrap());
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let config = server::Config {
-            seed_entries: 1,
-            deadline: std::time::Duration::from_secs(30),
-            ..server::Config::default()
-        };
-        let s = start(&fresh_dir("goals"), config).await;
+        let s = start_seeded("goals").await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
 
@@ -494,12 +489,7 @@ fn a_grasp_set_is_answered_with_the_best_goal_served_stored_first() {
     );
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let config = server::Config {
-            seed_entries: 1,
-            deadline: std::time::Duration::from_secs(30),
-            ..server::Config::default()
-        };
-        let s = start(&fresh_dir("grasp-set"), config).await;
+        let s = start_seeded("grasp-set").await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
         let alone = http
@@ -679,12 +669,7 @@ fn a_joint_space_goal_is_planned_to_and_bad_ones_are_named() {
     let world = robot::CollisionWorld::new(robot.clone(), &env).unwrap();
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let config = server::Config {
-            seed_entries: 1,
-            deadline: std::time::Duration::from_secs(30),
-            ..server::Config::default()
-        };
-        let s = start(&fresh_dir("joint-goal"), config).await;
+        let s = start_seeded("joint-goal").await;
         let http = Client::http(&s.http);
         let grpc = Client::grpc(&s.grpc).unwrap();
         // A configuration the stored trajectory passes through (free in this scene).

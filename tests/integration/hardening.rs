@@ -188,14 +188,7 @@ async fn counted(s: &Running, reason: &str, before: u64) {
 fn bad_json_bodies_get_4xx_naming_the_field_and_never_a_panic() {
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        // (A generous deadline: the plans from scratch below must not time out on a loaded
-        // machine.)
-        let config = server::Config {
-            seed_entries: 1,
-            deadline: Duration::from_secs(30),
-            ..server::Config::default()
-        };
-        let s = start(&fresh_dir("hard-json"), config).await;
+        let s = crate::server::start_seeded("hard-json").await;
         let req = example_request();
         let valid = serde_json::to_vec(&req).unwrap();
         let mut c = Raw::connect(s.http_addr).await;

@@ -13,7 +13,7 @@ use robot::{CollisionWorld, Robot};
 use wire::ErrorCode;
 use wire::rest::{self, PlanRequest};
 
-use crate::server::{example_request, fresh_dir, start};
+use crate::server::{example_request, start_seeded};
 
 fn state(pairs: &[(&str, f64)]) -> rest::RobotState {
     rest::RobotState {
@@ -39,12 +39,7 @@ fn the_other_arm_where_the_request_says_decides_what_is_served() {
     let req = example_request();
     let rt = tokio::runtime::Runtime::new().unwrap();
     rt.block_on(async {
-        let config = server::Config {
-            seed_entries: 1,
-            deadline: std::time::Duration::from_secs(30),
-            ..server::Config::default()
-        };
-        let s = start(&fresh_dir("robot-state"), config).await;
+        let s = start_seeded("robot-state").await;
         let http = Client::http(&s.http);
         // Without a robot state: the stored trajectory, as always.
         let plain = http.plan(&req).await.unwrap();

@@ -119,6 +119,17 @@ pub(crate) async fn start(dir: &std::path::Path, config: server::Config) -> Runn
     }
 }
 
+/// A server in `fresh_dir(name)` seeded with one entry (the README's example is stored) and a
+/// generous deadline: plans from scratch must not time out on a loaded machine.
+pub(crate) async fn start_seeded(name: &str) -> Running {
+    let config = server::Config {
+        seed_entries: 1,
+        deadline: Duration::from_secs(30),
+        ..server::Config::default()
+    };
+    start(&fresh_dir(name), config).await
+}
+
 /// Whether every segment of trajectory `t` is free at 1 mm for `robot` (self-collision
 /// included) in the exact scene of `req` (the table, its objects, its goal object).
 pub(crate) fn free_at_1mm(

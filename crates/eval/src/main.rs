@@ -14,14 +14,12 @@
 //! CSV, JSON, Markdown and PNG files into `--out`, checks them, and prints a JSON summary.
 
 use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use eval::{SweepConfig, output, paper_sizes, parse_sizes, quick_sizes};
 use retrieval::Mode;
-use robot::Robot;
 use scene::Scenario;
 use serde_json::{Value, json};
 
@@ -255,15 +253,9 @@ fn run() -> Result<()> {
             .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
     )?;
     // The robot the flags name (ours, or `--urdf`'s); the closure borrows only those flags.
-    let make_robot = || -> Result<Arc<Robot>> {
-        Ok(Arc::new(
-            Robot::from_spec(&cli.robot.spec(
-                &cli.assets_dir,
-                cli.mesh_cache.clone(),
-                cli.acm_samples,
-            ))?
-            .0,
-        ))
+    let make_robot = || {
+        cli.robot
+            .robot(&cli.assets_dir, cli.mesh_cache.clone(), cli.acm_samples)
     };
     match cli.command {
         Command::Sweep {

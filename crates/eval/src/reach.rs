@@ -233,10 +233,7 @@ pub fn ask(
                 seed: c.seed,
                 clearance: c.clearance,
                 body_clearance,
-                outcome: match &f {
-                    retrieval::Failure::NoSolution { planner, .. } => (*planner).to_string(),
-                    f => f.code().to_string(),
-                },
+                outcome: f.cause().to_string(),
                 provenance: None,
                 free_ours: None,
                 free_reference: None,

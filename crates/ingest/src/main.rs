@@ -378,14 +378,9 @@ fn run() -> Result<()> {
             .clone()
             .unwrap_or_else(|| cli.assets_dir.join("scenario.toml")),
     )?;
-    let robot = Arc::new(
-        Robot::from_spec(&cli.robot.spec(
-            &cli.assets_dir,
-            cli.mesh_cache.clone(),
-            cli.acm_samples,
-        ))?
-        .0,
-    );
+    let robot = cli
+        .robot
+        .robot(&cli.assets_dir, cli.mesh_cache.clone(), cli.acm_samples)?;
     let out = match cli.command {
         Command::Generate {
             condition,

@@ -42,6 +42,13 @@ impl GoalTolerance {
             && (0..3).all(|i| e.orientation[i].abs() <= self.orientation[i] + slack.1)
     }
 
+    /// Whether a stored goal `stored` is within these tolerances of `goal` (a few micrometres
+    /// and microradians of slack: stored poses come back from the database rounded). Exact
+    /// tolerances admit nothing: the caller's own goal filter decides then.
+    pub fn admits_stored(&self, goal: &Iso, stored: &Iso) -> bool {
+        !self.is_exact() && self.accepts(goal, stored, (1e-6, 1e-6))
+    }
+
     /// Validates the tolerances, naming `field`'s parts in errors.
     pub fn validate(&self, field: &str) -> Result<(), (String, String)> {
         if !(0.0..=MAX_POSITION_TOLERANCE).contains(&self.position) {

@@ -192,9 +192,5 @@ impl Engine {
 }
 
 fn outcome(r: &Result<Plan, Failure>) -> String {
-    match r {
-        Ok(_) => "served".into(),
-        Err(Failure::NoSolution { planner, .. }) => (*planner).into(),
-        Err(f) => f.code().into(),
-    }
+    r.as_ref().map_or_else(|f| f.cause(), |_| "served").into()
 }

@@ -553,8 +553,7 @@ impl Index {
             .filter(|&(e, k)| {
                 let stored = &self.entries[e as usize].trajectories[k as usize].goal;
                 pose_filter_accepts(&opts.pose, goal, stored)
-                    || (!opts.tolerance.is_exact()
-                        && opts.tolerance.accepts(goal, stored, (1e-6, 1e-6)))
+                    || opts.tolerance.admits_stored(goal, stored)
             })
             .collect();
         d.after_pose_filter = candidates.len();

@@ -7,13 +7,13 @@
 
 use std::time::Instant;
 
-use planner::{GraspPlanner, GraspPlannerError, PoseError, StartFix};
+use planner::{GraspPlanner, GraspPlannerError, PoseError};
 use robot::{CollisionWorld, Environment};
 
 use crate::RetrievalError;
 use crate::index::Mode;
 use crate::verify::{
-    Engine, Failure, Plan, PlanDiagnostics, Provenance, StartEscape, StartHandling, VerifyOptions,
+    Engine, Failure, Plan, PlanDiagnostics, Provenance, StartHandling, VerifyOptions,
 };
 
 /// [`Failure::NoSolution`]'s planner code for a target configuration that collides (or is
@@ -58,53 +58,17 @@ impl Engine {
             match GraspPlanner::new(robot.clone(), environment, &start, grasp.clone()) {
                 Ok(p) => (p, None),
                 Err(GraspPlannerError::StartInCollision { margin }) => {
-                    let Some(eo) = &verify.escape else {
-                        let pairs = CollisionWorld::new(robot.clone(), environment)?
-                            .penetrations(&start)?;
-                        return Ok((
-                            Err(Failure::StartInCollision {
-                                margin,
-                                reason:
-                                    "the request does not allow an escape (fix_start_state: false)"
-                                        .into(),
-                                pairs,
-                            }),
-                            d,
-                        ));
-                    };
-                    let fix = planner::fix_start(
-                        robot,
+                    let end = match self.escape_start(
                         environment,
                         &start,
                         margin,
-                        grasp.approach_resolution / 2.0,
-                        &planner::EscapeOptions {
-                            seed: verify.seed,
-                            ..eo.clone()
-                        },
+                        verify,
                         deadline,
-                    )?;
-                    let e = match fix {
-                        StartFix::Escaped(e) => e,
-                        StartFix::Refused { reason, pairs } => {
-                            return Ok((
-                                Err(Failure::StartInCollision {
-                                    margin,
-                                    reason,
-                                    pairs,
-                                }),
-                                d,
-                            ));
-                        }
-                        StartFix::Free => {
-                            return Err(RetrievalError::Internal(
-                                "the transit world refused a start that the escape found free"
-                                    .into(),
-                            ));
-                        }
+                        &mut d,
+                    )? {
+                        Ok(end) => end,
+                        Err(f) => return Ok((Err(f), d)),
                     };
-                    let end = e.path[1].clone();
-                    d.start_escape = Some(StartEscape::of(&e));
                     let p = GraspPlanner::new(robot.clone(), environment, &end, grasp.clone())
                         .map_err(|e| RetrievalError::Internal(format!("after the escape: {e}")))?;
                     (p, Some(start.clone()))

@@ -114,8 +114,7 @@ impl VerifyOptions {
         self.approach()
             .admits_straight(self.grasp.pregrasp_distance)
             && (same_goal(stored, goal, self.goal_tolerance)
-                || (!self.tolerance.is_exact()
-                    && self.tolerance.accepts(goal, stored, (1e-6, 1e-6))))
+                || self.tolerance.admits_stored(goal, stored))
     }
 }
 
@@ -280,6 +279,15 @@ pub enum Failure {
 }
 
 impl Failure {
+    /// The finest machine-readable name: the planner's code of a [`Failure::NoSolution`]
+    /// (`no_ik`, `approach_blocked`, ...), else [`Failure::code`].
+    pub fn cause(&self) -> &'static str {
+        match self {
+            Failure::NoSolution { planner, .. } => planner,
+            f => f.code(),
+        }
+    }
+
     /// A short machine-readable name.
     pub fn code(&self) -> &'static str {
         match self {
@@ -495,43 +503,10 @@ impl Engine {
         margin: f64,
     ) -> Result<Result<Plan, Failure>, RetrievalError> {
         let env = req.exact_obstacles()?;
-        let Some(eo) = &verify.escape else {
-            let pairs = CollisionWorld::new(self.robot.clone(), env)?.penetrations(start)?;
-            return Ok(Err(Failure::StartInCollision {
-                margin,
-                reason: "the request does not allow an escape (fix_start_state: false)".into(),
-                pairs,
-            }));
+        let end = match self.escape_start(env, start, margin, verify, t0 + verify.deadline, d)? {
+            Ok(end) => end,
+            Err(f) => return Ok(Err(f)),
         };
-        let fix = planner::fix_start(
-            &self.robot,
-            env,
-            start,
-            margin,
-            verify.grasp.approach_resolution / 2.0,
-            &EscapeOptions {
-                seed: verify.seed,
-                ..eo.clone()
-            },
-            t0 + verify.deadline,
-        )?;
-        let e = match fix {
-            StartFix::Escaped(e) => e,
-            StartFix::Refused { reason, pairs } => {
-                return Ok(Err(Failure::StartInCollision {
-                    margin,
-                    reason,
-                    pairs,
-                }));
-            }
-            StartFix::Free => {
-                return Err(RetrievalError::Internal(
-                    "the transit world refused a start that the escape found free".into(),
-                ));
-            }
-        };
-        let end = e.path[1].clone();
-        d.start_escape = Some(StartEscape::of(&e));
         // The escape's end is free of the margin: this cannot come back here.
         let verify = VerifyOptions {
             escape: None,
@@ -550,6 +525,54 @@ impl Engine {
                 plan.path = path;
                 Ok(Ok(plan))
             }
+        }
+    }
+
+    /// A start the transit margin refuses, moved out by a checked escape (recorded in
+    /// `d.start_escape`): the escape's end, or the refusal with the pairs and depths named (also
+    /// when `verify.escape` is off).
+    pub(crate) fn escape_start(
+        &self,
+        env: &Environment,
+        start: &[f64],
+        margin: f64,
+        verify: &VerifyOptions,
+        deadline: Instant,
+        d: &mut PlanDiagnostics,
+    ) -> Result<Result<Vec<f64>, Failure>, RetrievalError> {
+        let Some(eo) = &verify.escape else {
+            let pairs = CollisionWorld::new(self.robot.clone(), env)?.penetrations(start)?;
+            return Ok(Err(Failure::StartInCollision {
+                margin,
+                reason: "the request does not allow an escape (fix_start_state: false)".into(),
+                pairs,
+            }));
+        };
+        let fix = planner::fix_start(
+            &self.robot,
+            env,
+            start,
+            margin,
+            verify.grasp.approach_resolution / 2.0,
+            &EscapeOptions {
+                seed: verify.seed,
+                ..eo.clone()
+            },
+            deadline,
+        )?;
+        match fix {
+            StartFix::Escaped(e) => {
+                d.start_escape = Some(StartEscape::of(&e));
+                Ok(Ok(e.path[1].clone()))
+            }
+            StartFix::Refused { reason, pairs } => Ok(Err(Failure::StartInCollision {
+                margin,
+                reason,
+                pairs,
+            })),
+            StartFix::Free => Err(RetrievalError::Internal(
+                "the transit world refused a start that the escape found free".into(),
+            )),
         }
     }
 

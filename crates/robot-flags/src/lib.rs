@@ -46,6 +46,17 @@ impl RobotFlags {
         )
     }
 
+    /// The robot [`RobotFlags::spec`] names, loaded (its mesh geometry is not kept).
+    pub fn robot(
+        &self,
+        assets_dir: &Path,
+        mesh_cache: Option<PathBuf>,
+        acm_samples: usize,
+    ) -> Result<std::sync::Arc<robot::Robot>, robot::RobotError> {
+        let spec = self.spec(assets_dir, mesh_cache, acm_samples);
+        Ok(std::sync::Arc::new(robot::Robot::from_spec(&spec)?.0))
+    }
+
     /// [`RobotFlags::package_path`] parsed.
     pub fn package_search_path(&self) -> PackagePath {
         PackagePath::parse(&self.package_path())

@@ -490,10 +490,6 @@ fn intersects(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> bool {
         .unwrap_or(true)
 }
 
-fn distance(p1: &Iso, s1: &SharedShape, p2: &Iso, s2: &SharedShape) -> f64 {
-    shape_distance(p1, s1, p2, s2)
-}
-
 /// The distance between two posed shapes (metres; 0 when they touch or an unsupported pair).
 /// Two boxes are measured exactly ([`box_distance`]): parry's own `query::distance` (0.25)
 /// overestimates the gap between two boxes in some poses — by 30 mm where HIRO's finger boxes
@@ -1160,7 +1156,7 @@ impl CollisionWorld {
                     d as f32
                 ),
                 Ok(parry3d::query::ClosestPoints::Disjoint)
-            ) && distance(p1, s1, p2, s2) < d
+            ) && shape_distance(p1, s1, p2, s2) < d
         };
         let clear = self.visit_near_pairs(q, true, d, |pair| {
             if near(pair.pose_a, pair.shape_a, pair.pose_b, pair.shape_b) {
@@ -1181,7 +1177,7 @@ impl CollisionWorld {
             environment: false,
         };
         self.visit_near_pairs(q, self_pairs, f64::INFINITY, |pair| {
-            let d = distance(pair.pose_a, pair.shape_a, pair.pose_b, pair.shape_b);
+            let d = shape_distance(pair.pose_a, pair.shape_a, pair.pose_b, pair.shape_b);
             if d < best.distance {
                 best = DistanceReport {
                     distance: d.max(0.0),

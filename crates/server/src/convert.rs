@@ -57,6 +57,16 @@ pub struct Prepared {
     pub joint_goal: Option<Vec<f64>>,
 }
 
+/// The names of the group joints without a value.
+fn unnamed<'a>(values: &[Option<f64>], names: &'a [String]) -> Vec<&'a str> {
+    values
+        .iter()
+        .zip(names)
+        .filter(|(v, _)| v.is_none())
+        .map(|(_, n)| n.as_str())
+        .collect()
+}
+
 /// The target configuration of `joint_constraints` (group order), validated: every group joint
 /// once, finite values and tolerances; a target outside its joint's limits but within its
 /// tolerance of them is moved onto the limit.
@@ -105,12 +115,7 @@ fn joint_goal(robot: &Robot, list: &[rest::JointConstraint]) -> Result<Vec<f64>,
         }
         target[k] = Some(v.clamp(l.lower, l.upper));
     }
-    let missing: Vec<&str> = target
-        .iter()
-        .zip(&group.joint_names)
-        .filter(|(v, _)| v.is_none())
-        .map(|(_, n)| n.as_str())
-        .collect();
+    let missing = unnamed(&target, &group.joint_names);
     if !missing.is_empty() {
         return Err(ApiError::invalid(
             "joint_constraints",
@@ -520,12 +525,7 @@ pub fn prepare(sc: &Scenario, robot: &Robot, r: &PlanRequest) -> Result<Prepared
             }
         }
         if in_group.iter().any(Option::is_some) {
-            let missing: Vec<&str> = in_group
-                .iter()
-                .zip(&group.joint_names)
-                .filter(|(v, _)| v.is_none())
-                .map(|(_, n)| n.as_str())
-                .collect();
+            let missing = unnamed(&in_group, &group.joint_names);
             if !missing.is_empty() {
                 return Err(ApiError::invalid(
                     "robot_state.joint_state.name",
