@@ -347,3 +347,168 @@ fn is_clear_by_agrees_with_the_distance_query() {
     println!("{clear} clear, {near} not");
     assert!(clear > 0 && near > 0);
 }
+
+/// A base with two links on it: `upper` (about z at the origin), an L whose first level is the
+/// one box around it (x and z 0–0.2) and whose refined level is the L itself (a post x 0–0.04 and
+/// a foot z 0–0.04); `bar` (about y at x 0.31, z 0.13), a 25 cm bar pointing at the L's corner.
+fn two_level_robot(d: &std::path::Path) -> std::path::PathBuf {
+    let urdf = r#"<?xml version="1.0"?>
+<robot name="two_level">
+  <link name="base">
+    <collision><origin xyz="0 0 -0.06"/><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
+  </link>
+  <link name="upper">
+    <collision name="box"><origin xyz="0.1 0 0.1"/><geometry><box size="0.2 0.04 0.2"/></geometry></collision>
+    <collision name="fine/post"><origin xyz="0.02 0 0.1"/><geometry><box size="0.04 0.04 0.2"/></geometry></collision>
+    <collision name="fine/foot"><origin xyz="0.1 0 0.02"/><geometry><box size="0.2 0.04 0.04"/></geometry></collision>
+  </link>
+  <link name="bar">
+    <collision name="rod"><origin xyz="-0.125 0 0"/><geometry><box size="0.25 0.02 0.02"/></geometry></collision>
+  </link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+    <limit lower="-3.1" upper="3.1" velocity="1" effort="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="base"/><child link="bar"/><origin xyz="0.31 0 0.13"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+  <joint name="tip_joint" type="fixed">
+    <parent link="upper"/><child link="tip"/><origin xyz="0 0 0.2"/>
+  </joint>
+</robot>
+"#;
+    std::fs::write(d.join("two.urdf"), urdf).unwrap();
+    std::fs::write(
+        d.join("robot.toml"),
+        "urdf = \"two.urdf\"\nacm = \"two.acm.toml\"\n\n[acceleration_limits]\nj1 = 1.0\nj2 = 1.0\n\n\
+         [group]\nname = \"both\"\njoints = [\"j1\", \"j2\"]\ntip_link = \"tip\"\n",
+    )
+    .unwrap();
+    let model = robot::RobotModel::from_urdf_file(&d.join("two.urdf")).unwrap();
+    assert!(model.has_refined());
+    let (acm, _) = Acm::generate(&model, 2_000, 7).unwrap();
+    let text = acm.to_toml("two_level");
+    std::fs::write(d.join("two.acm.toml"), text).unwrap();
+    d.join("robot.toml")
+}
+
+#[test]
+fn a_refined_level_clears_what_only_the_first_level_touches() {
+    let d = std::env::temp_dir().join(format!("aad-two-level-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let robot = Arc::new(Robot::load(&two_level_robot(&d)).unwrap());
+    let twin = robot.refined().expect("the refined twin");
+    assert!(twin.refined().is_none());
+    assert_eq!(robot.collision_model().colliders().len(), 3);
+    assert_eq!(twin.collision_model().colliders().len(), 4);
+
+    // Self: the bar level (j2 = 0) ends at x 0.06 inside the first level's box but in the L's
+    // empty corner; turned down by 0.455 rad its end (x 0.085, z 0.02) is in the foot.
+    let free = CollisionWorld::new(robot.clone(), &Environment::default()).unwrap();
+    let level = [0.0, 0.0];
+    let down = [0.0, -0.455];
+    assert!(
+        !CollisionWorld::new(twin.clone(), &Environment::default())
+            .unwrap()
+            .contacts(&down)
+            .unwrap()
+            .is_empty()
+    );
+    let first_only = {
+        // The first level alone calls the level bar a contact.
+        let plain = robot::RobotModel::from_urdf_str(
+            &std::fs::read_to_string(d.join("two.urdf"))
+                .unwrap()
+                .replace("fine/", "coarse-"),
+        )
+        .unwrap();
+        let cfg = robot::RobotConfig::from_file(&d.join("robot.toml")).unwrap();
+        let (acm, _) = Acm::generate(&plain, 2_000, 7).unwrap();
+        let r = Arc::new(Robot::from_parts(plain, &cfg, acm).unwrap());
+        CollisionWorld::new(r, &Environment::default()).unwrap()
+    };
+    assert!(
+        !first_only.is_valid(&level).unwrap(),
+        "the box alone touches"
+    );
+    assert!(free.is_valid(&level).unwrap(), "both levels must touch");
+    assert!(free.contacts(&level).unwrap().is_empty());
+    assert!(free.penetrations(&level).unwrap().is_empty());
+    let gap = free.distance(&level).unwrap().distance;
+    // To the post, 2 cm from the bar's end.
+    assert!((gap - 0.02).abs() < 1e-3, "the refined level's gap: {gap}");
+    assert!(free.is_clear_by(&level, 0.01).unwrap());
+    assert!(!free.is_valid(&down).unwrap());
+    let c = free.contacts(&down).unwrap();
+    assert!(
+        c.iter()
+            .any(|c| (c.a == "upper" && c.b == "bar") || (c.a == "bar" && c.b == "upper")),
+        "{c:?}"
+    );
+    assert!(!free.penetrations(&down).unwrap().is_empty());
+    // Motions: swinging the bar up through the box is free, down into the foot is not.
+    assert!(free.check_motion(&[0.0, 0.3], &level).unwrap().valid);
+    assert!(!free.check_motion(&level, &down).unwrap().valid);
+
+    // Environment: a cube in the L's corner touches the box only; one on the foot touches both;
+    // one where only the refined level would reach cannot be (the refined level lies within the
+    // first here), and the L turned away clears both.
+    let corner = CollisionWorld::new(
+        robot.clone(),
+        &env(vec![cuboid(
+            "corner",
+            [0.04, 0.04, 0.04],
+            [0.13, 0.0, 0.13],
+        )]),
+    )
+    .unwrap();
+    assert!(corner.is_valid(&[0.0, 1.0]).unwrap());
+    assert!(corner.contacts(&[0.0, 1.0]).unwrap().is_empty());
+    let on_foot = CollisionWorld::new(
+        robot.clone(),
+        &env(vec![cuboid(
+            "on_foot",
+            [0.04, 0.04, 0.04],
+            [0.15, 0.0, 0.03],
+        )]),
+    )
+    .unwrap();
+    assert!(!on_foot.is_valid(&[0.0, 1.0]).unwrap());
+    let c = on_foot.contacts(&[0.0, 1.0]).unwrap();
+    assert!(c.iter().all(|c| c.environment && c.b == "on_foot"), "{c:?}");
+    assert!(on_foot.is_valid(&[3.0, 1.0]).unwrap());
+    assert!(
+        !on_foot
+            .check_motion(&[3.0, 1.0], &[0.0, 1.0])
+            .unwrap()
+            .valid
+    );
+}
+
+#[test]
+fn a_refined_level_must_refine_primitives() {
+    let with = |collisions: &str| {
+        robot::RobotModel::from_urdf_str(&format!(
+            r#"<robot name="r"><link name="a">{collisions}</link></robot>"#
+        ))
+    };
+    let e = with(
+        r#"<collision name="fine/x"><geometry><box size="0.1 0.1 0.1"/></geometry></collision>"#,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("link `a`") && e.contains("no other"), "{e}");
+    let e = with(
+        r#"<collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
+           <collision name="fine/m"><geometry><mesh filename="m.stl"/></geometry></collision>"#,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("collision[1]") && e.contains("primitives"),
+        "{e}"
+    );
+}

@@ -75,6 +75,13 @@ fn main() {
     let surface_only = args.iter().any(|a| a == "--surface-only");
     // `--oriented`: a cell's box may be turned (`orientations`) where that makes it smaller.
     let oriented = args.iter().any(|a| a == "--oriented");
+    // `--refined`: the fit becomes the links' refined level (`fine/part#`), their first level kept.
+    let refined = args.iter().any(|a| a == "--refined");
+    let prefix = if refined {
+        robot::model::REFINED_PREFIX
+    } else {
+        ""
+    };
     let min_gain = value("--min-gain", 1.0) * 1e-6;
     let max_boxes = value("--max-boxes", 16.0) as usize;
     let samples = value("--samples", 3000.0) as usize;
@@ -198,6 +205,12 @@ fn main() {
     let check_kept = args.iter().any(|a| a == "--check-kept");
     let checked = {
         let ours = robot::model::RobotModel::from_urdf_file(&ours_path).unwrap();
+        // Refining: the other links as the refined level sees them.
+        let ours = if refined {
+            ours.refined_view().unwrap_or(ours)
+        } else {
+            ours
+        };
         let mut checked = fixed.clone();
         for (l, link) in links.iter().enumerate() {
             if refit(&link.name) || !check_kept {
@@ -268,7 +281,7 @@ fn main() {
             k += 1;
         }
         for f in &fixed[l] {
-            xml.push_str(&f.xml.replace("part#", &format!("part{k}")));
+            xml.push_str(&f.xml.replace("part#", &format!("{prefix}part{k}")));
             k += 1;
         }
         let mut vol = 0.0;
@@ -281,7 +294,7 @@ fn main() {
                 let c = pose.translation.vector;
                 let s: Vec<String> = b.size().iter().map(|&v| fmt(v)).collect();
                 xml.push_str(&format!(
-                    "    <collision name=\"part{k}\">\n      <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n      \
+                    "    <collision name=\"{prefix}part{k}\">\n      <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n      \
                      <geometry><box size=\"{}\"/></geometry>\n    </collision>\n",
                     fmt(c.x),
                     fmt(c.y),
@@ -302,7 +315,7 @@ fn main() {
             vol * 1e6
         );
         total += k;
-        text = replace_collisions(&text, &link.name, &xml);
+        text = replace_collisions(&text, &link.name, &xml, refined);
     }
     println!("{total} primitives in all");
     if write {
@@ -865,8 +878,9 @@ fn fmt(v: f64) -> String {
     if s == "-0" { "0".into() } else { s.into() }
 }
 
-/// Replaces every `<collision>` element of `<link name="link">` by `xml`.
-fn replace_collisions(text: &str, link: &str, xml: &str) -> String {
+/// Replaces the `<collision>` elements of `<link name="link">` of one level by `xml`: the refined
+/// level's (`fine/…`) with `refined`, else the others.
+fn replace_collisions(text: &str, link: &str, xml: &str, refined: bool) -> String {
     let head = format!("<link name=\"{link}\">");
     let start = text.find(&head).unwrap() + head.len();
     let end = start + text[start..].find("</link>").unwrap();
@@ -874,8 +888,11 @@ fn replace_collisions(text: &str, link: &str, xml: &str) -> String {
     let mut kept = String::new();
     let mut rest = body;
     while let Some(i) = rest.find("<collision") {
-        kept.push_str(&rest[..i]);
         let j = rest[i..].find("</collision>").unwrap() + i + "</collision>".len();
+        let fine = rest[i..j].contains(&format!("name=\"{}", robot::model::REFINED_PREFIX));
+        // The other level's elements stay where they are.
+        let end = if fine == refined { i } else { j };
+        kept.push_str(&rest[..end]);
         rest = &rest[j..];
     }
     kept.push_str(rest);
@@ -884,13 +901,15 @@ fn replace_collisions(text: &str, link: &str, xml: &str) -> String {
         .filter(|l| !l.trim().is_empty())
         .map(|l| format!("{l}\n"))
         .collect();
-    format!(
-        "{}\n{xml}{}{}",
-        &text[..start],
-        kept.trim_start_matches('\n'),
-        &text[end..]
-    )
-    .replace(&format!("{head}\n\n"), &format!("{head}\n"))
+    let kept = kept.trim_start_matches('\n');
+    // A refined level goes after the first level's elements, a first level before the rest.
+    let body = if refined {
+        format!("{kept}{xml}")
+    } else {
+        format!("{xml}{kept}")
+    };
+    format!("{}\n{body}{}", &text[..start], &text[end..])
+        .replace(&format!("{head}\n\n"), &format!("{head}\n"))
 }
 
 /// A box enclosing a cell's points: `lo`/`hi` is their axis-aligned box in the piece's frame

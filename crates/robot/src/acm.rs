@@ -221,7 +221,8 @@ impl Acm {
             for (link, part) in [a, b] {
                 let l = model.link_id(link)?;
                 if let Some(part) = part {
-                    let found = model.links()[l].collision.iter().any(
+                    let geometry = &model.links()[l];
+                    let found = geometry.collision.iter().chain(&geometry.refined).any(
                         |g| matches!(g, Geometry::Primitive { name: Some(n), .. } if n == part),
                     );
                     if !found {
@@ -237,7 +238,31 @@ impl Acm {
 
     /// Generates the matrix for `model` from `samples` random configurations drawn with `seed`.
     /// Deterministic: the same model, count and seed give the same matrix.
+    ///
+    /// A model with a refined level ([`RobotModel::refined_view`]) gets the entries of both
+    /// levels, each sampled on its own (the same configurations): the refined parts' names differ
+    /// from the first level's, and a link pair allowed on one level is allowed on both (the
+    /// first level's reason kept) — a pair the check skips on either level can never be
+    /// confirmed by both. Refined primitive pairs never seen colliding stay checked (they
+    /// would be most of the matrix). The report is the first level's.
     pub fn generate(model: &RobotModel, samples: usize, seed: u64) -> Result<(Acm, AcmReport)> {
+        let (mut acm, report) = Self::generate_level(model, samples, seed)?;
+        if let Some(view) = model.refined_view() {
+            let (refined, _) = Self::generate_level(&view, samples, seed)?;
+            for (k, r) in refined.pairs {
+                // A refined pair never seen colliding is left checked: such pairs would be most
+                // of the file (hundreds of small boxes), and the refined level is only checked
+                // where the first level touches.
+                if r == Reason::Never && (k.0.1.is_some() || k.1.1.is_some()) {
+                    continue;
+                }
+                acm.pairs.entry(k).or_insert(r);
+            }
+        }
+        Ok((acm, report))
+    }
+
+    fn generate_level(model: &RobotModel, samples: usize, seed: u64) -> Result<(Acm, AcmReport)> {
         struct Col {
             name: Option<String>,
             origin: Iso,

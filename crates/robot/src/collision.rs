@@ -17,6 +17,21 @@
 //! tighter than spheres for the thin boxes of a fitted link); then an exact sphere-against-
 //! primitive rejection, and parry's exact test only for the pairs left. Full primitive poses are
 //! computed only for those. See `docs/PERFORMANCE.md` for measured times.
+//!
+//! # Two levels
+//! A URDF may give a link a second, refined level of primitives (`<collision name="fine/…">`,
+//! [`crate::model::REFINED_PREFIX`]): many small boxes fitted tight where a few boxes leave
+//! millimetres of slack. The refined level is its own [`CollisionModel`] (links without one keep
+//! their first-level primitives there, so both levels have the same link bounds). Each contact
+//! the first level finds is confirmed on the refined level for the same link pair (or link and
+//! obstacle): a pair is in collision only when **both** levels find it so. Both levels enclose
+//! the robot's surface, so no contact of the real geometry is lost, and the answer is at least
+//! as tight as the tighter level. A state the first level calls free costs what it cost before;
+//! each first-level contact costs one test of the two links' refined primitives. Contacts and
+//! penetrations are the pairs both levels find (at the refined level's depths); distances the
+//! larger of the two levels' (both are lower bounds, so the larger is too; it can be below the
+//! pairwise answer). Motion bounds use the first level's link spheres, grown at load to cover the
+//! refined primitives too.
 
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -134,6 +149,11 @@ pub struct CollisionModel {
     /// For each group joint: the largest distance from its axis origin to any point of any
     /// primitive it moves (1 for a prismatic joint: displacement per metre).
     reach: Vec<f64>,
+    /// The link bound (index into `bounds`) of each collider.
+    bound_of: Vec<u32>,
+    /// For link bounds `a < b`: the index into `link_pairs` of their pair at `a * bounds + b`,
+    /// `u32::MAX` when they have none.
+    pair_index: Vec<u32>,
 }
 
 impl std::fmt::Debug for CollisionModel {
@@ -399,7 +419,19 @@ impl CollisionModel {
                 *r = r.max(d);
             }
         }
+        let mut bound_of = vec![0u32; colliders.len()];
+        for (b, lb) in bounds.iter().enumerate() {
+            for c in lb.colliders.clone() {
+                bound_of[c] = b as u32;
+            }
+        }
+        let mut pair_index = vec![u32::MAX; bounds.len() * bounds.len()];
+        for (i, lp) in link_pairs.iter().enumerate() {
+            pair_index[lp.a as usize * bounds.len() + lp.b as usize] = i as u32;
+        }
         Ok(CollisionModel {
+            bound_of,
+            pair_index,
             col_t: colliders
                 .iter()
                 .map(|c| c.offset.translation.vector)
@@ -416,6 +448,44 @@ impl CollisionModel {
             fixed,
             reach,
         })
+    }
+
+    /// Grows this model's link bounding spheres and joint reaches to cover `other`'s colliders
+    /// on the same links (the refined level of the same robot), so that motion bounds computed on
+    /// this model hold for both. A link of `other` this model has no bound for is left out:
+    /// a refined level only refines links that have a first level.
+    pub(crate) fn cover(&mut self, other: &CollisionModel) -> Result<()> {
+        // The levels share link bound indices: a first-level contact names its refined pair.
+        let links = |m: &CollisionModel| -> Vec<usize> {
+            m.bounds
+                .iter()
+                .map(|b| m.colliders[b.colliders.start].link)
+                .collect()
+        };
+        if links(self) != links(other) {
+            return Err(RobotError::Model(
+                "the refined level's links with geometry differ from the first level's".into(),
+            ));
+        }
+        for b in &mut self.bounds {
+            let link = self.colliders[b.colliders.start].link;
+            for c in other.colliders.iter().filter(|c| c.link == link) {
+                let d = (c.offset.translation.vector - b.centre.coords).norm() + c.radius;
+                b.radius = b.radius.max(d);
+            }
+        }
+        for (r, o) in self.reach.iter_mut().zip(&other.reach) {
+            *r = r.max(*o);
+        }
+        Ok(())
+    }
+
+    /// The pair of link bounds `a < b`, if it has primitive pairs to test.
+    fn pair_of(&self, a: usize, b: usize) -> Option<&LinkPair> {
+        match self.pair_index[a * self.bounds.len() + b] {
+            u32::MAX => None,
+            i => Some(&self.link_pairs[i as usize]),
+        }
     }
 
     /// All primitives.
@@ -707,6 +777,11 @@ pub struct Scratch {
     q: Vec<f64>,
     /// Frames of a motion's piece ends (for its step bound).
     motion_frames: Vec<Iso>,
+    /// The refined level's buffers, when the world has one.
+    refined: Option<Box<Scratch>>,
+    /// First-level contacts (link bound, other bound or `u32::MAX - obstacle`) the refined level
+    /// cleared in the current check.
+    cleared: Vec<(u32, u32)>,
 }
 
 /// A robot in an environment: answers "is this configuration free?" and related queries.
@@ -724,11 +799,23 @@ pub struct CollisionWorld {
     /// The bounding box of all obstacles: a group that misses it misses every obstacle.
     scene_min: Vector3<f64>,
     scene_max: Vector3<f64>,
+    /// The same world on the robot's refined level ([`Robot::refined`]): a state is in
+    /// collision only when both levels say so (see "Two levels" in the module docs).
+    refined: Option<Box<CollisionWorld>>,
+    /// A root-frame link is in an obstacle on both levels: nothing is free.
+    static_blocked: bool,
 }
 
 enum Visit {
     Stop,
     Continue,
+}
+
+/// What a first-level contact of a link is with: an obstacle (index) or another link (bound).
+#[derive(Clone, Copy)]
+enum Other {
+    Obstacle(usize),
+    Link(usize),
 }
 
 impl CollisionWorld {
@@ -750,7 +837,20 @@ impl CollisionWorld {
         margin: f64,
         grow: impl Fn(&str) -> bool,
     ) -> Result<Self> {
-        let obstacles = env.prepare_with_margin(margin, &grow)?;
+        Self::build(robot, env, margin, &grow)
+    }
+
+    fn build(
+        robot: Arc<Robot>,
+        env: &Environment,
+        margin: f64,
+        grow: &dyn Fn(&str) -> bool,
+    ) -> Result<Self> {
+        let refined = match robot.refined() {
+            Some(r) => Some(Box::new(Self::build(r.clone(), env, margin, grow)?)),
+            None => None,
+        };
+        let obstacles = env.prepare_with_margin(margin, grow)?;
         let cm = robot.collision_model();
         let mut static_contacts = Vec::new();
         for &c in &cm.fixed {
@@ -791,6 +891,12 @@ impl CollisionWorld {
             .fold(Vector3::repeat(f64::NEG_INFINITY), |m, o| {
                 m.sup(&o.aabb_max)
             });
+        let static_blocked = !static_contacts.is_empty()
+            && refined.as_ref().is_none_or(|w| {
+                w.static_contacts
+                    .iter()
+                    .any(|c| static_contacts.contains(c))
+            });
         Ok(CollisionWorld {
             robot,
             obstacles,
@@ -798,6 +904,8 @@ impl CollisionWorld {
             env_pairs,
             scene_min,
             scene_max,
+            refined,
+            static_blocked,
         })
     }
 
@@ -826,6 +934,8 @@ impl CollisionWorld {
             stamp: 0,
             q: vec![0.0; self.robot.dof()],
             motion_frames: vec![Iso::identity(); self.robot.chain().frame_count()],
+            refined: self.refined.as_ref().map(|w| Box::new(w.scratch())),
+            cleared: Vec::new(),
         }
     }
 
@@ -849,24 +959,170 @@ impl CollisionWorld {
     }
 
     fn is_free_unchecked(&self, q: &[f64], s: &mut Scratch, self_pairs: bool) -> bool {
-        if !self.static_contacts.is_empty() {
+        if self.static_blocked {
             return false;
         }
+        let (Some(fine), Some(mut rs)) = (&self.refined, s.refined.take()) else {
+            let mut hit = false;
+            self.visit_collisions(q, s, self_pairs, |_, _, _, _| {
+                hit = true;
+                Visit::Stop
+            });
+            return !hit;
+        };
+        // Each first-level contact is confirmed on the refined level for its link pair (or link
+        // and obstacle), once per pair and check; the refined level's buffers take this check's
+        // frames when first needed.
+        let cm = self.robot.collision_model();
+        let mut cleared = std::mem::take(&mut s.cleared);
+        cleared.clear();
+        let mut synced = false;
         let mut hit = false;
-        self.visit_collisions(q, s, self_pairs, |_, _, _| {
-            hit = true;
-            Visit::Stop
+        self.visit_collisions(q, s, self_pairs, |sc, a, b, env| {
+            let la = cm.bound_of[a] as usize;
+            let key = if env {
+                (la as u32, u32::MAX - b as u32)
+            } else {
+                (la as u32, cm.bound_of[b])
+            };
+            if cleared.contains(&key) {
+                return Visit::Continue;
+            }
+            if !synced {
+                rs.frames.copy_from_slice(&sc.frames);
+                rs.rot.copy_from_slice(&sc.rot);
+                rs.stamp = rs.stamp.wrapping_add(1);
+                if rs.stamp == 0 {
+                    rs.link_stamp.fill(u32::MAX);
+                    rs.stamp = 1;
+                }
+                synced = true;
+            }
+            let other = if env {
+                Other::Obstacle(b)
+            } else {
+                Other::Link(cm.bound_of[b] as usize)
+            };
+            if fine.pair_hits(&mut rs, la, other) {
+                hit = true;
+                Visit::Stop
+            } else {
+                cleared.push(key);
+                Visit::Continue
+            }
         });
+        s.cleared = cleared;
+        s.refined = Some(rs);
         !hit
     }
 
-    /// Every colliding pair at `q` (robot link names; obstacle names for the environment).
+    /// Whether link bound `la`'s primitives touch `other` at the state `s` holds the frames of
+    /// (this level's collider centres computed as needed, `s.stamp` current): the refined level's
+    /// confirmation of a first-level contact.
+    fn pair_hits(&self, s: &mut Scratch, la: usize, other: Other) -> bool {
+        let cm = self.robot.collision_model();
+        let ba = &cm.bounds[la];
+        ensure(cm, s, la);
+        match other {
+            Other::Obstacle(oi) => {
+                let o = &self.obstacles[oi];
+                let (oc, oe) = (
+                    (o.aabb_min + o.aabb_max) / 2.0,
+                    (o.aabb_max - o.aabb_min) / 2.0,
+                );
+                ba.colliders.clone().any(|c| {
+                    let col = &cm.colliders[c];
+                    let cc = s.collider_centres[c];
+                    boxes_overlap(&cc.coords, &s.collider_extents[c], &oc, &oe)
+                        && sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                            <= col.radius * col.radius
+                        && !sphere_misses(&o.primitive, &o.pose, &cc, col.radius + o.margin)
+                        && intersects(
+                            &(s.frames[col.frame] * col.offset),
+                            &col.shape,
+                            &o.pose,
+                            &o.check_shape,
+                        )
+                })
+            }
+            Other::Link(lb) => {
+                let (ia, ib) = (la.min(lb), la.max(lb));
+                let Some(lp) = cm.pair_of(ia, ib) else {
+                    return false;
+                };
+                ensure(cm, s, lb);
+                let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
+                // Each link's primitives that reach the other link's box (as the first level's
+                // broad phase does).
+                let link_box = |b: &LinkBound| {
+                    let (rot, t) = (s.rot[b.frame], s.frames[b.frame].translation.vector);
+                    (rot * b.box_centre + t, rot.abs() * b.box_half)
+                };
+                let near = |own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
+                    let mut mask: ColliderMask = 0;
+                    for (k, i) in own.colliders.clone().enumerate() {
+                        let hit = boxes_overlap(
+                            &s.collider_centres[i].coords,
+                            &s.collider_extents[i],
+                            &c,
+                            &e,
+                        );
+                        mask |= ColliderMask::from(hit) << k;
+                    }
+                    mask
+                };
+                let (ma, mb) = (near(ba, link_box(bb)), near(bb, link_box(ba)));
+                let mut rows = ma;
+                while rows != 0 {
+                    let ka = rows.trailing_zeros() as usize;
+                    rows &= rows - 1;
+                    let i = ba.colliders.start + ka;
+                    let mut cols = lp.enabled[ka] & mb;
+                    while cols != 0 {
+                        let kb = cols.trailing_zeros() as usize;
+                        cols &= cols - 1;
+                        let j = bb.colliders.start + kb;
+                        if !boxes_overlap(
+                            &s.collider_centres[i].coords,
+                            &s.collider_extents[i],
+                            &s.collider_centres[j].coords,
+                            &s.collider_extents[j],
+                        ) {
+                            continue;
+                        }
+                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+                        let pa = s.frames[a.frame] * a.offset;
+                        let pb = s.frames[b.frame] * b.offset;
+                        if intersects(&pa, &a.shape, &pb, &b.shape) {
+                            return true;
+                        }
+                    }
+                }
+                false
+            }
+        }
+    }
+
+    /// Every colliding pair at `q` (robot link names; obstacle names for the environment). With a
+    /// refined level, the pairs both levels find.
     pub fn contacts(&self, q: &[f64]) -> Result<Vec<Contact>> {
+        let first = self.level_contacts(q)?;
+        match &self.refined {
+            Some(w) if !first.is_empty() => Ok(w
+                .level_contacts(q)?
+                .into_iter()
+                .filter(|c| first.contains(c))
+                .collect()),
+            _ => Ok(first),
+        }
+    }
+
+    fn level_contacts(&self, q: &[f64]) -> Result<Vec<Contact>> {
         self.robot.validate("joints", q)?;
         let links = self.robot.model().links();
         let cm = self.robot.collision_model();
         let mut out = self.static_contacts.clone();
-        self.visit_collisions(q, &mut self.scratch(), true, |a, b, env| {
+        self.visit_collisions(q, &mut self.scratch(), true, |_, a, b, env| {
             let an = links[cm.colliders[a].link].name.clone();
             let (bn, environment) = if env {
                 (self.obstacles[b].name.clone(), true)
@@ -888,13 +1144,26 @@ impl CollisionWorld {
     /// Every colliding pair at `q` with its penetration depth (metres; against the exact
     /// obstacles, `shape`, not the grown `check_shape`), deepest first. A pair the depth query
     /// does not support, or a static link in an obstacle, has depth infinity (never "slight").
+    /// With a refined level, the pairs both levels find, at the refined level's depths.
     pub fn penetrations(&self, q: &[f64]) -> Result<Vec<Penetration>> {
+        let first = self.level_penetrations(q)?;
+        match &self.refined {
+            Some(w) if !first.is_empty() => Ok(w
+                .level_penetrations(q)?
+                .into_iter()
+                .filter(|p| first.iter().any(|f| f.contact == p.contact))
+                .collect()),
+            _ => Ok(first),
+        }
+    }
+
+    fn level_penetrations(&self, q: &[f64]) -> Result<Vec<Penetration>> {
         self.robot.validate("joints", q)?;
         let links = self.robot.model().links();
         let cm = self.robot.collision_model();
         let mut pairs = Vec::new();
         let mut s = self.scratch();
-        self.visit_collisions(q, &mut s, true, |a, b, env| {
+        self.visit_collisions(q, &mut s, true, |_, a, b, env| {
             pairs.push((a, b, env));
             Visit::Continue
         });
@@ -945,7 +1214,7 @@ impl CollisionWorld {
         q: &[f64],
         s: &mut Scratch,
         self_pairs: bool,
-        mut f: impl FnMut(usize, usize, bool) -> Visit,
+        mut f: impl FnMut(&Scratch, usize, usize, bool) -> Visit,
     ) {
         let chain = self.robot.chain();
         let cm = self.robot.collision_model();
@@ -1020,7 +1289,7 @@ impl CollisionWorld {
                     }
                     let pose = s.frames[col.frame] * col.offset;
                     if intersects(&pose, &col.shape, &o.pose, &o.check_shape)
-                        && let Visit::Stop = f(c, oi, true)
+                        && let Visit::Stop = f(s, c, oi, true)
                     {
                         return;
                     }
@@ -1113,7 +1382,7 @@ impl CollisionWorld {
                         let pa = s.frames[a.frame] * a.offset;
                         let pb = s.frames[b.frame] * b.offset;
                         if intersects(&pa, &a.shape, &pb, &b.shape)
-                            && let Visit::Stop = f(i, j, false)
+                            && let Visit::Stop = f(s, i, j, false)
                         {
                             return;
                         }
@@ -1137,7 +1406,17 @@ impl CollisionWorld {
     /// Whether every checked pair (obstacles and self) is at least `d` apart at `q`: the
     /// [`CollisionWorld::distance`] query with every pair whose bounding spheres are `d` apart
     /// left out, much cheaper on a robot of many parts.
+    /// With a refined level: when either level is (each level's distances are lower bounds of
+    /// the robot's).
     pub fn is_clear_by(&self, q: &[f64], d: f64) -> Result<bool> {
+        Ok(self.level_is_clear_by(q, d)?
+            || match &self.refined {
+                Some(w) => w.level_is_clear_by(q, d)?,
+                None => false,
+            })
+    }
+
+    fn level_is_clear_by(&self, q: &[f64], d: f64) -> Result<bool> {
         crate::math::check_finite("d", d)?;
         // parry's closest-points query stops as soon as GJK proves the pair `d` apart; a pair it
         // does not rule out is measured as `distance` measures it (GJK's answer near `d` is
@@ -1168,7 +1447,24 @@ impl CollisionWorld {
         Ok(clear && self.static_contacts.is_empty())
     }
 
+    /// The larger of the two levels' distances when there is a refined level: both are lower
+    /// bounds of the distance between the geometry both levels enclose.
     fn distance_with(&self, q: &[f64], self_pairs: bool) -> Result<DistanceReport> {
+        let first = self.level_distance(q, self_pairs)?;
+        match &self.refined {
+            Some(w) => {
+                let second = w.level_distance(q, self_pairs)?;
+                Ok(if second.distance > first.distance {
+                    second
+                } else {
+                    first
+                })
+            }
+            None => Ok(first),
+        }
+    }
+
+    fn level_distance(&self, q: &[f64], self_pairs: bool) -> Result<DistanceReport> {
         let links = self.robot.model().links();
         let mut best = DistanceReport {
             distance: f64::INFINITY,

@@ -157,7 +157,17 @@ pub struct Link {
     pub parent_joint: Option<usize>,
     /// Collision geometry.
     pub collision: Vec<Geometry>,
+    /// The refined level of the link's collision geometry: the `<collision>` elements whose
+    /// name starts with [`REFINED_PREFIX`] (see [`RobotModel::refined_view`]); empty for most
+    /// links and robots.
+    pub refined: Vec<Geometry>,
 }
+
+/// Name prefix of a `<collision>` element that belongs to a link's refined level: tighter
+/// geometry the collision check consults only where the link's other primitives report a
+/// contact (`crate::collision`, "Two levels"). Any other URDF reader sees both levels, a union at
+/// least as large as the first, so the file stays a conservative description of the robot.
+pub const REFINED_PREFIX: &str = "fine/";
 
 /// A kinematic tree loaded from a URDF. Immutable after construction.
 #[derive(Clone, Debug)]
@@ -279,6 +289,7 @@ impl RobotModel {
                 name: child.name.clone(),
                 parent_joint: Some(self.joints.len()),
                 collision: Vec::new(),
+                refined: Vec::new(),
             });
             self.link_index.insert(child.name.clone(), c);
             self.joint_index.insert(j.name.clone(), self.joints.len());
@@ -291,6 +302,26 @@ impl RobotModel {
             added.push(child.name.clone());
         }
         added
+    }
+
+    /// The model with each link's collision geometry replaced by its refined level where it has
+    /// one (links without keep theirs); `None` when no link has a refined level.
+    pub fn refined_view(&self) -> Option<RobotModel> {
+        if self.links.iter().all(|l| l.refined.is_empty()) {
+            return None;
+        }
+        let mut view = self.clone();
+        for l in &mut view.links {
+            if !l.refined.is_empty() {
+                l.collision = std::mem::take(&mut l.refined);
+            }
+        }
+        Some(view)
+    }
+
+    /// Whether any link has a refined level of collision geometry.
+    pub fn has_refined(&self) -> bool {
+        self.links.iter().any(|l| !l.refined.is_empty())
     }
 
     /// Parses URDF text.
@@ -309,21 +340,40 @@ impl RobotModel {
                     l.name
                 )));
             }
-            let mut collision = Vec::new();
+            let (mut collision, mut refined) = (Vec::new(), Vec::new());
             for (i, c) in l.collision.iter().enumerate() {
                 let origin = iso_from_xyz_rpy(c.origin.xyz.0, c.origin.rpy.0);
                 let field = format!("link `{}` collision[{i}]", l.name);
-                collision.push(convert_geometry(
-                    &field,
-                    c.name.clone(),
-                    origin,
-                    &c.geometry,
-                )?);
+                let g = convert_geometry(&field, c.name.clone(), origin, &c.geometry)?;
+                if c.name
+                    .as_deref()
+                    .is_some_and(|n| n.starts_with(REFINED_PREFIX))
+                {
+                    if matches!(g, Geometry::Mesh { .. }) {
+                        return Err(RobotError::InvalidShape {
+                            field,
+                            message: "a refined level (`fine/…`) is made of primitives; a mesh \
+                                      is exact already"
+                                .into(),
+                        });
+                    }
+                    refined.push(g);
+                } else {
+                    collision.push(g);
+                }
+            }
+            if !refined.is_empty() && collision.is_empty() {
+                return Err(RobotError::Model(format!(
+                    "link `{}` has refined collision geometry (`{REFINED_PREFIX}…`) but no other: \
+                     the refined level only confirms the first level's contacts",
+                    l.name
+                )));
             }
             links.push(Link {
                 name: l.name.clone(),
                 parent_joint: None,
                 collision,
+                refined,
             });
         }
 

@@ -5,6 +5,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use serde::Deserialize;
 
@@ -213,6 +214,9 @@ pub struct Robot {
     chain: GroupChain,
     acm: Acm,
     collision: CollisionModel,
+    /// The same robot with the refined level of collision geometry (see
+    /// [`Robot::refined`]), `None` without one.
+    refined: Option<Arc<Robot>>,
 }
 
 impl Robot {
@@ -284,7 +288,7 @@ impl Robot {
     /// Builds a robot from its parts; validates that every named joint and link exists.
     pub fn from_parts(model: RobotModel, config: &RobotConfig, acm: Acm) -> Result<Self> {
         let robot = Self::assemble(model, config, acm)?;
-        robot.collision.check_rigid_pairs(&robot)?;
+        robot.check_rigid_pairs()?;
         Ok(robot)
     }
 
@@ -298,8 +302,41 @@ impl Robot {
             named_poses.insert(name.clone(), q.clone());
         }
         let chain = GroupChain::new(&model, &group.joints, &fixed);
-        let collision = CollisionModel::new(&model, &chain, &acm)?;
-        let robot = Robot {
+        Self::with_levels(model, group, fixed, named_poses, chain, acm)
+    }
+
+    /// The robot of these parts with its collision model, and its refined twin when the model has
+    /// a refined level: the same kinematics, matrix and state with the refined geometry. The
+    /// first level's link bounds and joint reaches are grown to cover the refined primitives, so
+    /// that one motion bound ([`crate::collision::motion_steps`]) holds for both levels.
+    fn with_levels(
+        model: RobotModel,
+        group: PlanningGroup,
+        fixed: Vec<f64>,
+        named_poses: BTreeMap<String, Vec<f64>>,
+        chain: GroupChain,
+        acm: Acm,
+    ) -> Result<Self> {
+        let mut collision = CollisionModel::new(&model, &chain, &acm)?;
+        let refined = match model.refined_view() {
+            Some(view) => {
+                let fine = CollisionModel::new(&view, &chain, &acm)?;
+                collision.cover(&fine)?;
+                let twin = Robot {
+                    model: view,
+                    group: group.clone(),
+                    fixed: fixed.clone(),
+                    named_poses: named_poses.clone(),
+                    chain: chain.clone(),
+                    acm: acm.clone(),
+                    collision: fine,
+                    refined: None,
+                };
+                Some(Arc::new(twin))
+            }
+            None => None,
+        };
+        Ok(Robot {
             model,
             group,
             fixed,
@@ -307,8 +344,8 @@ impl Robot {
             chain,
             acm,
             collision,
-        };
-        Ok(robot)
+            refined,
+        })
     }
 
     /// This robot with joints outside the planning group at other values (a request's robot
@@ -364,18 +401,34 @@ impl Robot {
             fixed[var] = v;
         }
         let chain = GroupChain::new(&self.model, &self.group.joints, &fixed);
-        let collision = CollisionModel::new(&self.model, &chain, &self.acm)?;
-        let robot = Robot {
-            model: self.model.clone(),
-            group: self.group.clone(),
+        let robot = Self::with_levels(
+            self.model.clone(),
+            self.group.clone(),
             fixed,
-            named_poses: self.named_poses.clone(),
+            self.named_poses.clone(),
             chain,
-            acm: self.acm.clone(),
-            collision,
-        };
-        robot.collision.check_rigid_pairs(&robot)?;
+            self.acm.clone(),
+        )?;
+        robot.check_rigid_pairs()?;
         Ok(robot)
+    }
+
+    /// Fails if two primitives that can never move apart collide at the fixed pose, on either
+    /// level.
+    fn check_rigid_pairs(&self) -> Result<()> {
+        self.collision.check_rigid_pairs(self)?;
+        match &self.refined {
+            Some(r) => r.collision.check_rigid_pairs(r),
+            None => Ok(()),
+        }
+    }
+
+    /// The same robot with its refined level of collision geometry as its collision model
+    /// (links without a refined level keep theirs), `None` when the URDF has none
+    /// ([`crate::model::REFINED_PREFIX`]). A [`crate::CollisionWorld`] reports a contact only
+    /// where both levels have one.
+    pub fn refined(&self) -> Option<&Arc<Robot>> {
+        self.refined.as_ref()
     }
 
     /// The kinematic model.
