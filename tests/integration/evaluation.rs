@@ -190,6 +190,7 @@ fn the_reach_benchmark_asks_independent_goals_and_checks_every_answer() {
                 &cases,
                 mode,
                 std::time::Duration::from_secs(2),
+                (set == eval::goalgen::ReachSet::Anywhere).then_some(0.01),
             )
             .unwrap();
             let row = eval::reach::row(set, mode, 12, &runs);

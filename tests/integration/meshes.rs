@@ -494,7 +494,16 @@ fn a_mesh_description_of_our_own_plans_and_answers_through_the_server() {
     // served with `--urdf` (here in-process); the README's example is planned on it and every
     // segment re-checked against its mesh parts at 1 mm.
     let d = dir("own-meshes");
-    let ours = std::fs::read_to_string(aad_tests::assets().join("hiro/hiro.urdf")).unwrap();
+    let text = std::fs::read_to_string(aad_tests::assets().join("hiro/hiro.urdf")).unwrap();
+    // The first level only: a refined level is made of primitives (meshes are exact already).
+    let mut ours = String::new();
+    let mut rest = text.as_str();
+    while let Some(i) = rest.find("<collision name=\"fine/") {
+        ours.push_str(rest[..i].trim_end_matches(' '));
+        let j = i + rest[i..].find("</collision>").unwrap() + "</collision>".len();
+        rest = rest[j..].strip_prefix('\n').unwrap_or(&rest[j..]);
+    }
+    ours.push_str(rest);
     std::fs::create_dir_all(d.join("meshes")).unwrap();
     let mut urdf = String::new();
     let mut rest = ours.as_str();

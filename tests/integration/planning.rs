@@ -165,8 +165,20 @@ fn impossible_goals_fail_clearly_and_within_the_deadline() {
         "stopped after {:?} with a deadline of 200 µs (kept to: the planning benchmark)",
         t0.elapsed()
     );
-    // The same problem with a real deadline is solved.
-    let p = rrt_connect(&world, &a, &b, &PlanOptions::default()).unwrap();
+    // The same problem with a real deadline is solved; planned against the obstacles grown by
+    // half the edge resolution, every edge is free of the exact ones at every state (an edge
+    // checked at 1 cm against the exact post may clip it between two checked states).
+    let grown = CollisionWorld::with_margin(
+        robot.clone(),
+        &aad_tests::env(vec![
+            aad_tests::table(-0.1),
+            cuboid("post", [0.02, 0.02, 0.3], [hand.x, hand.y, hand.z]),
+        ]),
+        robot::collision::DEFAULT_MOTION_RESOLUTION / 2.0,
+        |_| true,
+    )
+    .unwrap();
+    let p = rrt_connect(&grown, &a, &b, &PlanOptions::default()).unwrap();
     assert_dense_free(&world, &p.path);
     // Bad input is an input error.
     assert!(matches!(

@@ -108,7 +108,7 @@ fn primitives_enclose_every_reference_mesh_vertex() {
     let reference = RobotModel::from_urdf_file(&urdf).unwrap();
     let models = urdf.parent().unwrap();
     let ours = our_model();
-    let mut vertices = 0;
+    let (mut vertices, mut refined) = (0, 0);
     for link in reference.links() {
         let mine = &ours.links()[ours.link_id(&link.name).unwrap()];
         for g in &link.collision {
@@ -125,23 +125,38 @@ fn primitives_enclose_every_reference_mesh_vertex() {
             for v in verts {
                 // Into the link frame through the reference's <collision><origin>.
                 let p = origin * nalgebra::Point3::new(v[0], v[1], v[2]);
-                let inside = mine.collision.iter().any(|g| match g {
-                    Geometry::Primitive { origin, shape, .. } => {
-                        shape.contains(&(origin.inverse() * p).coords, 1e-9)
-                    }
-                    Geometry::Mesh { .. } => false,
-                });
+                let inside = |level: &[Geometry]| {
+                    level.iter().any(|g| match g {
+                        Geometry::Primitive { origin, shape, .. } => {
+                            shape.contains(&(origin.inverse() * p).coords, 1e-9)
+                        }
+                        Geometry::Mesh { .. } => false,
+                    })
+                };
                 assert!(
-                    inside,
+                    inside(&mine.collision),
                     "{}: vertex {p} of {} lies outside our primitives",
                     link.name,
                     path.display()
                 );
+                // The refined level must enclose the mesh too: a contact counts only where both
+                // levels have it.
+                assert!(
+                    mine.refined.is_empty() || inside(&mine.refined),
+                    "{}: vertex {p} of {} lies outside our refined primitives",
+                    link.name,
+                    path.display()
+                );
+                refined += usize::from(!mine.refined.is_empty());
                 vertices += 1;
             }
         }
     }
     assert!(vertices > 50_000, "read {vertices} vertices");
+    assert!(
+        refined > 10_000,
+        "{refined} vertices on links with a refined level"
+    );
 }
 
 #[test]

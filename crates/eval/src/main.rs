@@ -180,6 +180,10 @@ enum Command {
         /// Deadline of one request (milliseconds).
         #[arg(long, default_value_t = 1000)]
         deadline_ms: u64,
+        /// Requests may shorten the 5 cm approach down to this (m), as MoveIt's
+        /// `pre_grasp_approach.min_distance`; without, the fixed approach of the stored paths.
+        #[arg(long)]
+        approach_min: Option<f64>,
         /// Where the report goes (`reach.md`, `reach.json`).
         #[arg(long, default_value = "docs/evaluation")]
         out: PathBuf,
@@ -329,9 +333,15 @@ fn run() -> Result<()> {
             min_clearance,
             modes,
             deadline_ms,
+            approach_min,
             out,
         } => {
             use eval::goalgen::ReachSet;
+            if let Some(m) = approach_min
+                && !(m.is_finite() && m > 0.0)
+            {
+                bail!("--approach-min: a distance above 0 (m), got {m}");
+            }
             let robot = make_robot()?;
             let cache = data_dir.join("mesh-cache");
             let reference = eval::reach::reference_robot(&shared, &cli.assets_dir, &cache)?;
@@ -378,6 +388,7 @@ fn run() -> Result<()> {
                         &drawn,
                         mode,
                         Duration::from_millis(deadline_ms),
+                        approach_min,
                     )?;
                     let row = eval::reach::row(set, mode, entries, &runs);
                     eprintln!(

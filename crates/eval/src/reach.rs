@@ -150,7 +150,11 @@ fn case_body(c: &ReachCase) -> Vec<robot::Obstacle> {
     c.goal_object.iter().take(1).cloned().collect()
 }
 
-/// Asks every case in `mode` and executes every answer on `ours` and `reference`.
+/// Asks every case in `mode` and executes every answer on `ours` and `reference`. With
+/// `approach_min`, each request carries a `pre_grasp_approach` of the scenario's 5 cm along the
+/// grasp frame's +z that may be shortened down to that many metres (MoveIt's `min_distance`);
+/// without, the fixed approach of every stored trajectory.
+#[allow(clippy::too_many_arguments)]
 pub fn ask(
     sc: &Scenario,
     engine: &Engine,
@@ -159,6 +163,7 @@ pub fn ask(
     cases: &[ReachCase],
     mode: Mode,
     deadline: Duration,
+    approach_min: Option<f64>,
 ) -> Result<Vec<ReachRun>, EvalError> {
     let opts = QueryOptions {
         mode,
@@ -179,10 +184,15 @@ pub fn ask(
             goal: c.goal,
             start: Some(&c.start),
         };
+        let defaults = VerifyOptions::default();
         let verify = VerifyOptions {
             seed: c.seed,
             deadline,
-            ..VerifyOptions::default()
+            approach: approach_min.map(|min| planner::goal::Approach {
+                min_distance: min.min(defaults.grasp.pregrasp_distance),
+                ..planner::goal::Approach::straight(defaults.grasp.pregrasp_distance)
+            }),
+            ..defaults
         };
         let t = Instant::now();
         let (answer, _) = engine.plan(index, &req, &opts, &verify)?;
