@@ -29,7 +29,7 @@
 //! non-adjacent link pair computed once. Each round, primitive pairs that touch where the two
 //! links' meshes do not blame their larger box (`--blame-both`: both boxes; a fitted cylinder is
 //! never blamed); the `--splits` (48) most blamed cells are cut again, up to `--max-per-link`
-//! (`robot::collision::MAX_COLLIDERS_PER_LINK`) primitives per link: by their best volume cut,
+//! (64) primitives per link: by their best volume cut,
 //! or with `--targeted` by the cut that moves their box farthest from where it touched (the
 //! deepest point of the box in the other primitive, up to 64 per cell and round: summed
 //! distances from those points to the two new boxes; the volume cut when no cut moves any).
@@ -611,7 +611,7 @@ fn first_collision(text: &str, link: &str) -> String {
 const SPLITS_PER_ROUND: usize = 48;
 /// How many false-contact points a cell keeps for `--targeted` cuts.
 const POINTS_PER_CELL: usize = 64;
-const MAX_BOXES_PER_LINK: usize = robot::collision::MAX_COLLIDERS_PER_LINK;
+const MAX_BOXES_PER_LINK: usize = 64;
 
 /// `v` rounded down (`down`) or up (`up`) to 0.1 mm, by at least `ROUNDING_SLACK`: the URDF's
 /// numbers are printed to 0.01 mm, and a tilted box's centre moves by that much when printed.

@@ -103,12 +103,45 @@ struct GroupPair {
     link_pairs: std::ops::Range<usize>,
 }
 
-/// One bit per collider of a link: a link has at most [`MAX_COLLIDERS_PER_LINK`] colliders.
-/// (`u128` doubles the limit for about 10 % more time per check: docs/PERFORMANCE.md.)
+/// One bit per collider of a link bound: a bound holds at most [`MAX_COLLIDERS_PER_BOUND`]
+/// colliders. (`u128` doubles the limit for about 10 % more time per check:
+/// docs/PERFORMANCE.md.)
 type ColliderMask = u64;
 
-/// The most collision primitives (or convex mesh parts) one link may have.
-pub const MAX_COLLIDERS_PER_LINK: usize = ColliderMask::BITS as usize;
+/// The most collision primitives (or convex mesh parts) one link bound holds; a link with more
+/// gets several bounds (consecutive runs of its colliders), each with its own broad phase.
+pub const MAX_COLLIDERS_PER_BOUND: usize = ColliderMask::BITS as usize;
+
+/// Colliders per link bound on a refined level (see "Two levels"): small bounds, so that a
+/// confirmation transforms only the primitives near the contact.
+pub const REFINED_BOUND_SIZE: usize = 16;
+
+/// Orders `cols` (one link's, on one frame) so that every run of `size` is compact: split at the
+/// median of their centres along the axis they spread most, recursively, until a part fits in a
+/// run. Stable for equal keys; deterministic.
+fn order_by_place(cols: &mut [RobotCollider], size: usize) {
+    if cols.len() <= size {
+        return;
+    }
+    let (mut lo, mut hi) = (
+        Vector3::repeat(f64::INFINITY),
+        Vector3::repeat(f64::NEG_INFINITY),
+    );
+    for c in cols.iter() {
+        lo = lo.inf(&c.offset.translation.vector);
+        hi = hi.sup(&c.offset.translation.vector);
+    }
+    let axis = (hi - lo).imax();
+    cols.sort_by(|a, b| {
+        a.offset.translation.vector[axis].total_cmp(&b.offset.translation.vector[axis])
+    });
+    // The first part a whole number of runs, so that runs never straddle the split.
+    let runs = cols.len().div_ceil(size);
+    let mid = runs.div_ceil(2) * size;
+    let (a, b) = cols.split_at_mut(mid.min(cols.len()));
+    order_by_place(a, size);
+    order_by_place(b, size);
+}
 
 #[derive(Clone, Debug)]
 struct LinkPair {
@@ -149,8 +182,8 @@ pub struct CollisionModel {
     /// For each group joint: the largest distance from its axis origin to any point of any
     /// primitive it moves (1 for a prismatic joint: displacement per metre).
     reach: Vec<f64>,
-    /// The link bound (index into `bounds`) of each collider.
-    bound_of: Vec<u32>,
+    /// The bounds of each link (by link index; empty without geometry).
+    link_bounds: Vec<Vec<u32>>,
     /// For link bounds `a < b`: the index into `link_pairs` of their pair at `a * bounds + b`,
     /// `u32::MAX` when they have none.
     pair_index: Vec<u32>,
@@ -170,6 +203,21 @@ impl CollisionModel {
     /// Builds the collision model of `model` for the frames of `chain`, skipping the pairs `acm`
     /// allows.
     pub fn new(model: &RobotModel, chain: &GroupChain, acm: &Acm) -> Result<Self> {
+        Self::with_bound_size(model, chain, acm, MAX_COLLIDERS_PER_BOUND)
+    }
+
+    /// [`CollisionModel::new`] with at most `bound_size` colliders per link bound: a link with
+    /// more has its colliders ordered by place (split at the median of their centres along the
+    /// widest axis, recursively) and cut into runs of at most that many, each a bound of its own
+    /// — a bounding-volume hierarchy of one level for links of many small primitives (the
+    /// refined level, [`REFINED_BOUND_SIZE`]).
+    pub fn with_bound_size(
+        model: &RobotModel,
+        chain: &GroupChain,
+        acm: &Acm,
+        bound_size: usize,
+    ) -> Result<Self> {
+        let bound_size = bound_size.clamp(1, MAX_COLLIDERS_PER_BOUND);
         let mut colliders = Vec::new();
         for (l, link) in model.links().iter().enumerate() {
             for g in &link.collision {
@@ -214,13 +262,34 @@ impl CollisionModel {
                 }
             }
         }
+        // Links of more colliders than a bound holds: ordered by place, so that each run is
+        // compact.
+        let mut start = 0;
+        while start < colliders.len() {
+            let link = colliders[start].link;
+            let end = start
+                + colliders[start..]
+                    .iter()
+                    .take_while(|c| c.link == link)
+                    .count();
+            if end - start > bound_size {
+                order_by_place(&mut colliders[start..end], bound_size);
+            }
+            start = end;
+        }
         // Half-extents of each collider's box aligned with its frame.
         let col_e: Vec<Vector3<f64>> = colliders.iter().map(frame_half_extents).collect();
-        // Colliders are contiguous per link: one bounding sphere per link.
+        // Colliders are contiguous per link: one bounding sphere per link, or per run of
+        // `MAX_COLLIDERS_PER_BOUND` of its colliders.
         let mut bounds: Vec<LinkBound> = Vec::new();
         for (c, col) in colliders.iter().enumerate() {
             match bounds.last_mut() {
-                Some(b) if colliders[b.colliders.start].link == col.link => b.colliders.end = c + 1,
+                Some(b)
+                    if colliders[b.colliders.start].link == col.link
+                        && b.colliders.len() < bound_size =>
+                {
+                    b.colliders.end = c + 1
+                }
                 _ => bounds.push(LinkBound {
                     frame: col.frame,
                     centre: Point3::origin(),
@@ -258,16 +327,59 @@ impl CollisionModel {
         let mut self_pairs = Vec::new();
         let mut rigid_pairs = Vec::new();
         let mut link_pairs = Vec::new();
+        // The matrix's entries by link pair (both ways round, link indices), so that a pair of
+        // bounds is resolved without a lookup per primitive pair (a refined level has hundreds of
+        // thousands of them).
+        type Parts<'a> = Vec<(Option<&'a str>, Option<&'a str>)>;
+        let mut by_links: std::collections::HashMap<(usize, usize), Parts> = Default::default();
+        for (a, b, _) in acm.entries() {
+            let (Ok(x), Ok(y)) = (model.link_id(&a.0), model.link_id(&b.0)) else {
+                continue;
+            };
+            let (pa, pb) = (a.1.as_deref(), b.1.as_deref());
+            by_links.entry((x, y)).or_default().push((pa, pb));
+            by_links.entry((y, x)).or_default().push((pb, pa));
+        }
         for (ia, ba) in bounds.iter().enumerate() {
             for (ib, bb) in bounds.iter().enumerate().skip(ia + 1) {
-                let start = self_pairs.len();
-                for i in ba.colliders.clone() {
-                    for j in bb.colliders.clone() {
-                        let (a, b) = (&colliders[i], &colliders[j]);
-                        let (la, lb) = (&model.links()[a.link].name, &model.links()[b.link].name);
-                        if acm.allows_parts(la, a.part.as_deref(), lb, b.part.as_deref()) {
+                let (link_a, link_b) = (
+                    colliders[ba.colliders.start].link,
+                    colliders[bb.colliders.start].link,
+                );
+                // Two bounds of one link: the same rigid body.
+                if link_a == link_b {
+                    continue;
+                }
+                // Which primitive pairs of the two bounds the matrix allows (`Acm::allows_parts`).
+                let (na, nb) = (ba.colliders.len(), bb.colliders.len());
+                let mut skip = vec![false; na * nb];
+                let entries = by_links.get(&(link_a, link_b));
+                if entries.is_some_and(|e| e.contains(&(None, None))) {
+                    continue;
+                }
+                for &(pa, pb) in entries.into_iter().flatten() {
+                    let named = |c: usize, p: Option<&str>| match p {
+                        None => true,
+                        Some(p) => colliders[c].part.as_deref() == Some(p),
+                    };
+                    for (ka, i) in ba.colliders.clone().enumerate() {
+                        if !named(i, pa) {
                             continue;
                         }
+                        for (kb, j) in bb.colliders.clone().enumerate() {
+                            if named(j, pb) {
+                                skip[ka * nb + kb] = true;
+                            }
+                        }
+                    }
+                }
+                let start = self_pairs.len();
+                for (ka, i) in ba.colliders.clone().enumerate() {
+                    for (kb, j) in bb.colliders.clone().enumerate() {
+                        if skip[ka * nb + kb] {
+                            continue;
+                        }
+                        let (a, b) = (&colliders[i], &colliders[j]);
                         if a.frame == b.frame {
                             rigid_pairs.push([i as u32, j as u32]);
                         } else {
@@ -381,15 +493,6 @@ impl CollisionModel {
                 groups.len()
             )));
         }
-        if let Some(b) = bounds
-            .iter()
-            .find(|b| b.colliders.len() > MAX_COLLIDERS_PER_LINK)
-        {
-            return Err(RobotError::Model(format!(
-                "link `{}` has more than {MAX_COLLIDERS_PER_LINK} collision primitives",
-                model.links()[colliders[b.colliders.start].link].name
-            )));
-        }
         let fixed = (0..colliders.len())
             .filter(|&c| colliders[c].frame == 0)
             .map(|c| c as u32)
@@ -419,18 +522,16 @@ impl CollisionModel {
                 *r = r.max(d);
             }
         }
-        let mut bound_of = vec![0u32; colliders.len()];
+        let mut link_bounds = vec![Vec::new(); model.links().len()];
         for (b, lb) in bounds.iter().enumerate() {
-            for c in lb.colliders.clone() {
-                bound_of[c] = b as u32;
-            }
+            link_bounds[colliders[lb.colliders.start].link].push(b as u32);
         }
         let mut pair_index = vec![u32::MAX; bounds.len() * bounds.len()];
         for (i, lp) in link_pairs.iter().enumerate() {
             pair_index[lp.a as usize * bounds.len() + lp.b as usize] = i as u32;
         }
         Ok(CollisionModel {
-            bound_of,
+            link_bounds,
             pair_index,
             col_t: colliders
                 .iter()
@@ -455,12 +556,10 @@ impl CollisionModel {
     /// this model hold for both. A link of `other` this model has no bound for is left out:
     /// a refined level only refines links that have a first level.
     pub(crate) fn cover(&mut self, other: &CollisionModel) -> Result<()> {
-        // The levels share link bound indices: a first-level contact names its refined pair.
-        let links = |m: &CollisionModel| -> Vec<usize> {
-            m.bounds
-                .iter()
-                .map(|b| m.colliders[b.colliders.start].link)
-                .collect()
+        // The levels have geometry on the same links: a first-level contact names its refined
+        // link pair.
+        let links = |m: &CollisionModel| -> Vec<bool> {
+            m.link_bounds.iter().map(|b| !b.is_empty()).collect()
         };
         if links(self) != links(other) {
             return Err(RobotError::Model(
@@ -809,9 +908,11 @@ pub struct CollisionWorld {
 enum Visit {
     Stop,
     Continue,
+    /// Done with this link and obstacle, or this link pair: on to the next.
+    NextPair,
 }
 
-/// What a first-level contact of a link is with: an obstacle (index) or another link (bound).
+/// What a first-level contact of a link is with: an obstacle (index) or another link.
 #[derive(Clone, Copy)]
 enum Other {
     Obstacle(usize),
@@ -979,14 +1080,14 @@ impl CollisionWorld {
         let mut synced = false;
         let mut hit = false;
         self.visit_collisions(q, s, self_pairs, |sc, a, b, env| {
-            let la = cm.bound_of[a] as usize;
+            let la = cm.colliders[a].link;
             let key = if env {
                 (la as u32, u32::MAX - b as u32)
             } else {
-                (la as u32, cm.bound_of[b])
+                (la as u32, cm.colliders[b].link as u32)
             };
             if cleared.contains(&key) {
-                return Visit::Continue;
+                return Visit::NextPair;
             }
             if !synced {
                 rs.frames.copy_from_slice(&sc.frames);
@@ -1001,14 +1102,14 @@ impl CollisionWorld {
             let other = if env {
                 Other::Obstacle(b)
             } else {
-                Other::Link(cm.bound_of[b] as usize)
+                Other::Link(cm.colliders[b].link)
             };
             if fine.pair_hits(&mut rs, la, other) {
                 hit = true;
                 Visit::Stop
             } else {
                 cleared.push(key);
-                Visit::Continue
+                Visit::NextPair
             }
         });
         s.cleared = cleared;
@@ -1016,13 +1117,11 @@ impl CollisionWorld {
         !hit
     }
 
-    /// Whether link bound `la`'s primitives touch `other` at the state `s` holds the frames of
-    /// (this level's collider centres computed as needed, `s.stamp` current): the refined level's
-    /// confirmation of a first-level contact.
-    fn pair_hits(&self, s: &mut Scratch, la: usize, other: Other) -> bool {
+    /// Whether link `link`'s primitives touch `other` (an obstacle or another link) at the state
+    /// `s` holds the frames of (this level's collider centres computed as needed, `s.stamp`
+    /// current): the refined level's confirmation of a first-level contact.
+    fn pair_hits(&self, s: &mut Scratch, link: usize, other: Other) -> bool {
         let cm = self.robot.collision_model();
-        let ba = &cm.bounds[la];
-        ensure(cm, s, la);
         match other {
             Other::Obstacle(oi) => {
                 let o = &self.obstacles[oi];
@@ -1030,70 +1129,64 @@ impl CollisionWorld {
                     (o.aabb_min + o.aabb_max) / 2.0,
                     (o.aabb_max - o.aabb_min) / 2.0,
                 );
-                ba.colliders.clone().any(|c| {
-                    let col = &cm.colliders[c];
-                    let cc = s.collider_centres[c];
-                    boxes_overlap(&cc.coords, &s.collider_extents[c], &oc, &oe)
-                        && sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
-                            <= col.radius * col.radius
-                        && !sphere_misses(&o.primitive, &o.pose, &cc, col.radius + o.margin)
-                        && intersects(
-                            &(s.frames[col.frame] * col.offset),
-                            &col.shape,
-                            &o.pose,
-                            &o.check_shape,
-                        )
+                cm.link_bounds[link].iter().any(|&b| {
+                    let b = b as usize;
+                    let lb = &cm.bounds[b];
+                    let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+                    let (bc, be) = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
+                    if !boxes_overlap(&bc, &be, &oc, &oe) {
+                        return false;
+                    }
+                    ensure(cm, s, b);
+                    cm.bounds[b].colliders.clone().any(|c| {
+                        let col = &cm.colliders[c];
+                        let cc = s.collider_centres[c];
+                        boxes_overlap(&cc.coords, &s.collider_extents[c], &oc, &oe)
+                            && sphere_box_sq_distance(&cc.coords, &o.aabb_min, &o.aabb_max)
+                                <= col.radius * col.radius
+                            && !sphere_misses(&o.primitive, &o.pose, &cc, col.radius + o.margin)
+                            && intersects(
+                                &(s.frames[col.frame] * col.offset),
+                                &col.shape,
+                                &o.pose,
+                                &o.check_shape,
+                            )
+                    })
                 })
             }
-            Other::Link(lb) => {
-                let (ia, ib) = (la.min(lb), la.max(lb));
-                let Some(lp) = cm.pair_of(ia, ib) else {
-                    return false;
-                };
-                ensure(cm, s, lb);
-                let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
-                // Each link's primitives that reach the other link's box (as the first level's
-                // broad phase does).
-                let link_box = |b: &LinkBound| {
-                    let (rot, t) = (s.rot[b.frame], s.frames[b.frame].translation.vector);
-                    (rot * b.box_centre + t, rot.abs() * b.box_half)
-                };
-                let near = |own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
-                    let mut mask: ColliderMask = 0;
-                    for (k, i) in own.colliders.clone().enumerate() {
-                        let hit = boxes_overlap(
-                            &s.collider_centres[i].coords,
-                            &s.collider_extents[i],
-                            &c,
-                            &e,
-                        );
-                        mask |= ColliderMask::from(hit) << k;
+            Other::Link(other) => {
+                // Each bound's world box, and each link's union of them: only the bounds that
+                // reach the other link's union are paired.
+                let union = |s: &mut Scratch, l: usize| {
+                    let (mut lo, mut hi) = (
+                        Vector3::repeat(f64::INFINITY),
+                        Vector3::repeat(f64::NEG_INFINITY),
+                    );
+                    for &b in &cm.link_bounds[l] {
+                        let lb = &cm.bounds[b as usize];
+                        let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
+                        let (c, e) = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
+                        s.link_boxes[b as usize] = (c, e);
+                        lo = lo.inf(&(c - e));
+                        hi = hi.sup(&(c + e));
                     }
-                    mask
+                    ((lo + hi) / 2.0, (hi - lo) / 2.0)
                 };
-                let (ma, mb) = (near(ba, link_box(bb)), near(bb, link_box(ba)));
-                let mut rows = ma;
-                while rows != 0 {
-                    let ka = rows.trailing_zeros() as usize;
-                    rows &= rows - 1;
-                    let i = ba.colliders.start + ka;
-                    let mut cols = lp.enabled[ka] & mb;
-                    while cols != 0 {
-                        let kb = cols.trailing_zeros() as usize;
-                        cols &= cols - 1;
-                        let j = bb.colliders.start + kb;
-                        if !boxes_overlap(
-                            &s.collider_centres[i].coords,
-                            &s.collider_extents[i],
-                            &s.collider_centres[j].coords,
-                            &s.collider_extents[j],
-                        ) {
+                let (ua, ub) = (union(s, link), union(s, other));
+                for &x in &cm.link_bounds[link] {
+                    let (xc, xe) = s.link_boxes[x as usize];
+                    if !boxes_overlap(&xc, &xe, &ub.0, &ub.1) {
+                        continue;
+                    }
+                    for &y in &cm.link_bounds[other] {
+                        let (yc, ye) = s.link_boxes[y as usize];
+                        if !boxes_overlap(&yc, &ye, &ua.0, &ua.1)
+                            || !boxes_overlap(&xc, &xe, &yc, &ye)
+                        {
                             continue;
                         }
-                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                        let pa = s.frames[a.frame] * a.offset;
-                        let pb = s.frames[b.frame] * b.offset;
-                        if intersects(&pa, &a.shape, &pb, &b.shape) {
+                        let (ia, ib) = (x.min(y) as usize, x.max(y) as usize);
+                        if self.bounds_hit(s, ia, ib) {
                             return true;
                         }
                     }
@@ -1101,6 +1194,81 @@ impl CollisionWorld {
                 false
             }
         }
+    }
+
+    /// Whether link bounds `ia < ib` have a checked primitive pair in contact (see
+    /// [`CollisionWorld::pair_hits`], which leaves both bounds' world boxes in `s.link_boxes`).
+    fn bounds_hit(&self, s: &mut Scratch, ia: usize, ib: usize) -> bool {
+        let cm = self.robot.collision_model();
+        let Some(lp) = cm.pair_of(ia, ib) else {
+            return false;
+        };
+        let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
+        // The bounds' world boxes, as `pair_hits` left them (they overlap).
+        let (boxa, boxb) = (s.link_boxes[ia], s.link_boxes[ib]);
+        ensure(cm, s, ia);
+        ensure(cm, s, ib);
+        // Each bound's primitives that reach the other bound's box (as the first level's broad
+        // phase does).
+        let near = |own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
+            let mut mask: ColliderMask = 0;
+            for (k, i) in own.colliders.clone().enumerate() {
+                let hit = boxes_overlap(
+                    &s.collider_centres[i].coords,
+                    &s.collider_extents[i],
+                    &c,
+                    &e,
+                );
+                mask |= ColliderMask::from(hit) << k;
+            }
+            mask
+        };
+        let (ma, mb) = (near(ba, boxb), near(bb, boxa));
+        let mut rows = ma;
+        while rows != 0 {
+            let ka = rows.trailing_zeros() as usize;
+            rows &= rows - 1;
+            let i = ba.colliders.start + ka;
+            let mut cols = lp.enabled[ka] & mb;
+            while cols != 0 {
+                let kb = cols.trailing_zeros() as usize;
+                cols &= cols - 1;
+                let j = bb.colliders.start + kb;
+                if !boxes_overlap(
+                    &s.collider_centres[i].coords,
+                    &s.collider_extents[i],
+                    &s.collider_centres[j].coords,
+                    &s.collider_extents[j],
+                ) {
+                    continue;
+                }
+                let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+                // The first level's cheap exact rejection: one primitive misses the other's
+                // bounding sphere.
+                let local = |c: &RobotCollider, p: &Point3<f64>| {
+                    let in_frame =
+                        s.rot[c.frame].tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
+                    c.offset
+                        .inverse_transform_point(&Point3::from(in_frame))
+                        .coords
+                };
+                if sphere_misses_local(&a.primitive, &local(a, &s.collider_centres[j]), b.radius)
+                    || sphere_misses_local(
+                        &b.primitive,
+                        &local(b, &s.collider_centres[i]),
+                        a.radius,
+                    )
+                {
+                    continue;
+                }
+                let pa = s.frames[a.frame] * a.offset;
+                let pb = s.frames[b.frame] * b.offset;
+                if intersects(&pa, &a.shape, &pb, &b.shape) {
+                    return true;
+                }
+            }
+        }
+        false
     }
 
     /// Every colliding pair at `q` (robot link names; obstacle names for the environment). With a
@@ -1288,10 +1456,12 @@ impl CollisionWorld {
                         continue;
                     }
                     let pose = s.frames[col.frame] * col.offset;
-                    if intersects(&pose, &col.shape, &o.pose, &o.check_shape)
-                        && let Visit::Stop = f(s, c, oi, true)
-                    {
-                        return;
+                    if intersects(&pose, &col.shape, &o.pose, &o.check_shape) {
+                        match f(s, c, oi, true) {
+                            Visit::Stop => return,
+                            Visit::NextPair => break,
+                            Visit::Continue => {}
+                        }
                     }
                 }
             }
@@ -1342,7 +1512,7 @@ impl CollisionWorld {
                     continue;
                 }
                 let mut rows = ma;
-                while rows != 0 {
+                'pair: while rows != 0 {
                     let ka = rows.trailing_zeros() as usize;
                     rows &= rows - 1;
                     let mut cols = lp.enabled[ka] & mb;
@@ -1381,10 +1551,12 @@ impl CollisionWorld {
                         }
                         let pa = s.frames[a.frame] * a.offset;
                         let pb = s.frames[b.frame] * b.offset;
-                        if intersects(&pa, &a.shape, &pb, &b.shape)
-                            && let Visit::Stop = f(s, i, j, false)
-                        {
-                            return;
+                        if intersects(&pa, &a.shape, &pb, &b.shape) {
+                            match f(s, i, j, false) {
+                                Visit::Stop => return,
+                                Visit::NextPair => break 'pair,
+                                Visit::Continue => {}
+                            }
                         }
                     }
                 }

@@ -320,7 +320,12 @@ impl Robot {
         let mut collision = CollisionModel::new(&model, &chain, &acm)?;
         let refined = match model.refined_view() {
             Some(view) => {
-                let fine = CollisionModel::new(&view, &chain, &acm)?;
+                let fine = CollisionModel::with_bound_size(
+                    &view,
+                    &chain,
+                    &acm,
+                    crate::collision::REFINED_BOUND_SIZE,
+                )?;
                 collision.cover(&fine)?;
                 let twin = Robot {
                     model: view,
