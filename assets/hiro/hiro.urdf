@@ -87,40 +87,40 @@
       <geometry><box size="0.0918 0.0982 0.0632"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0 0.05255 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.0784 0.0151 0.0122"/></geometry>
+      <origin xyz="-0.0351 -0.0483 0.0084" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0074"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.0001 0.04605 0.2113" rpy="0 0 0"/>
-      <geometry><box size="0.0874 0.0213 0.008"/></geometry>
+      <origin xyz="0.0367 0.00015 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0265 0.0711"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="0.03155 -0.0002 0.04895" rpy="0 0 0"/>
-      <geometry><box size="0.0129 0.0564 0.0711"/></geometry>
+      <origin xyz="0.06015 0.0004 0.22315" rpy="0 0 0"/>
+      <geometry><box size="0.0057 0.051 0.0131"/></geometry>
     </collision>
     <collision name="fine/part3">
       <origin xyz="0.0225 0.0371 0.099" rpy="0 0 0"/>
       <geometry><box size="0.0298 0.0048 0.0198"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="-0.006 0.0002 0.08675" rpy="0 0 0"/>
-      <geometry><box size="0.093 0.0808 0.0049"/></geometry>
+      <origin xyz="0.0489 -0.00015 0.1037" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.0477 0.0104"/></geometry>
     </collision>
     <collision name="fine/part5">
       <origin xyz="-0.04525 0.00025 0.1798" rpy="0 0 0"/>
       <geometry><box size="0.0145 0.0711 0.0554"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.00005 -0.05295 0.1798" rpy="0 0 0"/>
-      <geometry><box size="0.0521 0.0153 0.0554"/></geometry>
+      <origin xyz="0.0487 0 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0076 0.0534 0.0554"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="0 0.0539 0.1798" rpy="0 0 0"/>
       <geometry><box size="0.045 0.0134 0.0554"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="0.04505 0.00025 0.1798" rpy="0 0 0"/>
-      <geometry><box size="0.0149 0.0711 0.0554"/></geometry>
+      <origin xyz="0.0492 -0.00035 0.13055" rpy="0 0 0"/>
+      <geometry><box size="0.0064 0.0497 0.0435"/></geometry>
     </collision>
     <collision name="fine/part9">
       <origin xyz="-0.04115 0 0.04895" rpy="0 0 0"/>
@@ -131,8 +131,8 @@
       <geometry><box size="0.0687 0.0132 0.0632"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="-0.0001 -0.04355 0.1207" rpy="0 0 0"/>
-      <geometry><box size="0.078 0.0173 0.0632"/></geometry>
+      <origin xyz="0 0.0397 0.0067" rpy="0 0 0"/>
+      <geometry><box size="0.0978 0.0108 0.0136"/></geometry>
     </collision>
     <collision name="fine/part12">
       <origin xyz="-0.0431 0.00225 0.13055" rpy="0 0 0"/>
@@ -163,44 +163,180 @@
       <geometry><box size="0.0133 0.0102 0.0554"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="0.04515 -0.0024 0.13055" rpy="0 0 0"/>
-      <geometry><box size="0.0145 0.0652 0.0435"/></geometry>
+      <origin xyz="0 0.00285 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.1132 0.0653 0.008"/></geometry>
     </collision>
     <collision name="fine/part20">
       <origin xyz="-0.0362 -0.00005 0.099" rpy="0 0 0"/>
       <geometry><box size="0.0326 0.0699 0.0198"/></geometry>
     </collision>
     <collision name="fine/part21">
-      <origin xyz="0.03595 -0.00005 0.099" rpy="0 0 0"/>
-      <geometry><box size="0.0321 0.0699 0.0198"/></geometry>
+      <origin xyz="0.0002 0.0591 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0606 0.008 0.0145"/></geometry>
     </collision>
     <collision name="fine/part22">
       <origin xyz="-0.0023 0 0.04895" rpy="0 0 0"/>
       <geometry><box size="0.0552 0.0762 0.0711"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="0 -0.0104 0.2113" rpy="0 0 0"/>
-      <geometry><box size="0.1132 0.0918 0.008"/></geometry>
+      <origin xyz="-0.00005 -0.04775 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0521 0.0049 0.0554"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="-0.00105 0.00025 0.22245" rpy="0 0 0"/>
-      <geometry><box size="0.0965 0.1257 0.0145"/></geometry>
+      <origin xyz="-0.0001 -0.03925 0.1207" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.0087 0.0632"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="0.05505 0 0.22245" rpy="0 0 0"/>
-      <geometry><box size="0.0159 0.083 0.0145"/></geometry>
+      <origin xyz="0.0445 0.00025 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.0937 0.0145"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.05615 -0.00005 0.22245" rpy="0 0 0"/>
-      <geometry><box size="0.0139 0.0783 0.0145"/></geometry>
+      <origin xyz="-0.04165 -0.00005 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.0991 0.0145"/></geometry>
     </collision>
     <collision name="fine/part27">
-      <origin xyz="0 -0.0499 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.0888 0.0198 0.0122"/></geometry>
+      <origin xyz="-0.0503 -0.00005 0.22515" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0783 0.0091"/></geometry>
     </collision>
     <collision name="fine/part28">
-      <origin xyz="0 0.0025 0.0067" rpy="0 0 0"/>
-      <geometry><box size="0.12 0.0852 0.0136"/></geometry>
+      <origin xyz="-0.0581 -0.0002 0.22285" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0534 0.0137"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="0.00375 -0.0028 0.0067" rpy="0 0 0"/>
+      <geometry><box size="0.1125 0.0746 0.0136"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="0 -0.052 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0658 0.0044 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="0.0506 0 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.083 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="0.0027 0.0002 0.08675" rpy="0 0 0"/>
+      <geometry><box size="0.0756 0.0808 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="-0.0001 0.05135 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0648 0.0107 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.0002 -0.0478 0.12365" rpy="0 0 0"/>
+      <geometry><box size="0.058 0.0088 0.0573"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.0555 -0.00035 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0639 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="0 -0.0553 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0342 0.0106 0.0554"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.0018 -0.0037 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.074 0.1178 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="0.03295 -0.00005 0.099" rpy="0 0 0"/>
+      <geometry><box size="0.0261 0.0699 0.0198"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="-0.0437 0 0.08675" rpy="0 0 0"/>
+      <geometry><box size="0.0176 0.0522 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="-0.06115 0.0001 0.22465" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0424 0.0101"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="0.0385 -0.00015 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.1043 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="0.0001 -0.03435 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0956 0.0095 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="0.042 -0.0024 0.13055" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0652 0.0435"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="0.04135 0.00025 0.1798" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0711 0.0554"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="-0.05165 0.00025 0.21795" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0675 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="0.03035 -0.0002 0.04895" rpy="0 0 0"/>
+      <geometry><box size="0.0105 0.0564 0.0711"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.0001 0.04075 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0874 0.0107 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.0562 -0.00005 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0076 0.0575 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.0469 -0.0002 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0884 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="0.0557 -0.00005 0.22245" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0645 0.0145"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.0527 0.00005 0.22515" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0725 0.0091"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0 -0.0425 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0888 0.005 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="0.0001 -0.0433 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0814 0.0088 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="0 -0.05695 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0504 0.0057 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="0.0001 -0.0519 0.2113" rpy="0 0 0"/>
+      <geometry><box size="0.0604 0.0088 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="0 -0.04605 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0794 0.0023 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="0.0046 -0.04845 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0646 0.0029 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.03045 -0.04845 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0059 0.0029 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.0351 -0.0483 0.00075" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0351 -0.0483 0.00315" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="0 0.0488 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0784 0.0076 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="0 0.05625 0.006" rpy="0 0 0"/>
+      <geometry><box size="0.0568 0.0077 0.0122"/></geometry>
     </collision>
 </link>
   <link name="CHEST_JOINT0_Link">
@@ -313,32 +449,32 @@
       <geometry><cylinder radius="0.0368" length="0.0781"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="0.0658 0 0.3053" rpy="0 0 0"/>
-      <geometry><box size="0.0138 0.1212 0.0794"/></geometry>
+      <origin xyz="0.07515 0.00755 0.52405" rpy="0 0 0"/>
+      <geometry><box size="0.0065 0.1575 0.0089"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="0.0054 -0.1352 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.1042 0.0144"/></geometry>
+      <origin xyz="0.06865 0 0.26385" rpy="0 0 0"/>
+      <geometry><box size="0.0083 0.0788 0.0037"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="0.0738 0 0.37355" rpy="0 0 0"/>
-      <geometry><box size="0.007 0.1252 0.0129"/></geometry>
+      <origin xyz="0.0574 0 0.54475" rpy="0 0 0"/>
+      <geometry><box size="0.0254 0.1448 0.0039"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0.05925 0 0.54165" rpy="0 0 0"/>
-      <geometry><box size="0.0291 0.1746 0.0101"/></geometry>
+      <origin xyz="0.0657 0 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.0598 0.0129"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="0.06365 0 0.35125" rpy="0 0 0"/>
-      <geometry><box size="0.0095 0.128 0.0129"/></geometry>
+      <origin xyz="-0.12725 0 0.3702" rpy="0 0 0"/>
+      <geometry><box size="0.1047 0.2082 0.0196"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="-0.0049 -0.001 0.34075" rpy="0 0 0"/>
       <geometry><box size="0.0152 0.0152 0.0085"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="-0.0753 0 0.52295" rpy="0 0 0"/>
-      <geometry><box size="0.083 0.2298 0.0597"/></geometry>
+      <origin xyz="-0.09275 0 0.29395" rpy="0 0 0"/>
+      <geometry><box size="0.0357 0.1526 0.0093"/></geometry>
     </collision>
     <collision name="fine/part9">
       <origin xyz="0.00595 0.17425 0.52725" rpy="0 0 0"/>
@@ -349,20 +485,20 @@
       <geometry><box size="0.0788 0.2134 0.0153"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="-0.09685 0 0.285" rpy="0 0 0"/>
-      <geometry><box size="0.0439 0.1526 0.0272"/></geometry>
+      <origin xyz="0.0423 -0.1409 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.079 0.0314"/></geometry>
     </collision>
     <collision name="fine/part12">
-      <origin xyz="0.0619 0 0.26" rpy="0 0 0"/>
-      <geometry><box size="0.0218 0.0788 0.0114"/></geometry>
+      <origin xyz="-0.11515 0.06075 0.26885" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0015 0.0055"/></geometry>
     </collision>
     <collision name="fine/part13">
-      <origin xyz="-0.1149 0 0.35125" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.1956 0.0129"/></geometry>
+      <origin xyz="0.0061 0.21225 0.51195" rpy="0 0 0"/>
+      <geometry><box size="0.0536 0.0097 0.0063"/></geometry>
     </collision>
     <collision name="fine/part14">
-      <origin xyz="0 0 0.242" rpy="0 0 0"/>
-      <geometry><box size="0.1276 0.1276 0.025"/></geometry>
+      <origin xyz="0.08265 0 0.48865" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0796 0.0039"/></geometry>
     </collision>
     <collision name="fine/part15">
       <origin xyz="-0.0049 -0.001 0.34825" rpy="0 0 0"/>
@@ -373,192 +509,960 @@
       <geometry><box size="0.0231 0.077 0.0083"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="0.05965 0.0896 0.4151" rpy="0 0 0"/>
-      <geometry><box size="0.0305 0.013 0.0636"/></geometry>
+      <origin xyz="0.05785 0.10105 0.42675" rpy="0 0 0"/>
+      <geometry><box size="0.0259 0.0101 0.0403"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.12725 0 0.3688" rpy="0 0 0"/>
-      <geometry><box size="0.1047 0.2082 0.0224"/></geometry>
+      <origin xyz="0.0737 0 0.53255" rpy="0 0 0"/>
+      <geometry><box size="0.0084 0.173 0.0083"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="0.006 0.21505 0.5051" rpy="0 0 0"/>
-      <geometry><box size="0.0618 0.0153 0.02"/></geometry>
+      <origin xyz="0.00585 0.20035 0.5191" rpy="0 0 0"/>
+      <geometry><box size="0.0499 0.0125 0.007"/></geometry>
     </collision>
     <collision name="fine/part20">
-      <origin xyz="-0.14885 0 0.52235" rpy="0 0 0"/>
-      <geometry><box size="0.0645 0.2112 0.0585"/></geometry>
+      <origin xyz="-0.11305 0 0.29275" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.141 0.0117"/></geometry>
     </collision>
     <collision name="fine/part21">
-      <origin xyz="0.00205 0.1029 0.41365" rpy="0 0 0"/>
-      <geometry><box size="0.1375 0.0138 0.0665"/></geometry>
+      <origin xyz="-0.06495 0 0.5496" rpy="0 0 0"/>
+      <geometry><box size="0.0623 0.1996 0.0064"/></geometry>
     </collision>
     <collision name="fine/part22">
-      <origin xyz="0.0054 -0.16205 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.1213 0.0314"/></geometry>
+      <origin xyz="0.03985 0.10655 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0469 0.0144"/></geometry>
     </collision>
     <collision name="fine/part23">
       <origin xyz="-0.1528 0 0.46995" rpy="0 0 0"/>
       <geometry><box size="0.068 0.2082 0.0465"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="-0.1241 0 0.4134" rpy="0 0 0"/>
-      <geometry><box size="0.115 0.2126 0.067"/></geometry>
+      <origin xyz="0.0423 0.1409 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.079 0.0314"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="0.006 0.2008 0.50885" rpy="0 0 0"/>
-      <geometry><box size="0.0648 0.0134 0.0275"/></geometry>
+      <origin xyz="-0.02335 0.10405 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.1911 0.0253 0.0465"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.094 0 0.267" rpy="0 0 0"/>
-      <geometry><box size="0.04 0.141 0.0092"/></geometry>
+      <origin xyz="-0.09505 0 0.33045" rpy="0 0 0"/>
+      <geometry><box size="0.0403 0.1696 0.0291"/></geometry>
     </collision>
     <collision name="fine/part27">
-      <origin xyz="0.0613 0 0.53255" rpy="0 0 0"/>
-      <geometry><box size="0.0332 0.1948 0.0083"/></geometry>
+      <origin xyz="-0.1198 0.0526 0.2644" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0066 0.0022"/></geometry>
     </collision>
     <collision name="fine/part28">
-      <origin xyz="-0.02335 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.1911 0.2334 0.0465"/></geometry>
+      <origin xyz="-0.125 0 0.29215" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1124 0.0129"/></geometry>
     </collision>
     <collision name="fine/part29">
-      <origin xyz="0.0054 0.1222 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.0782 0.0144"/></geometry>
+      <origin xyz="0.0798 0 0.4266" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.1104 0.0406"/></geometry>
     </collision>
     <collision name="fine/part30">
-      <origin xyz="-0.09965 0 0.32175" rpy="0 0 0"/>
-      <geometry><box size="0.0495 0.1696 0.0465"/></geometry>
+      <origin xyz="-0.15825 0.0984 0.40815" rpy="0 0 0"/>
+      <geometry><box size="0.0397 0.0098 0.0189"/></geometry>
     </collision>
     <collision name="fine/part31">
-      <origin xyz="0.0647 0 0.3688" rpy="0 0 0"/>
-      <geometry><box size="0.0116 0.14 0.0224"/></geometry>
+      <origin xyz="-0.1197 0 0.3374" rpy="0 0 0"/>
+      <geometry><box size="0.0094 0.1564 0.0152"/></geometry>
     </collision>
     <collision name="fine/part32">
-      <origin xyz="-0.1326 0 0.32175" rpy="0 0 0"/>
-      <geometry><box size="0.0166 0.1402 0.0465"/></geometry>
+      <origin xyz="-0.15795 0.08295 0.38935" rpy="0 0 0"/>
+      <geometry><box size="0.0391 0.0409 0.0189"/></geometry>
     </collision>
     <collision name="fine/part33">
-      <origin xyz="0.06265 0 0.5108" rpy="0 0 0"/>
-      <geometry><box size="0.0359 0.2276 0.0354"/></geometry>
+      <origin xyz="0.0756 0.05355 0.3869" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0073 0.0024"/></geometry>
     </collision>
     <collision name="fine/part34">
-      <origin xyz="-0.1206 0 0.2674" rpy="0 0 0"/>
-      <geometry><box size="0.0134 0.123 0.0084"/></geometry>
+      <origin xyz="0.03555 0.1377 0.51955" rpy="0 0 0"/>
+      <geometry><box size="0.0087 0.0582 0.0099"/></geometry>
     </collision>
     <collision name="fine/part35">
-      <origin xyz="0.0054 0.14785 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.0929 0.0314"/></geometry>
+      <origin xyz="-0.1219 0.05115 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0025 0.0057"/></geometry>
     </collision>
     <collision name="fine/part36">
-      <origin xyz="0.00715 -0.0133 0.4134" rpy="0 0 0"/>
-      <geometry><box size="0.1477 0.193 0.067"/></geometry>
+      <origin xyz="-0.08525 0.0694 0.26785" rpy="0 0 0"/>
+      <geometry><box size="0.0207 0.0022 0.0075"/></geometry>
     </collision>
     <collision name="fine/part37">
-      <origin xyz="-0.12595 0 0.285" rpy="0 0 0"/>
-      <geometry><box size="0.0147 0.1298 0.0272"/></geometry>
+      <origin xyz="0.0771 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.1784 0.0465"/></geometry>
     </collision>
     <collision name="fine/part38">
-      <origin xyz="0.07575 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.0073 0.1972 0.0465"/></geometry>
+      <origin xyz="0.0669 0 0.33255" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0574 0.0249"/></geometry>
     </collision>
     <collision name="fine/part39">
-      <origin xyz="0.0821 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.0058 0.0916 0.0465"/></geometry>
+      <origin xyz="0.00535 0.1805 0.5098" rpy="0 0 0"/>
+      <geometry><box size="0.0691 0.0276 0.0294"/></geometry>
     </collision>
     <collision name="fine/part40">
+      <origin xyz="0.0794 0 0.50635" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.1282 0.0265"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="0.0364 -0.1616 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.106 0.0314"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="0.0774 -0.0093 0.39955" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.1186 0.0139"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="0.07305 -0.08305 0.5108" rpy="0 0 0"/>
+      <geometry><box size="0.0101 0.0241 0.0354"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.0753 0.1093 0.5062" rpy="0 0 0"/>
+      <geometry><box size="0.083 0.0112 0.0262"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="0.0584 0.0929 0.5108" rpy="0 0 0"/>
+      <geometry><box size="0.0274 0.0418 0.0354"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.16 0 0.4322" rpy="0 0 0"/>
+      <geometry><box size="0.0432 0.2066 0.0294"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.10255 0.10435 0.4134" rpy="0 0 0"/>
+      <geometry><box size="0.0719 0.0039 0.067"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="0.0768 0.05795 0.40065" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0039 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.06495 0.10215 0.5328" rpy="0 0 0"/>
+      <geometry><box size="0.0623 0.0097 0.0274"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.0753 -0.1093 0.5062" rpy="0 0 0"/>
+      <geometry><box size="0.083 0.0112 0.0262"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="0.0587 -0.1044 0.5108" rpy="0 0 0"/>
+      <geometry><box size="0.028 0.0188 0.0354"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0.06915 0 0.33255" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0404 0.0249"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.10635 0 0.5355" rpy="0 0 0"/>
+      <geometry><box size="0.0209 0.2118 0.0328"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="0.006 0.15425 0.52845" rpy="0 0 0"/>
+      <geometry><box size="0.055 0.0141 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="-0.1169 0.06205 0.27735" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0025 0.0087"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="-0.12545 0 0.2757" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.097 0.0086"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="0.03985 -0.1066 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.047 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.12615 0 0.30435" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.119 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="0.06125 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0496 0.025"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0113 -0.1038 0.41745" rpy="0 0 0"/>
+      <geometry><box size="0.1108 0.012 0.0589"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="0.06975 0.0771 0.38825" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0122 0.0079"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.09125 0 0.30725" rpy="0 0 0"/>
+      <geometry><box size="0.0327 0.1594 0.0175"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.0883 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0268 0.1438 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.01085 0.1029 0.41365" rpy="0 0 0"/>
+      <geometry><box size="0.1117 0.0138 0.0665"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="0.0568 0.0896 0.4047" rpy="0 0 0"/>
+      <geometry><box size="0.0248 0.013 0.0428"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.1149 -0.0122 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.1712 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="0.06025 0 0.3184" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.1212 0.0532"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.06495 -0.10215 0.5328" rpy="0 0 0"/>
+      <geometry><box size="0.0623 0.0097 0.0274"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="0.0766 0.069 0.4283" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0044 0.0372"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="0.07165 0.0547 0.37835" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0158 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.1793 0 0.40815" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.19 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.1246 0.0392 0.26975" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0054 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="0.0005 -0.1387 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0666 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="0.07155 0.0771 0.399" rpy="0 0 0"/>
+      <geometry><box size="0.0057 0.0122 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.126 0 0.28285" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.1032 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="0.07685 0.07565 0.43645" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0093 0.0209"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.1177 0 0.3058" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.1428 0.0146"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.13105 0.0547 0.3343" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0074 0.0214"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.01085 -0.1645 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.0463 0.1164 0.0314"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.08735 0 0.26335" rpy="0 0 0"/>
+      <geometry><box size="0.0267 0.1382 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.01075 -0.10025 0.3823" rpy="0 0 0"/>
+      <geometry><box size="0.1119 0.0137 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.15825 -0.0984 0.40815" rpy="0 0 0"/>
+      <geometry><box size="0.0397 0.0098 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.11305 0 0.27655" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.1324 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="0.06995 0.08655 0.3991" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0069 0.01"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.1198 0.05385 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0079 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.12245 0.047 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0064 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="0.02255 -0.16875 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.0209 0.1071 0.0314"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="0.07225 0.06545 0.396" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0115 0.024"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.1214 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.1184 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="0.06835 -0.0242 0.30905" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0072 0.0201"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="0.0712 0 0.38205" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.1422 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.00795 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.1117 0.1276 0.025"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="0.0702 0.0062 0.2929" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.0538 0.0546"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="-0.1039 0 0.26385" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.1318 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.1269 0 0.33515" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.1402 0.0197"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="-0.0894 0 0.28015" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1454 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="-0.0077 -0.09885 0.38605" rpy="0 0 0"/>
+      <geometry><box size="0.118 0.0169 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="-0.10255 -0.10435 0.4134" rpy="0 0 0"/>
+      <geometry><box size="0.0719 0.0039 0.067"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="0.00295 0.13975 0.50395" rpy="0 0 0"/>
+      <geometry><box size="0.0739 0.0541 0.0217"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="0.07535 0.06195 0.39325" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0045 0.0073"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="0.0738 -0.00785 0.37355" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.1095 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="0.0761 0.0466 0.38605" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0068 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="0.0632 -0.0155 0.38605" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.1508 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="0.0805 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0916 0.0465"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="-0.1321 0 0.29305" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0548 0.0111"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="0.06135 -0.02315 0.4266" rpy="0 0 0"/>
+      <geometry><box size="0.0347 0.1661 0.0406"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="0.0734 0.0771 0.4263" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0122 0.0412"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.1172 0 0.2959" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1352 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="0.0596 -0.07775 0.39725" rpy="0 0 0"/>
+      <geometry><box size="0.0312 0.0425 0.0185"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="0.0736 0.08705 0.4304" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0079 0.033"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="-0.1047 0 0.2757" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.1394 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.11555 0.01495 0.2643" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0899 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="0.07725 0.0633 0.4278" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0072 0.0382"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="0.07675 0.053 0.39725" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0064 0.0185"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="-0.1177 0 0.31805" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.1474 0.0101"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="-0.10245 0 0.35905" rpy="0 0 0"/>
+      <geometry><box size="0.0551 0.2048 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="-0.12795 0 0.2757" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0616 0.0086"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="-0.0887 -0.0681 0.26785" rpy="0 0 0"/>
+      <geometry><box size="0.0276 0.0048 0.0075"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="-0.12055 0 0.2808" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.1216 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="0.08265 0 0.4681" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0794 0.0048"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.1047 0.06515 0.2653" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0023 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="0.06105 0 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.128 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="0.05925 0 0.5398" rpy="0 0 0"/>
+      <geometry><box size="0.0291 0.1746 0.0064"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="0.0737 0.0545 0.38295" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0074 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="-0.14595 0.09685 0.54535" rpy="0 0 0"/>
+      <geometry><box size="0.0587 0.0091 0.0071"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="-0.13515 -0.00365 0.32755" rpy="0 0 0"/>
+      <geometry><box size="0.0115 0.1095 0.0349"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="0.06255 0 0.3104" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0928 0.0692"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="-0.0976 0.06935 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.0015 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part129">
+      <origin xyz="0.05325 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.0111 0.0844 0.025"/></geometry>
+    </collision>
+    <collision name="fine/part130">
+      <origin xyz="-0.1229 -0.0426 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0196 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part131">
+      <origin xyz="0.0005 0.12635 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0419 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part132">
+      <origin xyz="0.077 -0.00505 0.39035" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.1101 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part133">
+      <origin xyz="-0.1047 0.06545 0.26665" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0023 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part134">
+      <origin xyz="-0.09275 0 0.2836" rpy="0 0 0"/>
+      <geometry><box size="0.0357 0.1468 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part135">
+      <origin xyz="-0.0234 0.1422 0.51955" rpy="0 0 0"/>
+      <geometry><box size="0.0084 0.0492 0.0099"/></geometry>
+    </collision>
+    <collision name="fine/part136">
+      <origin xyz="-0.1269 0 0.31775" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.129 0.0153"/></geometry>
+    </collision>
+    <collision name="fine/part137">
+      <origin xyz="-0.10155 0 0.2636" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.133 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part138">
+      <origin xyz="-0.1223 0 0.3058" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1334 0.0146"/></geometry>
+    </collision>
+    <collision name="fine/part139">
+      <origin xyz="0.06565 0 0.2929" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.0842 0.0546"/></geometry>
+    </collision>
+    <collision name="fine/part140">
+      <origin xyz="0.0572 0.0841 0.53255" rpy="0 0 0"/>
+      <geometry><box size="0.025 0.0266 0.0083"/></geometry>
+    </collision>
+    <collision name="fine/part141">
+      <origin xyz="-0.1788 0 0.38935" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.1898 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part142">
+      <origin xyz="-0.1197 0 0.3264" rpy="0 0 0"/>
+      <geometry><box size="0.0094 0.1504 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part143">
+      <origin xyz="0.0633 0 0.35975" rpy="0 0 0"/>
+      <geometry><box size="0.0088 0.1304 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part144">
+      <origin xyz="0.08335 0 0.4806" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.086 0.0124"/></geometry>
+    </collision>
+    <collision name="fine/part145">
+      <origin xyz="-0.1037 0 0.2694" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1354 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part146">
+      <origin xyz="0.07565 -0.0036 0.38205" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.1092 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part147">
+      <origin xyz="0.07565 0.0629 0.39835" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0064 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part148">
+      <origin xyz="-0.10915 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.134 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part149">
+      <origin xyz="-0.10695 0.06505 0.2694" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0033 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part150">
+      <origin xyz="0.06915 -0.02685 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0125 0.0335"/></geometry>
+    </collision>
+    <collision name="fine/part151">
+      <origin xyz="-0.1292 0 0.28285" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0636 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part152">
+      <origin xyz="-0.11135 0 0.30725" rpy="0 0 0"/>
+      <geometry><box size="0.0077 0.1518 0.0175"/></geometry>
+    </collision>
+    <collision name="fine/part153">
+      <origin xyz="-0.1318 0 0.30435" rpy="0 0 0"/>
+      <geometry><box size="0.008 0.099 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part154">
+      <origin xyz="-0.12845 0 0.29455" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.1028 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part155">
+      <origin xyz="-0.1099 0.06245 0.2656" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0017 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part156">
+      <origin xyz="-0.15795 -0.08295 0.38935" rpy="0 0 0"/>
+      <geometry><box size="0.0391 0.0409 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part157">
+      <origin xyz="-0.1226 0 0.2938" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1236 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part158">
+      <origin xyz="-0.02335 -0.10405 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.1911 0.0253 0.0465"/></geometry>
+    </collision>
+    <collision name="fine/part159">
+      <origin xyz="0.006 0.2008 0.5054" rpy="0 0 0"/>
+      <geometry><box size="0.0648 0.0134 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part160">
+      <origin xyz="0.006 0.21505 0.502" rpy="0 0 0"/>
+      <geometry><box size="0.0618 0.0153 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part161">
+      <origin xyz="-0.11005 0 0.26395" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.1258 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part162">
+      <origin xyz="0.05785 0 0.25825" rpy="0 0 0"/>
+      <geometry><box size="0.0137 0.0768 0.0079"/></geometry>
+    </collision>
+    <collision name="fine/part163">
+      <origin xyz="0.0704 0.0875 0.40675" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0088 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part164">
+      <origin xyz="-0.10575 -0.0648 0.26665" rpy="0 0 0"/>
+      <geometry><box size="0.0067 0.0036 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part165">
+      <origin xyz="0.08305 0 0.47245" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0838 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part166">
+      <origin xyz="0.0572 -0.0841 0.53255" rpy="0 0 0"/>
+      <geometry><box size="0.025 0.0266 0.0083"/></geometry>
+    </collision>
+    <collision name="fine/part167">
+      <origin xyz="-0.10575 -0.0645 0.2653" rpy="0 0 0"/>
+      <geometry><box size="0.0067 0.0036 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part168">
+      <origin xyz="-0.10715 0 0.26385" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.1296 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part169">
+      <origin xyz="-0.09855 0.06735 0.26785" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.0027 0.0075"/></geometry>
+    </collision>
+    <collision name="fine/part170">
+      <origin xyz="-0.11055 0.06285 0.269" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0033 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part171">
+      <origin xyz="0.0647 0.0022 0.33255" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0674 0.0249"/></geometry>
+    </collision>
+    <collision name="fine/part172">
+      <origin xyz="-0.108 0.0639 0.26665" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0018 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part173">
+      <origin xyz="-0.12265 0.0478 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0044 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part174">
+      <origin xyz="-0.108 0.06355 0.2653" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0017 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part175">
+      <origin xyz="-0.14635 0 0.35905" rpy="0 0 0"/>
+      <geometry><box size="0.0331 0.1762 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part176">
+      <origin xyz="-0.1229 -0.0031 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0942 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part177">
+      <origin xyz="0.0755 0.069 0.40555" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0044 0.0087"/></geometry>
+    </collision>
+    <collision name="fine/part178">
+      <origin xyz="0.07565 0.05795 0.3915" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0039 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part179">
+      <origin xyz="-0.1172 0 0.2918" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1326 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part180">
+      <origin xyz="-0.14885 -0.0066 0.52235" rpy="0 0 0"/>
+      <geometry><box size="0.0645 0.198 0.0585"/></geometry>
+    </collision>
+    <collision name="fine/part181">
+      <origin xyz="-0.1226 0 0.2862" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.119 0.0058"/></geometry>
+    </collision>
+    <collision name="fine/part182">
+      <origin xyz="-0.12845 0 0.28815" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.0938 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part183">
+      <origin xyz="0.07075 0.0896 0.4281" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.013 0.0376"/></geometry>
+    </collision>
+    <collision name="fine/part184">
+      <origin xyz="0.07515 0.02365 0.5064" rpy="0 0 0"/>
+      <geometry><box size="0.0065 0.1475 0.0266"/></geometry>
+    </collision>
+    <collision name="fine/part185">
+      <origin xyz="-0.1198 -0.05385 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0079 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part186">
+      <origin xyz="0.00605 -0.17955 0.5262" rpy="0 0 0"/>
+      <geometry><box size="0.0489 0.0155 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part187">
+      <origin xyz="-0.1199 0 0.29615" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1298 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part188">
+      <origin xyz="0.0735 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.1972 0.0465"/></geometry>
+    </collision>
+    <collision name="fine/part189">
+      <origin xyz="-0.11305 0 0.2843" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.1352 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part190">
+      <origin xyz="-0.113 0 0.269" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.1252 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part191">
+      <origin xyz="0.06425 -0.0336 0.32795" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0046 0.0157"/></geometry>
+    </collision>
+    <collision name="fine/part192">
+      <origin xyz="-0.10695 -0.06505 0.2694" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0033 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part193">
+      <origin xyz="-0.1198 -0.05235 0.2644" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0071 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part194">
+      <origin xyz="0.07655 0.0734 0.4199" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0048 0.0126"/></geometry>
+    </collision>
+    <collision name="fine/part195">
+      <origin xyz="-0.11605 -0.05865 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0057 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part196">
+      <origin xyz="-0.0954 0.0924 0.35705" rpy="0 0 0"/>
+      <geometry><box size="0.041 0.0108 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part197">
+      <origin xyz="-0.09275 0 0.28725" rpy="0 0 0"/>
+      <geometry><box size="0.0357 0.1486 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part198">
+      <origin xyz="0.0647 0 0.37315" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.14 0.0137"/></geometry>
+    </collision>
+    <collision name="fine/part199">
+      <origin xyz="-0.10145 0.08015 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0531 0.0139 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part200">
+      <origin xyz="-0.12375 0.03925 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0129 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part201">
+      <origin xyz="-0.102 0.06685 0.26785" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0023 0.0075"/></geometry>
+    </collision>
+    <collision name="fine/part202">
+      <origin xyz="-0.11765 0 0.26435" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.1146 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part203">
+      <origin xyz="-0.02875 0.11205 0.51955" rpy="0 0 0"/>
+      <geometry><box size="0.0105 0.0115 0.0099"/></geometry>
+    </collision>
+    <collision name="fine/part204">
+      <origin xyz="-0.1233 0 0.2808" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1096 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part205">
+      <origin xyz="-0.1223 0 0.31805" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1388 0.0101"/></geometry>
+    </collision>
+    <collision name="fine/part206">
+      <origin xyz="0.07625 0.0633 0.40435" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0072 0.0089"/></geometry>
+    </collision>
+    <collision name="fine/part207">
+      <origin xyz="-0.12505 0 0.26425" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0622 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part208">
+      <origin xyz="-0.0309 0.11095 0.51015" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.0037 0.0093"/></geometry>
+    </collision>
+    <collision name="fine/part209">
+      <origin xyz="-0.1072 0 0.28015" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.1396 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part210">
+      <origin xyz="-0.1198 0.0002 0.2636" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0984 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part211">
+      <origin xyz="0.06445 0 0.36405" rpy="0 0 0"/>
+      <geometry><box size="0.0111 0.1328 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part212">
+      <origin xyz="0.07705 -0.0606 0.5064" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0212 0.0266"/></geometry>
+    </collision>
+    <collision name="fine/part213">
+      <origin xyz="-0.1172 0 0.286" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1312 0.0088"/></geometry>
+    </collision>
+    <collision name="fine/part214">
+      <origin xyz="-0.11145 -0.06145 0.2656" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0037 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part215">
+      <origin xyz="-0.11255 0 0.264" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.123 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part216">
+      <origin xyz="-0.14805 0.09895 0.51755" rpy="0 0 0"/>
+      <geometry><box size="0.0629 0.0133 0.0489"/></geometry>
+    </collision>
+    <collision name="fine/part217">
+      <origin xyz="-0.1172 -0.06015 0.27655" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0063 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part218">
+      <origin xyz="-0.1047 0 0.27235" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.1368 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part219">
+      <origin xyz="0.0768 -0.00695 0.38605" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.1005 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part220">
+      <origin xyz="-0.1252 0 0.2656" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0668 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part221">
+      <origin xyz="-0.1199 0 0.2886" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1272 0.0106"/></geometry>
+    </collision>
+    <collision name="fine/part222">
+      <origin xyz="-0.11055 -0.06285 0.269" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0033 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part223">
+      <origin xyz="-0.1124 0.06085 0.2656" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0025 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part224">
+      <origin xyz="-0.11555 -0.04485 0.2643" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0301 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part225">
+      <origin xyz="-0.1172 0.059 0.27655" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.004 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part226">
+      <origin xyz="-0.11605 0.05795 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0043 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part227">
+      <origin xyz="-0.1253 0 0.2667" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0706 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part228">
+      <origin xyz="-0.1258 -0.0026 0.26935" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0786 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part229">
       <origin xyz="-0.016 -0.10352 0.3679" rpy="0.2618 0 0"/>
       <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
     </collision>
-    <collision name="fine/part41">
+    <collision name="fine/part230">
       <origin xyz="-0.02045 -0.07911 0.31025" rpy="0.2618 0 0"/>
       <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
     </collision>
-    <collision name="fine/part42">
+    <collision name="fine/part231">
       <origin xyz="0.00005 -0.06055 0.25544" rpy="0.2618 0 0"/>
       <geometry><box size="0.0683 0.0159 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part43">
+    <collision name="fine/part232">
       <origin xyz="-0.0267 -0.09708 0.29617" rpy="0.2618 0 0"/>
       <geometry><box size="0.0546 0.0112 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part44">
+    <collision name="fine/part233">
       <origin xyz="-0.0044 -0.0866 0.29898" rpy="0.2618 0 0"/>
       <geometry><box size="0.114 0.0107 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part45">
-      <origin xyz="0.06425 -0.06216 0.32406" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0127 0.0141 0.1324"/></geometry>
-    </collision>
-    <collision name="fine/part46">
-      <origin xyz="0.0471 -0.07646 0.31619" rpy="0.2618 0 0"/>
-      <geometry><box size="0.026 0.018 0.1402"/></geometry>
-    </collision>
-    <collision name="fine/part47">
-      <origin xyz="0.0476 -0.04452 0.25823" rpy="0.2618 0 0"/>
-      <geometry><box size="0.021 0.0141 0.0117"/></geometry>
-    </collision>
-    <collision name="fine/part48">
-      <origin xyz="-0.02765 -0.10935 0.29289" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0255 0.0144 0.0682"/></geometry>
-    </collision>
-    <collision name="fine/part49">
-      <origin xyz="-0.05455 -0.05069 0.25808" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0411 0.0261 0.0146"/></geometry>
-    </collision>
-    <collision name="fine/part50">
-      <origin xyz="0.0349 -0.1131 0.30689" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
-    </collision>
-    <collision name="fine/part51">
+    <collision name="fine/part234">
       <origin xyz="0.03255 -0.10084 0.31018" rpy="0.2618 0 0"/>
       <geometry><box size="0.0401 0.0112 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part52">
+    <collision name="fine/part235">
+      <origin xyz="0.0471 -0.07646 0.31619" rpy="0.2618 0 0"/>
+      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    </collision>
+    <collision name="fine/part236">
+      <origin xyz="0.0476 -0.04452 0.25823" rpy="0.2618 0 0"/>
+      <geometry><box size="0.021 0.0141 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part237">
+      <origin xyz="-0.02765 -0.10935 0.29289" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0255 0.0144 0.0682"/></geometry>
+    </collision>
+    <collision name="fine/part238">
+      <origin xyz="-0.05455 -0.05069 0.25808" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0411 0.0261 0.0146"/></geometry>
+    </collision>
+    <collision name="fine/part239">
+      <origin xyz="0.0349 -0.1131 0.30689" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
+    </collision>
+    <collision name="fine/part240">
+      <origin xyz="0.06205 -0.06001 0.31604" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0083 0.0141 0.1158"/></geometry>
+    </collision>
+    <collision name="fine/part241">
+      <origin xyz="0.06475 -0.07713 0.37994" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0117 0.0141 0.0167"/></geometry>
+    </collision>
+    <collision name="fine/part242">
       <origin xyz="-0.016 0.10352 0.3679" rpy="-0.2618 0 0"/>
       <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
     </collision>
-    <collision name="fine/part53">
+    <collision name="fine/part243">
       <origin xyz="-0.02045 0.07911 0.31025" rpy="-0.2618 0 0"/>
       <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
     </collision>
-    <collision name="fine/part54">
+    <collision name="fine/part244">
       <origin xyz="0.00005 0.06055 0.25544" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0683 0.0159 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part55">
+    <collision name="fine/part245">
       <origin xyz="-0.02765 0.10935 0.29289" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0255 0.0144 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part56">
+    <collision name="fine/part246">
       <origin xyz="-0.0044 0.0866 0.29898" rpy="-0.2618 0 0"/>
       <geometry><box size="0.114 0.0107 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part57">
-      <origin xyz="0.06425 0.06216 0.32406" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0127 0.0141 0.1324"/></geometry>
+    <collision name="fine/part247">
+      <origin xyz="0.0349 0.1131 0.30689" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part58">
-      <origin xyz="0.0471 0.07646 0.31619" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.026 0.018 0.1402"/></geometry>
+    <collision name="fine/part248">
+      <origin xyz="0.06475 0.07713 0.37994" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0117 0.0141 0.0167"/></geometry>
     </collision>
-    <collision name="fine/part59">
+    <collision name="fine/part249">
       <origin xyz="0.0476 0.04452 0.25823" rpy="-0.2618 0 0"/>
       <geometry><box size="0.021 0.0141 0.0117"/></geometry>
     </collision>
-    <collision name="fine/part60">
+    <collision name="fine/part250">
       <origin xyz="-0.0267 0.09708 0.29617" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0546 0.0112 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part61">
+    <collision name="fine/part251">
       <origin xyz="-0.05455 0.05069 0.25808" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0411 0.0261 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part62">
+    <collision name="fine/part252">
       <origin xyz="0.03255 0.10084 0.31018" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0401 0.0112 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part63">
-      <origin xyz="0.0349 0.1131 0.30689" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
+    <collision name="fine/part253">
+      <origin xyz="0.06205 0.06001 0.31604" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0083 0.0141 0.1158"/></geometry>
+    </collision>
+    <collision name="fine/part254">
+      <origin xyz="0.039 0.07646 0.31619" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0098 0.018 0.1402"/></geometry>
+    </collision>
+    <collision name="fine/part255">
+      <origin xyz="0.05195 0.07792 0.32165" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0163 0.018 0.1289"/></geometry>
     </collision>
 </link>
   <link name="HEAD_JOINT0_Link">
@@ -721,16 +1625,16 @@
       <geometry><box size="0.0159 0.1846 0.0728"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="0.0518 0 0.09005" rpy="0 0 0"/>
-      <geometry><box size="0.0146 0.2154 0.0735"/></geometry>
+      <origin xyz="0.0647 0 0.12335" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.1442 0.0047"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="0.0954 0 0.10345" rpy="0 0 0"/>
-      <geometry><box size="0.0092 0.1272 0.0227"/></geometry>
+      <origin xyz="0.0544 0.0794 0.11125" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.052 0.0281"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.0042 -0.0744 0.0907" rpy="0 0 0"/>
-      <geometry><box size="0.0496 0.0678 0.0722"/></geometry>
+      <origin xyz="0.0612 0.1004 0.08785" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0008 0.0031"/></geometry>
     </collision>
     <collision name="fine/part11">
       <origin xyz="-0.0042 0.071 0.0909" rpy="0 0 0"/>
@@ -757,12 +1661,12 @@
       <geometry><box size="0.0087 0.0792 0.0292"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="0.0326 0 0.0913" rpy="0 0 0"/>
-      <geometry><box size="0.0242 0.2182 0.0734"/></geometry>
+      <origin xyz="0.0326 0.10305 0.0641" rpy="0 0 0"/>
+      <geometry><box size="0.0242 0.0067 0.0088"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="0.0647 0 0.08915" rpy="0 0 0"/>
-      <geometry><box size="0.0116 0.2058 0.0731"/></geometry>
+      <origin xyz="-0.04025 0 0.0871" rpy="0 0 0"/>
+      <geometry><box size="0.0227 0.2058 0.065"/></geometry>
     </collision>
     <collision name="fine/part19">
       <origin xyz="-0.087 0 0.09055" rpy="0 0 0"/>
@@ -781,8 +1685,428 @@
       <geometry><box size="0.0137 0.1948 0.065"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="-0.04025 0 0.0871" rpy="0 0 0"/>
-      <geometry><box size="0.0227 0.2058 0.065"/></geometry>
+      <origin xyz="0.05105 0 0.1226" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.1706 0.0076"/></geometry>
+    </collision>
+    <collision name="fine/part24">
+      <origin xyz="0.04845 0 0.1096" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.2144 0.0338"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="0.0518 0 0.05795" rpy="0 0 0"/>
+      <geometry><box size="0.0146 0.203 0.0093"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="0.0572 0.07565 0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0535 0.0199"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="0.0326 0 0.07025" rpy="0 0 0"/>
+      <geometry><box size="0.0242 0.2144 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="0.0647 0 0.0548" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.1772 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="0.0318 0 0.123" rpy="0 0 0"/>
+      <geometry><box size="0.0226 0.184 0.01"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="0.0572 0.1035 0.0993" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0024 0.01"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="0.0647 0.06685 0.089" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.0463 0.0642"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="0.0464 0 0.1098" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.2154 0.034"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="0.0326 0 0.05725" rpy="0 0 0"/>
+      <geometry><box size="0.0242 0.208 0.0053"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="0.0647 -0.0733 0.089" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.0592 0.0642"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="0.0544 0.07725 0.07445" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0533 0.0239"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="0.04385 0 0.1233" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.1718 0.0072"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="0.0544 -0.07725 0.07445" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0533 0.0239"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="0.05255 0.0784 0.07645" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0538 0.0279"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="0.0318 0 0.07385" rpy="0 0 0"/>
+      <geometry><box size="0.0226 0.2156 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="0.0572 -0.07565 0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0535 0.0199"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="0.0662 0.0984 0.0974" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0026 0.0284"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="0.05255 -0.0784 0.07645" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0538 0.0279"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="0.05105 0.1016 0.0765" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0084 0.028"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="0.0464 0.1034 0.0766" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.008 0.0282"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="0.0326 -0.10305 0.0641" rpy="0 0 0"/>
+      <geometry><box size="0.0242 0.0067 0.0088"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="0.0647 0.09355 0.08685" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.0073 0.0571"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="0.05105 -0.1016 0.0765" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0084 0.028"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="0.04985 0.1022 0.0765" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0082 0.028"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="0.0318 0.09945 0.09685" rpy="0 0 0"/>
+      <geometry><box size="0.0226 0.0193 0.0427"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="0.0544 0.0812 0.0944" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0478 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="0.0572 0 0.0837" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.2056 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0.05255 0.08055 0.0915" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0499 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="0.0318 -0.09945 0.09685" rpy="0 0 0"/>
+      <geometry><box size="0.0226 0.0193 0.0427"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="0.04985 -0.1022 0.0765" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0082 0.028"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="0.049 0.10265 0.07655" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0079 0.0281"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="0.0544 0 0.0876" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.2086 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="0.04385 0.1058 0.08065" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0034 0.0173"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.0042 -0.0744 0.0952" rpy="0 0 0"/>
+      <geometry><box size="0.0496 0.0678 0.0632"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="0.0572 0.0792 0.0933" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0498 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0042 -0.0727 0.0592" rpy="0 0 0"/>
+      <geometry><box size="0.0496 0.0644 0.0092"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="0.04385 -0.1058 0.08065" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0034 0.0173"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="0.049 -0.10265 0.07655" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0079 0.0281"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="0.06085 0.10175 0.0967" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0023 0.0294"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="0.05105 0.1058 0.0937" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0008 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="0.04845 0.10295 0.07655" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0077 0.0281"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="0.04985 0.10625 0.09375" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0007 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="0.05255 0 0.1124" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.212 0.0278"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="0.0544 0.10425 0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0013 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="0.06315 0.09965 0.08965" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0023 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="0.04845 -0.10295 0.07655" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0077 0.0281"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="0.04985 0 0.1116" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.2136 0.0298"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="0.0464 -0.1034 0.0766" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.008 0.0282"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="0.04985 0.1064 0.0958" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0006 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="0.06315 0.09865 0.1103" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0031 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="0.049 0 0.11065" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.214 0.0317"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="0.06315 0.0997 0.10235" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0022 0.0127"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="0.06035 0.09895 0.10885" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0037 0.0077"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="0.0921 0.05955 0.1056" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0081 0.013"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="0.05105 0.1056 0.09155" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.001 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="0.0572 0.0783 0.0911" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0512 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="0.05105 0.10595 0.09575" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0007 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="0.0544 0.083 0.09635" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0446 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="0.0572 0 0.11505" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.2088 0.0219"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="0.0572 -0.081 0.0993" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0474 0.01"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="0.0544 -0.0812 0.0944" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0478 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="0.0464 0 0.0918" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.2148 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="0.04845 0 0.0916" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.2138 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="0.049 0 0.0916" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.2134 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="0.0572 0.07665 0.08635" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0531 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="0.0572 0.07725 0.0888" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0527 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="0.05255 0.0832 0.0957" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0452 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="0.0544 -0.0461 0.11165" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.1186 0.0289"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="0.05105 0 0.10785" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.213 0.0223"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="0.04385 0 0.10455" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.2156 0.0307"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="0.06275 0.0979 0.0783" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0016 0.0046"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="0.0544 0.03335 0.1255" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0405 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="0.0954 -0.00395 0.10345" rpy="0 0 0"/>
+      <geometry><box size="0.0092 0.1193 0.0227"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="0.06315 0.0995 0.0885" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0024 0.001"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="0.0572 0.07155 0.0964" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0285 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="0.06305 0.09815 0.08155" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0021 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="0.06315 0.09835 0.0834" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0025 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="0.0544 -0.083 0.09635" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0446 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="0.05105 -0.10595 0.09575" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0007 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="0.05255 0.08145 0.09365" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0485 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="0.05255 -0.08145 0.09365" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0485 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="0.05255 0.08485 0.0976" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0421 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="0.0572 -0.0792 0.0933" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0498 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="0.05105 -0.1056 0.09155" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.001 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="0.0633 0.09975 0.09325" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0021 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="0.0544 -0.08005 0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0497 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="0.0572 -0.0783 0.0911" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0512 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="0.05255 -0.0832 0.0957" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0452 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="0.05255 -0.08485 0.0976" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0421 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="0.0544 0.07905 0.09" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0511 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="0.05105 -0.1058 0.0937" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0008 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="0.0572 -0.07725 0.0888" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0527 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="0.04985 -0.1064 0.0958" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0006 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="0.0544 0.07225 0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0341 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="0.0544 -0.07905 0.09" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0511 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="0.06315 0.09895 0.0862" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0031 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="0.06035 0.09895 0.07685" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0037 0.0115"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="0.0572 -0.07665 0.08635" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0531 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="0.04985 -0.10625 0.09375" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0007 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="0.05255 -0.08055 0.0915" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0499 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="0.06045 0.09995 0.08445" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0017 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="0.049 0 0.0938" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.2136 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="0.04985 -0.1061 0.0916" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0008 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="0.04985 0.1061 0.0916" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0008 0.0024"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT0_Link">
@@ -961,8 +2285,8 @@
       <geometry><cylinder radius="0.0364" length="0.1172"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.01785 0.101 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0815 0.0638 0.0215"/></geometry>
+      <origin xyz="-0.00225 0.1056 -0.0099" rpy="0 0 0"/>
+      <geometry><box size="0.0771 0.103 0.02"/></geometry>
     </collision>
     <collision name="fine/part2">
       <origin xyz="-0.00745 0.12375 -0.25335" rpy="0 0 0"/>
@@ -973,32 +2297,32 @@
       <geometry><box size="0.062 0.1317 0.0086"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="-0.0089 0.12265 -0.15005" rpy="0 0 0"/>
-      <geometry><box size="0.0216 0.0165 0.0509"/></geometry>
+      <origin xyz="0.0007 0.0622 -0.08915" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.001 0.0147"/></geometry>
     </collision>
     <collision name="fine/part5">
       <origin xyz="-0.04185 0.159 -0.1951" rpy="0 0 0"/>
       <geometry><box size="0.0605 0.0612 0.0396"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.016 0.1475 -0.0604" rpy="0 0 0"/>
-      <geometry><box size="0.0596 0.0192 0.043"/></geometry>
+      <origin xyz="-0.0212 0.1267 -0.1086" rpy="0 0 0"/>
+      <geometry><box size="0.0564 0.0116 0.0108"/></geometry>
     </collision>
     <collision name="fine/part7">
-      <origin xyz="-0.00225 0.10215 -0.01945" rpy="0 0 0"/>
-      <geometry><box size="0.0771 0.1099 0.0391"/></geometry>
+      <origin xyz="-0.0346 0.0555 -0.18005" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0112 0.0017"/></geometry>
     </collision>
     <collision name="fine/part8">
       <origin xyz="-0.01555 0.12375 -0.23065" rpy="0 0 0"/>
       <geometry><box size="0.0959 0.1317 0.0125"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="0.00675 0.0952 -0.1414" rpy="0 0 0"/>
-      <geometry><box size="0.0099 0.0512 0.0336"/></geometry>
+      <origin xyz="-0.00315 0.06255 -0.10765" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0011 0.0089"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.0392 0.1253 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0392 0.1282 0.0255"/></geometry>
+      <origin xyz="-0.02565 0.0613 -0.1342" rpy="0 0 0"/>
+      <geometry><box size="0.0121 0.0016 0.0192"/></geometry>
     </collision>
     <collision name="fine/part11">
       <origin xyz="-0.03285 0.14805 -0.1033" rpy="0 0 0"/>
@@ -1029,12 +2353,12 @@
       <geometry><box size="0.0409 0.1317 0.0068"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.02245 0.1008 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0797 0.0634 0.0216"/></geometry>
+      <origin xyz="0.0046 0.1165 -0.13095" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.0086 0.0127"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="-0.01355 0.1012 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.0819 0.0642 0.0189"/></geometry>
+      <origin xyz="-0.05585 0.0744 -0.12785" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0038 0.0065"/></geometry>
     </collision>
     <collision name="fine/part20">
       <origin xyz="-0.05995 0.12475 -0.1951" rpy="0 0 0"/>
@@ -1057,12 +2381,12 @@
       <geometry><box size="0.0575 0.0041 0.0216"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="-0.0424 0.0555 -0.18125" rpy="0 0 0"/>
-      <geometry><box size="0.0252 0.0112 0.0071"/></geometry>
+      <origin xyz="0.00195 0.0636 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0097 0.0022 0.0215"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.0111 0.06345 -0.15005" rpy="0 0 0"/>
-      <geometry><box size="0.0172 0.0045 0.0509"/></geometry>
+      <origin xyz="-0.0151 0.0606 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0008 0.0215"/></geometry>
     </collision>
     <collision name="fine/part27">
       <origin xyz="-0.0172 0.06685 -0.09255" rpy="0 0 0"/>
@@ -1073,16 +2397,16 @@
       <geometry><box size="0.0728 0.0735 0.0242"/></geometry>
     </collision>
     <collision name="fine/part29">
-      <origin xyz="-0.0653 0.1218 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0132 0.1016 0.0255"/></geometry>
+      <origin xyz="0.0083 0.09535 -0.1278" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0351 0.0064"/></geometry>
     </collision>
     <collision name="fine/part30">
       <origin xyz="0.00085 0.04365 -0.01745" rpy="0 0 0"/>
       <geometry><box size="0.0711 0.0075 0.0351"/></geometry>
     </collision>
     <collision name="fine/part31">
-      <origin xyz="-0.0603 0.1217 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0118 0.104 0.0255"/></geometry>
+      <origin xyz="-0.02115 0.06415 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0477 0.0023 0.0216"/></geometry>
     </collision>
     <collision name="fine/part32">
       <origin xyz="0.00155 0.12375 -0.21965" rpy="0 0 0"/>
@@ -1093,44 +2417,892 @@
       <geometry><box size="0.0574 0.1397 0.0097"/></geometry>
     </collision>
     <collision name="fine/part34">
-      <origin xyz="-0.0171 0.06235 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0478 0.0047 0.0215"/></geometry>
+      <origin xyz="-0.0156 0.1299 -0.1259" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.002 0.0026"/></geometry>
     </collision>
     <collision name="fine/part35">
       <origin xyz="-0.00215 0.09615 -0.15975" rpy="0 0 0"/>
       <geometry><box size="0.0081 0.0369 0.0315"/></geometry>
     </collision>
     <collision name="fine/part36">
-      <origin xyz="-0.02115 0.0627 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0477 0.0052 0.0216"/></geometry>
+      <origin xyz="-0.013 0.06305 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0488 0.0033 0.0189"/></geometry>
     </collision>
     <collision name="fine/part37">
-      <origin xyz="-0.013 0.0623 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.0488 0.0048 0.0189"/></geometry>
+      <origin xyz="-0.00145 0.06125 -0.06975" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0005 0.0135"/></geometry>
     </collision>
     <collision name="fine/part38">
-      <origin xyz="-0.0338 0.1509 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0284 0.0558 0.0255"/></geometry>
+      <origin xyz="-0.0049 0.1233 -0.15005" rpy="0 0 0"/>
+      <geometry><box size="0.0136 0.0122 0.0509"/></geometry>
     </collision>
     <collision name="fine/part39">
-      <origin xyz="-0.05125 0.12215 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0067 0.1133 0.0255"/></geometry>
+      <origin xyz="-0.0424 0.0555 -0.2024" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.0112 0.0104"/></geometry>
     </collision>
     <collision name="fine/part40">
-      <origin xyz="-0.0338 0.064 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0284 0.007 0.0255"/></geometry>
+      <origin xyz="-0.0425 0.0555 -0.1919" rpy="0 0 0"/>
+      <geometry><box size="0.034 0.0112 0.0032"/></geometry>
     </collision>
     <collision name="fine/part41">
       <origin xyz="-0.0072 0.0717 -0.15005" rpy="0 0 0"/>
       <geometry><box size="0.0182 0.0124 0.0509"/></geometry>
     </collision>
     <collision name="fine/part42">
-      <origin xyz="-0.0424 0.0555 -0.2026" rpy="0 0 0"/>
-      <geometry><box size="0.04 0.0112 0.0246"/></geometry>
+      <origin xyz="-0.0433 0.0634 -0.1302" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0006 0.0058"/></geometry>
     </collision>
     <collision name="fine/part43">
-      <origin xyz="-0.04235 0.0555 -0.1875" rpy="0 0 0"/>
-      <geometry><box size="0.0301 0.0112 0.0058"/></geometry>
+      <origin xyz="-0.00545 0.1399 -0.03165" rpy="0 0 0"/>
+      <geometry><box size="0.0625 0.0344 0.0147"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.03715 0.06245 -0.09515" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0005 0.0163"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="-0.0221 0.07315 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0696 0.0081 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.0424 0.0555 -0.19475" rpy="0 0 0"/>
+      <geometry><box size="0.0366 0.0112 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.03805 0.05035 -0.17965" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0009 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.03905 0.05035 -0.17955" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0009 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.04265 0.1509 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0107 0.0558 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.02535 0.131 -0.1286" rpy="0 0 0"/>
+      <geometry><box size="0.0115 0.0016 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.0423 0.0555 -0.19665" rpy="0 0 0"/>
+      <geometry><box size="0.0376 0.0112 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0.00725 0.09505 -0.1399" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0181 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.0323 0.06195 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0074 0.0015 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0386 0.05585 -0.17845" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0105 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="0.0104 0.09515 -0.1289" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0243 0.0086"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="-0.0332 0.05035 -0.18285" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0009 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.0321 0.0555 -0.183" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0112 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.03065 0.0555 -0.1837" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0112 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.0033 0.085 -0.03165" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.0756 0.0147"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0379 0.0636 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.0022 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0366 0.0555 -0.17975" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0112 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="0.00615 0.10585 -0.1383" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0033 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.0333 0.05585 -0.18125" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0105 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.02245 0.0788 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0733 0.0036 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.0234 0.1109 -0.11665" rpy="0 0 0"/>
+      <geometry><box size="0.076 0.0426 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.0275 0.0613 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.001 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.0202 0.1224 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.1204 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.00955 0.0621 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0063 0.002 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.04065 0.0627 -0.1155" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0008 0.0186"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.0424 0.05825 -0.18875" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.0057 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="0.00555 0.0954 -0.13755" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0272 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0172 0.105 -0.0892" rpy="0 0 0"/>
+      <geometry><box size="0.0802 0.0558 0.0148"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.0024 0.0621 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0012 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.05055 0.0555 -0.18025" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0112 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.0542 0.0555 -0.18375" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0112 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.0257 0.06105 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0054 0.06245 -0.1121" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0013 0.0178"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.05775 0.12495 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0067 0.0975 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.01455 0.0614 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0014 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.0227 0.0822 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0752 0.0034 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.0426 0.05 -0.1854" rpy="0 0 0"/>
+      <geometry><box size="0.0236 0.0002 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.0133 0.0608 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0008 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="0.0046 0.0806 -0.13095" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.022 0.0127"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.04225 0.0555 -0.21375" rpy="0 0 0"/>
+      <geometry><box size="0.0355 0.0112 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.0533 0.11795 -0.1318" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0979 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="0.00445 0.1081 -0.1424" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0018 0.0072"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.0442 0.06475 -0.131" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0025 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.0247 0.0609 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0008 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="0.0058 0.1051 -0.1393" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0076 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="-0.0175 0.07315 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0712 0.0081 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.0528 0.0555 -0.183" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0112 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.0488 0.0555 -0.1799" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0112 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="-0.01295 0.1012 -0.0695" rpy="0 0 0"/>
+      <geometry><box size="0.0807 0.0642 0.013"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="0.0065 0.10365 -0.13405" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0097 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.0425 0.0555 -0.2117" rpy="0 0 0"/>
+      <geometry><box size="0.0372 0.0112 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="-0.0156 0.12395 -0.1603" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0047 0.0304"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="-0.05485 0.072 -0.1302" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0012 0.0058"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="-0.04265 0.06315 -0.1334" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0011 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="-0.02835 0.0617 -0.14685" rpy="0 0 0"/>
+      <geometry><box size="0.0175 0.0014 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="-0.0301 0.05035 -0.1854" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0009 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="-0.0424 0.05585 -0.1854" rpy="0 0 0"/>
+      <geometry><box size="0.027 0.0105 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="-0.0389 0.0623 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0006 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="-0.02385 0.06075 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="-0.0142 0.06075 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0009 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="-0.03605 0.0623 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0069 0.0016 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="-0.04725 0.0663 -0.1334" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0024 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="-0.046 0.1549 -0.15325" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0582 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.0489 0.15455 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0615 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="-0.0419 0.06295 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0009 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="-0.051 0.05035 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0009 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="-0.05505 0.05035 -0.1854" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0009 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.0241 0.0853 -0.11935" rpy="0 0 0"/>
+      <geometry><box size="0.0736 0.0032 0.0109"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="-0.0631 0.09475 -0.1298" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0133 0.0076"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="-0.0425 0.0555 -0.20945" rpy="0 0 0"/>
+      <geometry><box size="0.0384 0.0112 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="-0.003 0.11585 -0.15635" rpy="0 0 0"/>
+      <geometry><box size="0.0098 0.0029 0.0383"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="-0.04625 0.06575 -0.13025" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0015 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="0.0063 0.11035 -0.1302" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0039 0.0086"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="-0.0412 0.06265 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0005 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="-0.0476 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="-0.04925 0.15045 -0.1429" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0567 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.0477 0.0555 -0.1797" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0112 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="-0.02405 0.08825 -0.11935" rpy="0 0 0"/>
+      <geometry><box size="0.0747 0.0029 0.0109"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="-0.02815 0.1565 -0.1351" rpy="0 0 0"/>
+      <geometry><box size="0.0163 0.0372 0.021"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="-0.05125 0.1185 -0.1318" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.101 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="-0.00645 0.06145 -0.08855" rpy="0 0 0"/>
+      <geometry><box size="0.0057 0.0011 0.0135"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="-0.0212 0.1228 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.1214 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="-0.0533 0.1226 -0.1445" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1088 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="-0.03385 0.05035 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0009 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part129">
+      <origin xyz="-0.04785 0.12505 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.1205 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part130">
+      <origin xyz="-0.04175 0.1257 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.127 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part131">
+      <origin xyz="-0.04625 0.06505 -0.14025" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0013 0.0091"/></geometry>
+    </collision>
+    <collision name="fine/part132">
+      <origin xyz="-0.02385 0.12665 -0.12205" rpy="0 0 0"/>
+      <geometry><box size="0.0529 0.0107 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part133">
+      <origin xyz="-0.0111 0.06345 -0.13575" rpy="0 0 0"/>
+      <geometry><box size="0.0172 0.0045 0.0223"/></geometry>
+    </collision>
+    <collision name="fine/part134">
+      <origin xyz="0.0072 0.10555 -0.12205" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.0319 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part135">
+      <origin xyz="0.0008 0.0507 -0.01215" rpy="0 0 0"/>
+      <geometry><box size="0.071 0.007 0.0245"/></geometry>
+    </collision>
+    <collision name="fine/part136">
+      <origin xyz="-0.0141 0.0639 -0.16115" rpy="0 0 0"/>
+      <geometry><box size="0.0112 0.0036 0.0287"/></geometry>
+    </collision>
+    <collision name="fine/part137">
+      <origin xyz="-0.02215 0.12315 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.1225 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part138">
+      <origin xyz="-0.04485 0.0643 -0.14175" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0016 0.0089"/></geometry>
+    </collision>
+    <collision name="fine/part139">
+      <origin xyz="-0.0438 0.06315 -0.13945" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0011 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part140">
+      <origin xyz="-0.0471 0.12605 -0.1556" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.1237 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part141">
+      <origin xyz="-0.04925 0.1167 -0.13025" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.1004 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part142">
+      <origin xyz="-0.02955 0.12355 -0.1544" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.1247 0.0088"/></geometry>
+    </collision>
+    <collision name="fine/part143">
+      <origin xyz="-0.05525 0.07155 -0.13625" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0021 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part144">
+      <origin xyz="0.0055 0.0954 -0.13805" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0272 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part145">
+      <origin xyz="-0.04395 0.06315 -0.1479" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0011 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part146">
+      <origin xyz="0.0036 0.09345 -0.15225" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0311 0.0119"/></geometry>
+    </collision>
+    <collision name="fine/part147">
+      <origin xyz="-0.00645 0.0618 -0.09925" rpy="0 0 0"/>
+      <geometry><box size="0.0057 0.001 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part148">
+      <origin xyz="-0.02325 0.06065 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part149">
+      <origin xyz="0.01075 0.10395 -0.1086" rpy="0 0 0"/>
+      <geometry><box size="0.0133 0.0343 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part150">
+      <origin xyz="-0.04725 0.0654 -0.1461" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0016 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part151">
+      <origin xyz="0.0058 0.09555 -0.1433" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0147 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part152">
+      <origin xyz="-0.0437 0.0632 -0.15165" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0014 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part153">
+      <origin xyz="-0.0437 0.15805 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0625 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part154">
+      <origin xyz="-0.0156 0.1271 -0.15435" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0018 0.0415"/></geometry>
+    </collision>
+    <collision name="fine/part155">
+      <origin xyz="-0.05885 0.075 -0.14375" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0026 0.0127"/></geometry>
+    </collision>
+    <collision name="fine/part156">
+      <origin xyz="-0.0285 0.15385 -0.14925" rpy="0 0 0"/>
+      <geometry><box size="0.0178 0.0499 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part157">
+      <origin xyz="-0.0031 0.1056 -0.02205" rpy="0 0 0"/>
+      <geometry><box size="0.0754 0.103 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part158">
+      <origin xyz="-0.05525 0.15115 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0653 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part159">
+      <origin xyz="-0.04925 0.067 -0.141" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0022 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part160">
+      <origin xyz="-0.04365 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part161">
+      <origin xyz="-0.0471 0.12615 -0.1683" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.1263 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part162">
+      <origin xyz="-0.04525 0.06395 -0.14805" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0009 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part163">
+      <origin xyz="-0.0189 0.0605 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0072 0.001 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part164">
+      <origin xyz="-0.0559 0.10555 -0.12205" rpy="0 0 0"/>
+      <geometry><box size="0.0128 0.0319 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part165">
+      <origin xyz="-0.04785 0.12625 -0.1667" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.1261 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part166">
+      <origin xyz="0.00375 0.0773 -0.14185" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0092 0.0093"/></geometry>
+    </collision>
+    <collision name="fine/part167">
+      <origin xyz="0.0054 0.0954 -0.1386" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0272 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part168">
+      <origin xyz="-0.0368 0.15325 -0.13655" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0485 0.0239"/></geometry>
+    </collision>
+    <collision name="fine/part169">
+      <origin xyz="-0.0227 0.06055 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part170">
+      <origin xyz="-0.02955 0.1253 -0.1691" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.1276 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part171">
+      <origin xyz="-0.0437 0.063 -0.1659" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0012 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part172">
+      <origin xyz="-0.046 0.12605 -0.1659" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.1265 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part173">
+      <origin xyz="0.0054 0.09455 -0.1391" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0255 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part174">
+      <origin xyz="-0.04705 0.05585 -0.1786" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0105 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part175">
+      <origin xyz="-0.05175 0.12685 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.1251 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part176">
+      <origin xyz="-0.0563 0.12695 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.1189 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part177">
+      <origin xyz="-0.0577 0.1257 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.111 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part178">
+      <origin xyz="-0.04925 0.0674 -0.1371" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.002 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part179">
+      <origin xyz="-0.01105 0.06095 -0.0892" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0009 0.0148"/></geometry>
+    </collision>
+    <collision name="fine/part180">
+      <origin xyz="-0.06175 0.11605 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0759 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part181">
+      <origin xyz="-0.0217 0.0853 -0.1086" rpy="0 0 0"/>
+      <geometry><box size="0.0746 0.0032 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part182">
+      <origin xyz="-0.04245 0.0555 -0.2079" rpy="0 0 0"/>
+      <geometry><box size="0.0387 0.0112 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part183">
+      <origin xyz="-0.0343 0.06175 -0.1342" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.0009 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part184">
+      <origin xyz="-0.01105 0.06125 -0.0999" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0007 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part185">
+      <origin xyz="-0.0355 0.05115 -0.1866" rpy="0 0 0"/>
+      <geometry><box size="0.014 0.0025 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part186">
+      <origin xyz="-0.01345 0.1475 -0.051" rpy="0 0 0"/>
+      <geometry><box size="0.0545 0.0192 0.0242"/></geometry>
+    </collision>
+    <collision name="fine/part187">
+      <origin xyz="-0.02795 0.1533 -0.14695" rpy="0 0 0"/>
+      <geometry><box size="0.0167 0.0484 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part188">
+      <origin xyz="-0.02965 0.0613 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0063 0.0012 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part189">
+      <origin xyz="-0.0643 0.11545 -0.1418" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0703 0.0166"/></geometry>
+    </collision>
+    <collision name="fine/part190">
+      <origin xyz="-0.0489 0.1265 -0.1667" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.1258 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part191">
+      <origin xyz="0.00615 0.09345 -0.1409" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0219 0.0074"/></geometry>
+    </collision>
+    <collision name="fine/part192">
+      <origin xyz="-0.0612 0.1218 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.1016 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part193">
+      <origin xyz="-0.02355 0.1475 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0445 0.0192 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part194">
+      <origin xyz="0.0044 0.0954 -0.14615" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0272 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part195">
+      <origin xyz="-0.04705 0.05035 -0.1796" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0009 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part196">
+      <origin xyz="-0.0531 0.12645 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1177 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part197">
+      <origin xyz="-0.06775 0.12535 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0083 0.0943 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part198">
+      <origin xyz="-0.054 0.10395 -0.1086" rpy="0 0 0"/>
+      <geometry><box size="0.013 0.0343 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part199">
+      <origin xyz="-0.04625 0.06455 -0.14735" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0009 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part200">
+      <origin xyz="-0.0156 0.12935 -0.13045" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0023 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part201">
+      <origin xyz="-0.0197 0.10485 -0.0999" rpy="0 0 0"/>
+      <geometry><box size="0.0778 0.0555 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part202">
+      <origin xyz="-0.03895 0.1255 -0.17305" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.1274 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part203">
+      <origin xyz="-0.04325 0.05585 -0.17815" rpy="0 0 0"/>
+      <geometry><box size="0.0071 0.0105 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part204">
+      <origin xyz="-0.0156 0.1296 -0.1282" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0022 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part205">
+      <origin xyz="-0.0509 0.06745 -0.15215" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0021 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part206">
+      <origin xyz="0.0083 0.09505 -0.1341" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0265 0.0064"/></geometry>
+    </collision>
+    <collision name="fine/part207">
+      <origin xyz="-0.0509 0.1543 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0646 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part208">
+      <origin xyz="-0.0509 0.06705 -0.15685" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0021 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part209">
+      <origin xyz="-0.046 0.0642 -0.15205" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0012 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part210">
+      <origin xyz="-0.04625 0.05035 -0.17955" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0009 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part211">
+      <origin xyz="-0.04925 0.0666 -0.1468" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0022 0.0066"/></geometry>
+    </collision>
+    <collision name="fine/part212">
+      <origin xyz="-0.02955 0.1251 -0.16075" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.1274 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part213">
+      <origin xyz="-0.03795 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0079 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part214">
+      <origin xyz="-0.04235 0.05415 -0.18875" rpy="0 0 0"/>
+      <geometry><box size="0.0301 0.0029 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part215">
+      <origin xyz="0.0055 0.11035 -0.13585" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0039 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part216">
+      <origin xyz="-0.03835 0.1586 -0.16035" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0608 0.0207"/></geometry>
+    </collision>
+    <collision name="fine/part217">
+      <origin xyz="-0.0424 0.055 -0.1866" rpy="0 0 0"/>
+      <geometry><box size="0.0278 0.0054 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part218">
+      <origin xyz="-0.0517 0.05585 -0.18105" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0105 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part219">
+      <origin xyz="-0.0411 0.12575 -0.16035" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.1267 0.0207"/></geometry>
+    </collision>
+    <collision name="fine/part220">
+      <origin xyz="-0.0424 0.0593 -0.1866" rpy="0 0 0"/>
+      <geometry><box size="0.0278 0.0036 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part221">
+      <origin xyz="-0.0283 0.05135 -0.18875" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0029 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part222">
+      <origin xyz="0.00495 0.09455 -0.14095" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0255 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part223">
+      <origin xyz="-0.03365 0.13 -0.1351" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.0014 0.021"/></geometry>
+    </collision>
+    <collision name="fine/part224">
+      <origin xyz="-0.04235 0.05 -0.18875" rpy="0 0 0"/>
+      <geometry><box size="0.0265 0.0002 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part225">
+      <origin xyz="-0.04055 0.12565 -0.16035" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.1267 0.0207"/></geometry>
+    </collision>
+    <collision name="fine/part226">
+      <origin xyz="-0.03835 0.0622 -0.15715" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0006 0.0143"/></geometry>
+    </collision>
+    <collision name="fine/part227">
+      <origin xyz="-0.0493 0.05115 -0.1866" rpy="0 0 0"/>
+      <geometry><box size="0.014 0.0025 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part228">
+      <origin xyz="-0.02535 0.13035 -0.139" rpy="0 0 0"/>
+      <geometry><box size="0.0115 0.0021 0.0132"/></geometry>
+    </collision>
+    <collision name="fine/part229">
+      <origin xyz="-0.01505 0.0607 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0239 0.0016 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part230">
+      <origin xyz="-0.0565 0.0744 -0.14055" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0038 0.0191"/></geometry>
+    </collision>
+    <collision name="fine/part231">
+      <origin xyz="-0.0151 0.10105 -0.0789" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.0639 0.006"/></geometry>
+    </collision>
+    <collision name="fine/part232">
+      <origin xyz="0.0027 0.1113 -0.14855" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0048 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part233">
+      <origin xyz="-0.0489 0.066 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0014 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part234">
+      <origin xyz="-0.04265 0.06265 -0.1461" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0003 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part235">
+      <origin xyz="0.0058 0.0855 -0.1393" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0088 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part236">
+      <origin xyz="0.00305 0.11205 -0.14415" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0063 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part237">
+      <origin xyz="-0.05525 0.07015 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0031 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part238">
+      <origin xyz="-0.0437 0.0631 -0.15485" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part239">
+      <origin xyz="-0.05585 0.07115 -0.14475" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0029 0.0107"/></geometry>
+    </collision>
+    <collision name="fine/part240">
+      <origin xyz="-0.05125 0.123 -0.1445" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.1116 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part241">
+      <origin xyz="-0.0263 0.0608 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0004 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part242">
+      <origin xyz="0.00375 0.1131 -0.13935" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0084 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part243">
+      <origin xyz="-0.046 0.0641 -0.1552" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0012 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part244">
+      <origin xyz="-0.0156 0.12915 -0.1474" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0025 0.032"/></geometry>
+    </collision>
+    <collision name="fine/part245">
+      <origin xyz="-0.0209 0.0609 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.009 0.0016 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part246">
+      <origin xyz="0.0032 0.11235 -0.14215" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0069 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part247">
+      <origin xyz="-0.03835 0.0622 -0.1674" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0006 0.0066"/></geometry>
+    </collision>
+    <collision name="fine/part248">
+      <origin xyz="-0.05645 0.05135 -0.18875" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0029 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part249">
+      <origin xyz="-0.04555 0.05035 -0.1795" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0009 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part250">
+      <origin xyz="-0.02565 0.0607 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0004 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part251">
+      <origin xyz="0.00455 0.09455 -0.14425" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0255 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part252">
+      <origin xyz="-0.04515 0.05035 -0.1795" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0009 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part253">
+      <origin xyz="-0.0448 0.05035 -0.1795" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0009 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part254">
+      <origin xyz="-0.0443 0.05035 -0.17945" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0009 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part255">
+      <origin xyz="-0.04175 0.05035 -0.1793" rpy="0 0 0"/>
+      <geometry><box size="0.0047 0.0009 0.0032"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT2_Link">
@@ -1163,8 +3335,8 @@
       <geometry><box size="0.0762 0.0066 0.0543"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0 -0.039 0.02975" rpy="0 0 0"/>
-      <geometry><box size="0.0488 0.0042 0.0101"/></geometry>
+      <origin xyz="-0.03 0.0581 -0.0518" rpy="0 0 0"/>
+      <geometry><box size="0.0694 0.0028 0.0102"/></geometry>
     </collision>
     <collision name="fine/part1">
       <origin xyz="-0.02915 0.01795 -0.04665" rpy="0 0 0"/>
@@ -1175,8 +3347,8 @@
       <geometry><box size="0.0158 0.0112 0.0215"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="-0.03 -0.0091 -0.10275" rpy="0 0 0"/>
-      <geometry><box size="0.064 0.0242 0.0807"/></geometry>
+      <origin xyz="-0.0062 -0.0385 -0.0007" rpy="0 0 0"/>
+      <geometry><box size="0.0824 0.0052 0.0182"/></geometry>
     </collision>
     <collision name="fine/part4">
       <origin xyz="-0.03 -0.0149 -0.0491" rpy="0 0 0"/>
@@ -1199,16 +3371,16 @@
       <geometry><box size="0.0928 0.0742 0.0098"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.03 -0.02415 -0.10275" rpy="0 0 0"/>
-      <geometry><box size="0.0476 0.0063 0.0807"/></geometry>
+      <origin xyz="-0.0635 0.0244 -0.0752" rpy="0 0 0"/>
+      <geometry><box size="0.0098 0.0022 0.0346"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.0062 -0.0385 -0.00265" rpy="0 0 0"/>
-      <geometry><box size="0.0824 0.0052 0.0221"/></geometry>
+      <origin xyz="0.00585 0.0581 -0.07875" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0028 0.0439"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="-0.03 0.06005 -0.07205" rpy="0 0 0"/>
-      <geometry><box size="0.0744 0.0067 0.0573"/></geometry>
+      <origin xyz="-0.00015 -0.039 0.02225" rpy="0 0 0"/>
+      <geometry><box size="0.0577 0.0042 0.0053"/></geometry>
     </collision>
     <collision name="fine/part12">
       <origin xyz="-0.03005 0.08095 -0.04485" rpy="0 0 0"/>
@@ -1231,20 +3403,20 @@
       <geometry><box size="0.0684 0.0059 0.0353"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="-0.03 -0.02965 -0.10275" rpy="0 0 0"/>
-      <geometry><box size="0.0332 0.0049 0.0807"/></geometry>
+      <origin xyz="-0.06705 0.0589 -0.12085" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.002 0.0405"/></geometry>
     </collision>
     <collision name="fine/part18">
       <origin xyz="-0.03 0.0656 -0.06695" rpy="0 0 0"/>
       <geometry><box size="0.069 0.0046 0.0547"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="-0.03 0.0609 -0.12205" rpy="0 0 0"/>
-      <geometry><box size="0.0742 0.0024 0.0429"/></geometry>
+      <origin xyz="0.00635 0.0096 -0.10515" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0004 0.0945"/></geometry>
     </collision>
     <collision name="fine/part20">
-      <origin xyz="-0.0242 -0.0369 -0.04685" rpy="0 0 0"/>
-      <geometry><box size="0.0546 0.0084 0.0225"/></geometry>
+      <origin xyz="-0.061 0.02875 -0.0722" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0023 0.0286"/></geometry>
     </collision>
     <collision name="fine/part21">
       <origin xyz="-0.03 0.04535 -0.0656" rpy="0 0 0"/>
@@ -1255,24 +3427,24 @@
       <geometry><box size="0.0662 0.0026 0.0855"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="-0.03 0.0589 -0.1222" rpy="0 0 0"/>
-      <geometry><box size="0.0744 0.002 0.0432"/></geometry>
+      <origin xyz="-0.0609 0.0331 -0.0693" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0024 0.0228"/></geometry>
     </collision>
     <collision name="fine/part24">
       <origin xyz="-0.03 0.05485 -0.0506" rpy="0 0 0"/>
       <geometry><box size="0.0696 0.0039 0.0034"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="-0.03 0.0298 -0.1034" rpy="0 0 0"/>
-      <geometry><box size="0.0764 0.0044 0.0916"/></geometry>
+      <origin xyz="-0.03 0.0543 -0.0537" rpy="0 0 0"/>
+      <geometry><box size="0.0698 0.005 0.0032"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.03 0.03565 -0.0868" rpy="0 0 0"/>
-      <geometry><box size="0.076 0.0029 0.0128"/></geometry>
+      <origin xyz="-0.03 -0.02815 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0332 0.0019 0.0807"/></geometry>
     </collision>
     <collision name="fine/part27">
-      <origin xyz="-0.0017 -0.0385 0.0166" rpy="0 0 0"/>
-      <geometry><box size="0.0712 0.0052 0.0166"/></geometry>
+      <origin xyz="-0.03015 0.008 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0685 0.003 0.0005"/></geometry>
     </collision>
     <collision name="fine/part28">
       <origin xyz="-0.03 0.03565 -0.06925" rpy="0 0 0"/>
@@ -1283,16 +3455,16 @@
       <geometry><box size="0.0755 0.0031 0.0168"/></geometry>
     </collision>
     <collision name="fine/part30">
-      <origin xyz="0.0062 0.0153 -0.1047" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.0022 0.0936"/></geometry>
+      <origin xyz="0.00515 0.05175 -0.12845" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.0033 0.0335"/></geometry>
     </collision>
     <collision name="fine/part31">
-      <origin xyz="-0.03 0.0573 -0.1223" rpy="0 0 0"/>
-      <geometry><box size="0.0744 0.0016 0.0434"/></geometry>
+      <origin xyz="0.0076 0.04235 -0.1173" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0031 0.0522"/></geometry>
     </collision>
     <collision name="fine/part32">
-      <origin xyz="-0.03 0.05345 -0.0764" rpy="0 0 0"/>
-      <geometry><box size="0.0748 0.0067 0.0486"/></geometry>
+      <origin xyz="0.0062 0.0153 -0.1047" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.0022 0.0936"/></geometry>
     </collision>
     <collision name="fine/part33">
       <origin xyz="-0.03 0.04855 -0.07835" rpy="0 0 0"/>
@@ -1311,36 +3483,36 @@
       <geometry><box size="0.075 0.0035 0.0173"/></geometry>
     </collision>
     <collision name="fine/part37">
-      <origin xyz="-0.03 0.05495 -0.1226" rpy="0 0 0"/>
-      <geometry><box size="0.0746 0.0033 0.044"/></geometry>
+      <origin xyz="0.00625 0.0227 -0.104" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0014 0.0922"/></geometry>
     </collision>
     <collision name="fine/part38">
-      <origin xyz="-0.03 0.0098 -0.10535" rpy="0 0 0"/>
-      <geometry><box size="0.078 0.0092 0.0955"/></geometry>
+      <origin xyz="0.00615 0.02655 -0.1037" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0023 0.0916"/></geometry>
     </collision>
     <collision name="fine/part39">
       <origin xyz="-0.03 0.03895 -0.06915" rpy="0 0 0"/>
       <geometry><box size="0.0758 0.0039 0.0225"/></geometry>
     </collision>
     <collision name="fine/part40">
-      <origin xyz="-0.0252 0.0227 -0.10385" rpy="0 0 0"/>
-      <geometry><box size="0.0672 0.0014 0.0925"/></geometry>
+      <origin xyz="0.00785 0.03565 -0.09655" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0069"/></geometry>
     </collision>
     <collision name="fine/part41">
-      <origin xyz="-0.03 0.03565 -0.09655" rpy="0 0 0"/>
-      <geometry><box size="0.076 0.0029 0.0069"/></geometry>
+      <origin xyz="-0.03015 0.01765 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0679 0.0027 0.0005"/></geometry>
     </collision>
     <collision name="fine/part42">
       <origin xyz="-0.03 0.04535 -0.07845" rpy="0 0 0"/>
       <geometry><box size="0.0752 0.0033 0.0091"/></geometry>
     </collision>
     <collision name="fine/part43">
-      <origin xyz="-0.0609 0.0331 -0.10315" rpy="0 0 0"/>
-      <geometry><box size="0.0144 0.0024 0.0905"/></geometry>
+      <origin xyz="0.00645 0.0117 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.0047 0.002 0.0942"/></geometry>
     </collision>
     <collision name="fine/part44">
-      <origin xyz="-0.03015 0.01765 -0.10435" rpy="0 0 0"/>
-      <geometry><box size="0.0679 0.0027 0.0935"/></geometry>
+      <origin xyz="-0.03 0.04535 -0.08495" rpy="0 0 0"/>
+      <geometry><box size="0.0752 0.0033 0.0041"/></geometry>
     </collision>
     <collision name="fine/part45">
       <origin xyz="-0.02985 0.02055 -0.05785" rpy="0 0 0"/>
@@ -1359,64 +3531,552 @@
       <geometry><box size="0.0047 0.0027 0.0932"/></geometry>
     </collision>
     <collision name="fine/part49">
-      <origin xyz="-0.03 0.04535 -0.1146" rpy="0 0 0"/>
-      <geometry><box size="0.0752 0.0033 0.0634"/></geometry>
+      <origin xyz="0.0073 0.05175 -0.1062" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0112"/></geometry>
     </collision>
     <collision name="fine/part50">
-      <origin xyz="-0.03 0.03565 -0.12395" rpy="0 0 0"/>
-      <geometry><box size="0.076 0.0029 0.0481"/></geometry>
+      <origin xyz="-0.03 0.03895 -0.08455" rpy="0 0 0"/>
+      <geometry><box size="0.0758 0.0039 0.0085"/></geometry>
     </collision>
     <collision name="fine/part51">
-      <origin xyz="-0.06355 0.0227 -0.104" rpy="0 0 0"/>
-      <geometry><box size="0.0097 0.0014 0.0922"/></geometry>
+      <origin xyz="-0.0287 -0.0257 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.0032 0.0807"/></geometry>
     </collision>
     <collision name="fine/part52">
-      <origin xyz="-0.03 0.03895 -0.1139" rpy="0 0 0"/>
-      <geometry><box size="0.0758 0.0039 0.0672"/></geometry>
+      <origin xyz="0.0074 0.04855 -0.1111" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0035 0.0612"/></geometry>
     </collision>
     <collision name="fine/part53">
-      <origin xyz="-0.03 0.05175 -0.1229" rpy="0 0 0"/>
-      <geometry><box size="0.0748 0.0033 0.0446"/></geometry>
+      <origin xyz="-0.03015 0.0153 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0681 0.0022 0.0005"/></geometry>
     </collision>
     <collision name="fine/part54">
-      <origin xyz="-0.03 0.04855 -0.1131" rpy="0 0 0"/>
-      <geometry><box size="0.075 0.0035 0.0652"/></geometry>
+      <origin xyz="0.0062 0.0244 -0.1039" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.0022 0.092"/></geometry>
     </collision>
     <collision name="fine/part55">
+      <origin xyz="-0.03 0.051 -0.05455" rpy="0 0 0"/>
+      <geometry><box size="0.0698 0.0018 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part56">
       <origin xyz="-0.03005 0.04235 -0.07915" rpy="0 0 0"/>
       <geometry><box size="0.0755 0.0031 0.0091"/></geometry>
     </collision>
-    <collision name="fine/part56">
-      <origin xyz="-0.03 0.02655 -0.10355" rpy="0 0 0"/>
-      <geometry><box size="0.0766 0.0023 0.0919"/></geometry>
-    </collision>
     <collision name="fine/part57">
+      <origin xyz="0.00775 0.03895 -0.0924" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0074"/></geometry>
+    </collision>
+    <collision name="fine/part58">
       <origin xyz="-0.0248 0.0331 -0.05785" rpy="0 0 0"/>
       <geometry><box size="0.058 0.0024 0.0005"/></geometry>
     </collision>
-    <collision name="fine/part58">
+    <collision name="fine/part59">
       <origin xyz="0.0061 0.0331 -0.10315" rpy="0 0 0"/>
       <geometry><box size="0.004 0.0024 0.0905"/></geometry>
     </collision>
-    <collision name="fine/part59">
+    <collision name="fine/part60">
       <origin xyz="-0.0248 0.0331 -0.14815" rpy="0 0 0"/>
       <geometry><box size="0.058 0.0024 0.0005"/></geometry>
     </collision>
-    <collision name="fine/part60">
-      <origin xyz="-0.03 0.0244 -0.10375" rpy="0 0 0"/>
-      <geometry><box size="0.0768 0.0022 0.0923"/></geometry>
-    </collision>
     <collision name="fine/part61">
-      <origin xyz="-0.03005 0.04235 -0.1152" rpy="0 0 0"/>
-      <geometry><box size="0.0755 0.0031 0.0632"/></geometry>
+      <origin xyz="-0.03005 0.04235 -0.08565" rpy="0 0 0"/>
+      <geometry><box size="0.0755 0.0031 0.0041"/></geometry>
     </collision>
     <collision name="fine/part62">
+      <origin xyz="0.00605 0.051 -0.07835" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0018 0.0447"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="0.00775 0.03895 -0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0034"/></geometry>
+    </collision>
+    <collision name="fine/part64">
       <origin xyz="-0.06635 0.0153 -0.1047" rpy="0 0 0"/>
       <geometry><box size="0.0047 0.0022 0.0936"/></geometry>
     </collision>
-    <collision name="fine/part63">
-      <origin xyz="-0.03015 0.0153 -0.10455" rpy="0 0 0"/>
-      <geometry><box size="0.0681 0.0022 0.0939"/></geometry>
+    <collision name="fine/part65">
+      <origin xyz="-0.0651 0.04855 -0.1131" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0035 0.0652"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="0.00785 0.03565 -0.12405" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0423"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="0.0075 0.04535 -0.11475" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0557"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="0.0062 0.02875 -0.10355" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0023 0.0913"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.0273 0.0227 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.063 0.0014 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.03015 0.01765 -0.15085" rpy="0 0 0"/>
+      <geometry><box size="0.0679 0.0027 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.06785 0.03565 -0.09655" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0125 0.0609 -0.10465" rpy="0 0 0"/>
+      <geometry><box size="0.0392 0.0024 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="0.0061 0.03085 -0.10335" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0023 0.0909"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.0609 0.03085 -0.07215" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0023 0.0285"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="0.00775 0.03895 -0.12185" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0453"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="0.0063 0.01025 -0.1051" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.0011 0.0944"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0273 0.0227 -0.14995" rpy="0 0 0"/>
+      <geometry><box size="0.063 0.0014 0.0003"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.03 0.04535 -0.14435" rpy="0 0 0"/>
+      <geometry><box size="0.0752 0.0033 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.06555 0.03565 -0.12545" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0029 0.0451"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.03005 0.04235 -0.08945" rpy="0 0 0"/>
+      <geometry><box size="0.0755 0.0031 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.06605 0.051 -0.07835" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0018 0.0447"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="0.00785 0.03565 -0.10145" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.0284 -0.0305 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0228 0.0032 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.03 0.0608 -0.04975" rpy="0 0 0"/>
+      <geometry><box size="0.0692 0.0028 0.0107"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.03015 0.0153 -0.15125" rpy="0 0 0"/>
+      <geometry><box size="0.0681 0.0022 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.0277 0.04855 -0.1436" rpy="0 0 0"/>
+      <geometry><box size="0.0704 0.0035 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.0673 0.05175 -0.1062" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.06785 0.03565 -0.10145" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.03015 0.01025 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.0011 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="-0.0248 0.03085 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0582 0.0023 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.0672 0.05495 -0.1241" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0362"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.0248 0.02875 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0582 0.0023 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="-0.0273 0.0244 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.063 0.0022 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="-0.0675 0.04535 -0.11475" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0557"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.0276 0.03565 -0.1465" rpy="0 0 0"/>
+      <geometry><box size="0.0712 0.0029 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="-0.065 0.05175 -0.12845" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0033 0.0335"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="-0.06775 0.03895 -0.0924" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0074"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="-0.0273 0.02655 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0628 0.0023 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="-0.06775 0.03895 -0.12185" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0453"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="0.006 0.0543 -0.0779" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.005 0.0456"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="0.0072 0.05495 -0.1034" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0056"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="-0.0672 0.05495 -0.1034" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0056"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="-0.066 0.0543 -0.0779" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.005 0.0456"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="-0.02985 0.01345 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0681 0.0019 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="-0.0273 0.02655 -0.14925" rpy="0 0 0"/>
+      <geometry><box size="0.0628 0.0023 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="-0.0273 0.0244 -0.14965" rpy="0 0 0"/>
+      <geometry><box size="0.063 0.0022 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="-0.0248 0.02875 -0.1489" rpy="0 0 0"/>
+      <geometry><box size="0.0582 0.0023 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.04165 0.05495 -0.14335" rpy="0 0 0"/>
+      <geometry><box size="0.0513 0.0033 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="-0.0248 0.03085 -0.14855" rpy="0 0 0"/>
+      <geometry><box size="0.0582 0.0023 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="-0.06765 0.04235 -0.1173" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0031 0.0522"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="0.0064 0.01345 -0.10485" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0019 0.0939"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.06775 0.03895 -0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0039 0.0034"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="-0.0299 0.05175 -0.14485" rpy="0 0 0"/>
+      <geometry><box size="0.0658 0.0033 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="-0.06625 0.01345 -0.10485" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0019 0.0939"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="-0.068 0.03085 -0.1156" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0023 0.0586"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="-0.06065 0.04235 -0.145" rpy="0 0 0"/>
+      <geometry><box size="0.0143 0.0031 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="-0.06075 0.03895 -0.1459" rpy="0 0 0"/>
+      <geometry><box size="0.0143 0.0039 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="-0.0663 0.0117 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.002 0.0942"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="-0.0229 0.03895 -0.1459" rpy="0 0 0"/>
+      <geometry><box size="0.0616 0.0039 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="0.0051 0.0573 -0.1223" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.0016 0.0434"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.02295 0.04235 -0.145" rpy="0 0 0"/>
+      <geometry><box size="0.0613 0.0031 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="-0.0625 0.0573 -0.1223" rpy="0 0 0"/>
+      <geometry><box size="0.0094 0.0016 0.0434"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="-0.0274 0.0573 -0.1438" rpy="0 0 0"/>
+      <geometry><box size="0.061 0.0016 0.0004"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="-0.0609 0.03085 -0.14675" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0023 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="-0.02985 0.01345 -0.1516" rpy="0 0 0"/>
+      <geometry><box size="0.0681 0.0019 0.0004"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="-0.02985 0.0117 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.002 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="-0.06795 0.0331 -0.11235" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0024 0.0637"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="0.00535 0.0589 -0.1222" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.002 0.0432"/></geometry>
+    </collision>
+    <collision name="fine/part129">
+      <origin xyz="0.0072 0.05495 -0.1241" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0033 0.0362"/></geometry>
+    </collision>
+    <collision name="fine/part130">
+      <origin xyz="-0.02245 0.0589 -0.14355" rpy="0 0 0"/>
+      <geometry><box size="0.0523 0.002 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part131">
+      <origin xyz="-0.0609 0.0331 -0.1462" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0024 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part132">
+      <origin xyz="-0.02985 0.0117 -0.1519" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.002 0.0004"/></geometry>
+    </collision>
+    <collision name="fine/part133">
+      <origin xyz="-0.03015 0.0096 -0.05785" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.0004 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part134">
+      <origin xyz="-0.0681 0.02875 -0.1158" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0023 0.0588"/></geometry>
+    </collision>
+    <collision name="fine/part135">
+      <origin xyz="-0.02185 -0.0371 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.0499 0.0016 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part136">
+      <origin xyz="-0.0242 -0.03455 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.0546 0.0037 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part137">
+      <origin xyz="-0.06825 0.0244 -0.11935" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0022 0.0539"/></geometry>
+    </collision>
+    <collision name="fine/part138">
+      <origin xyz="-0.061 0.02875 -0.14715" rpy="0 0 0"/>
+      <geometry><box size="0.0144 0.0023 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part139">
+      <origin xyz="-0.0665 0.01025 -0.1051" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0011 0.0944"/></geometry>
+    </collision>
+    <collision name="fine/part140">
+      <origin xyz="-0.03 0.00595 -0.10535" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.0015 0.0955"/></geometry>
+    </collision>
+    <collision name="fine/part141">
+      <origin xyz="-0.01375 -0.0394 -0.04125" rpy="0 0 0"/>
+      <geometry><box size="0.0337 0.0034 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part142">
+      <origin xyz="-0.0647 0.0609 -0.12205" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0024 0.0429"/></geometry>
+    </collision>
+    <collision name="fine/part143">
+      <origin xyz="-0.0683 0.0227 -0.1195" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0014 0.054"/></geometry>
+    </collision>
+    <collision name="fine/part144">
+      <origin xyz="-0.0665 0.0096 -0.10515" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0004 0.0945"/></geometry>
+    </collision>
+    <collision name="fine/part145">
+      <origin xyz="-0.0406 -0.0389 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.006 0.0024 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part146">
+      <origin xyz="-0.03015 0.01025 -0.15215" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.0011 0.0003"/></geometry>
+    </collision>
+    <collision name="fine/part147">
+      <origin xyz="0.0064 0.008 -0.1054" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.003 0.095"/></geometry>
+    </collision>
+    <collision name="fine/part148">
+      <origin xyz="-0.0666 0.008 -0.1054" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.003 0.095"/></geometry>
+    </collision>
+    <collision name="fine/part149">
+      <origin xyz="-0.03015 0.0096 -0.1523" rpy="0 0 0"/>
+      <geometry><box size="0.0683 0.0004 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part150">
+      <origin xyz="-0.03645 -0.03905 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0027 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part151">
+      <origin xyz="-0.0017 -0.0385 0.014" rpy="0 0 0"/>
+      <geometry><box size="0.0712 0.0052 0.0114"/></geometry>
+    </collision>
+    <collision name="fine/part152">
+      <origin xyz="-0.03 0.06275 -0.07055" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0013 0.0543"/></geometry>
+    </collision>
+    <collision name="fine/part153">
+      <origin xyz="-0.03 -0.00685 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.064 0.0197 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part154">
+      <origin xyz="-0.03015 0.008 -0.15255" rpy="0 0 0"/>
+      <geometry><box size="0.0685 0.003 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part155">
+      <origin xyz="-0.03395 -0.0392 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.003 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part156">
+      <origin xyz="-0.00705 -0.0385 -0.0123" rpy="0 0 0"/>
+      <geometry><box size="0.0807 0.0052 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part157">
+      <origin xyz="-0.03 -0.01885 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0546 0.0047 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part158">
+      <origin xyz="0 -0.039 0.03195" rpy="0 0 0"/>
+      <geometry><box size="0.0382 0.0042 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part159">
+      <origin xyz="0 -0.039 0.02695" rpy="0 0 0"/>
+      <geometry><box size="0.0488 0.0042 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part160">
+      <origin xyz="-0.06585 0.0581 -0.07875" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0028 0.0439"/></geometry>
+    </collision>
+    <collision name="fine/part161">
+      <origin xyz="-0.03165 -0.03935 -0.04685" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0033 0.0225"/></geometry>
+    </collision>
+    <collision name="fine/part162">
+      <origin xyz="-0.01375 -0.0394 -0.05245" rpy="0 0 0"/>
+      <geometry><box size="0.0337 0.0034 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part163">
+      <origin xyz="-0.04725 0.062 -0.10465" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0002 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part164">
+      <origin xyz="-0.0044 0.05495 -0.14335" rpy="0 0 0"/>
+      <geometry><box size="0.0234 0.0033 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part165">
+      <origin xyz="-0.05785 0.0589 -0.1424" rpy="0 0 0"/>
+      <geometry><box size="0.0187 0.002 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part166">
+      <origin xyz="0.00785 0.03565 -0.0868" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part167">
+      <origin xyz="-0.06785 0.03565 -0.0868" rpy="0 0 0"/>
+      <geometry><box size="0.0003 0.0029 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part168">
+      <origin xyz="-0.0413 -0.02965 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0015 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part169">
+      <origin xyz="-0.03 -0.0226 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0476 0.0032 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part170">
+      <origin xyz="-0.03 0.0608 -0.0779" rpy="0 0 0"/>
+      <geometry><box size="0.0742 0.0028 0.0402"/></geometry>
+    </collision>
+    <collision name="fine/part171">
+      <origin xyz="-0.0635 0.0244 -0.14805" rpy="0 0 0"/>
+      <geometry><box size="0.0098 0.0022 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part172">
+      <origin xyz="-0.0682 0.02655 -0.11605" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0023 0.0591"/></geometry>
+    </collision>
+    <collision name="fine/part173">
+      <origin xyz="-0.06345 0.02655 -0.0723" rpy="0 0 0"/>
+      <geometry><box size="0.0097 0.0023 0.0288"/></geometry>
+    </collision>
+    <collision name="fine/part174">
+      <origin xyz="-0.06345 0.02655 -0.1475" rpy="0 0 0"/>
+      <geometry><box size="0.0097 0.0023 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part175">
+      <origin xyz="-0.03 0.0608 -0.0564" rpy="0 0 0"/>
+      <geometry><box size="0.0692 0.0028 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part176">
+      <origin xyz="-0.03 0.06075 -0.0993" rpy="0 0 0"/>
+      <geometry><box size="0.0742 0.0027 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part177">
+      <origin xyz="-0.04945 -0.0251 -0.10275" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.002 0.0807"/></geometry>
+    </collision>
+    <collision name="fine/part178">
+      <origin xyz="-0.06355 0.0227 -0.07525" rpy="0 0 0"/>
+      <geometry><box size="0.0097 0.0014 0.0347"/></geometry>
+    </collision>
+    <collision name="fine/part179">
+      <origin xyz="-0.06355 0.0227 -0.14825" rpy="0 0 0"/>
+      <geometry><box size="0.0097 0.0014 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part180">
+      <origin xyz="-0.06025 0.0609 -0.12605" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.0024 0.0349"/></geometry>
+    </collision>
+    <collision name="fine/part181">
+      <origin xyz="-0.0069 -0.0385 -0.01035" rpy="0 0 0"/>
+      <geometry><box size="0.081 0.0052 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part182">
+      <origin xyz="-0.0255 0.0609 -0.10975" rpy="0 0 0"/>
+      <geometry><box size="0.0652 0.0024 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part183">
+      <origin xyz="-0.0255 0.0609 -0.1424" rpy="0 0 0"/>
+      <geometry><box size="0.0652 0.0024 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part184">
+      <origin xyz="-0.04585 0.062 -0.12605" rpy="0 0 0"/>
+      <geometry><box size="0.0245 0.0002 0.0307"/></geometry>
+    </collision>
+    <collision name="fine/part185">
+      <origin xyz="-0.0133 0.0609 -0.12605" rpy="0 0 0"/>
+      <geometry><box size="0.0408 0.0024 0.0307"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT3_Link">
@@ -1465,8 +4125,8 @@
       <geometry><box size="0.0422 0.0422 0.003"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0 0.05895 -0.1962" rpy="0 0 0"/>
-      <geometry><box size="0.0116 0.0083 0.031"/></geometry>
+      <origin xyz="-0.0344 0.0068 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0026 0.0047"/></geometry>
     </collision>
     <collision name="fine/part6">
       <origin xyz="0 -0.02985 -0.187" rpy="0 0 0"/>
@@ -1537,12 +4197,64 @@
       <geometry><box size="0.0516 0.0111 0.0047"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="-0.03375 -0.00005 -0.14225" rpy="0 0 0"/>
-      <geometry><box size="0.0047 0.0341 0.0047"/></geometry>
+      <origin xyz="0.0338 -0.0001 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.0334 0.0047"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="0.0022 -0.00115 -0.1423" rpy="0 0 0"/>
-      <geometry><box size="0.0676 0.0475 0.0048"/></geometry>
+      <origin xyz="-0.03245 -0.00005 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0341 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="-0.03415 0.01035 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0049 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="-0.0345 -0.0087 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0078 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="0 -0.02335 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.057 0.0031 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="0.0001 0.00035 -0.1423" rpy="0 0 0"/>
+      <geometry><box size="0.0634 0.0445 0.0048"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="-0.0001 0.06095 -0.20285" rpy="0 0 0"/>
+      <geometry><box size="0.0104 0.0043 0.0175"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="0 0.0569 -0.1962" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.0042 0.031"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="-0.0345 0.00495 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0015 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="-0.0346 -0.0037 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0024 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="-0.03465 -0.0019 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0014 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.03455 0.00395 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0009 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.0347 -0.001 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0008 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="-0.03475 0.0012 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0038 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.0346 0.00335 -0.14225" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0007 0.0047"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT4_Link">
@@ -1611,8 +4323,8 @@
       <geometry><box size="0.0322 0.0157 0.0171"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="0.00325 -0.0076 -0.0844" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.0128 0.0638"/></geometry>
+      <origin xyz="0.02435 -0.01945 -0.08985" rpy="0 0 0"/>
+      <geometry><box size="0.0185 0.0033 0.0295"/></geometry>
     </collision>
     <collision name="fine/part4">
       <origin xyz="0.02595 0.03265 -0.0595" rpy="0 0 0"/>
@@ -1623,8 +4335,8 @@
       <geometry><box size="0.0232 0.0144 0.0232"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="0.00325 0.011 -0.07575" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.007 0.0789"/></geometry>
+      <origin xyz="-0.00015 0.06475 0.0204" rpy="0 0 0"/>
+      <geometry><box size="0.0361 0.0131 0.0082"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="-0.03405 0.022 -0.0619" rpy="0 0 0"/>
@@ -1635,16 +4347,16 @@
       <geometry><box size="0.0037 0.005 0.0291"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="0.00425 -0.01745 -0.0892" rpy="0 0 0"/>
-      <geometry><box size="0.0587 0.0073 0.0462"/></geometry>
+      <origin xyz="-0.0001 0.03005 -0.0659" rpy="0 0 0"/>
+      <geometry><box size="0.037 0.0215 0.0752"/></geometry>
     </collision>
     <collision name="fine/part10">
       <origin xyz="-0.03405 -0.002 -0.0571" rpy="0 0 0"/>
       <geometry><box size="0.0141 0.0182 0.0242"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="0.00925 -0.02375 -0.0899" rpy="0 0 0"/>
-      <geometry><box size="0.0487 0.0057 0.032"/></geometry>
+      <origin xyz="0.00325 -0.00415 -0.0844" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0059 0.0638"/></geometry>
     </collision>
     <collision name="fine/part12">
       <origin xyz="-0.0228 0.02575 -0.07095" rpy="0 0 0"/>
@@ -1659,16 +4371,16 @@
       <geometry><box size="0.0607 0.009 0.0727"/></geometry>
     </collision>
     <collision name="fine/part15">
-      <origin xyz="0 0.0446 -0.088" rpy="0 0 0"/>
-      <geometry><box size="0.0322 0.008 0.0172"/></geometry>
+      <origin xyz="0.0316 0.011 -0.07555" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.007 0.0717"/></geometry>
     </collision>
     <collision name="fine/part16">
       <origin xyz="0.02595 0.02145 -0.0728" rpy="0 0 0"/>
       <geometry><box size="0.0153 0.0141 0.0704"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="-0.0001 0.03005 -0.0684" rpy="0 0 0"/>
-      <geometry><box size="0.037 0.0215 0.0802"/></geometry>
+      <origin xyz="0.0244 -0.0221 -0.08995" rpy="0 0 0"/>
+      <geometry><box size="0.0184 0.0024 0.0191"/></geometry>
     </collision>
     <collision name="fine/part18">
       <origin xyz="-0.0001 0.0169 -0.0353" rpy="0 0 0"/>
@@ -1691,8 +4403,48 @@
       <geometry><box size="0.0384 0.0138 0.01"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="0.00015 0.06475 0.003" rpy="0 0 0"/>
-      <geometry><box size="0.0489 0.0131 0.043"/></geometry>
+      <origin xyz="0.0262 -0.0159 -0.08945" rpy="0 0 0"/>
+      <geometry><box size="0.0148 0.0042 0.0377"/></geometry>
+    </collision>
+    <collision name="fine/part24">
+      <origin xyz="0.00425 -0.01275 -0.0887" rpy="0 0 0"/>
+      <geometry><box size="0.0587 0.0025 0.0502"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="-0.0031 -0.0159 -0.0892" rpy="0 0 0"/>
+      <geometry><box size="0.044 0.0042 0.0462"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="-0.0049 -0.01945 -0.0899" rpy="0 0 0"/>
+      <geometry><box size="0.0404 0.0033 0.0392"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="0.00325 -0.0093 -0.08645" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0046 0.0577"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="0.00015 -0.02375 -0.0899" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0057 0.032"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="0 0.02845 -0.1059" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.0183 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="0.00015 0.06475 -0.001" rpy="0 0 0"/>
+      <geometry><box size="0.0489 0.0131 0.035"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="0.00135 0.011 -0.07575" rpy="0 0 0"/>
+      <geometry><box size="0.0569 0.007 0.0789"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="0 0.0419 -0.088" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0026 0.0172"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="0 0.04585 -0.08535" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0055 0.0119"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT5_Link">
@@ -1713,8 +4465,8 @@
       <geometry><box size="0.0425 0.0858 0.0387"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0.02535 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0075 0.0202 0.0202"/></geometry>
+      <origin xyz="0.02535 0.00815 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0039 0.015"/></geometry>
     </collision>
     <collision name="fine/part1">
       <origin xyz="-0.0135 0 0.0196" rpy="0 0 0"/>
@@ -1737,8 +4489,8 @@
       <geometry><box size="0.0236 0.0002 0.0039"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="0.0165 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0352 0.0352"/></geometry>
+      <origin xyz="-0.02605 -0.0001 -0.01465" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0666 0.0039"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="0.00195 0 0" rpy="0 0 0"/>
@@ -1785,8 +4537,8 @@
       <geometry><box size="0.0059 0.006 0.003"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.0208 -0.0348 0.00005" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.0162 0.0259"/></geometry>
+      <origin xyz="0.01625 0.0143 0" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0022 0.0206"/></geometry>
     </collision>
     <collision name="fine/part19">
       <origin xyz="-0.0208 0.0341 0.00005" rpy="0 0 0"/>
@@ -1805,8 +4557,288 @@
       <geometry><box size="0.006 0.0721 0.0032"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="-0.02605 -0.0001 -0.01465" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0666 0.0039"/></geometry>
+      <origin xyz="0.01625 0 0.01535" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0212 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part24">
+      <origin xyz="0.01625 0.0164 0" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0024 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="0.0165 -0.00215 -0.0022" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0309 0.0308"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="-0.0365 -0.0348 0" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0162 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="-0.00595 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="-0.00605 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="-0.00385 -0.0423 0" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0012 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="-0.03055 -0.0423 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0012 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="-0.0303 -0.04135 0" rpy="0 0 0"/>
+      <geometry><box size="0.008 0.0011 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="-0.0303 -0.0338 0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.008 0.0142 0.0259"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="-0.02275 -0.0338 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0142 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.0029 -0.04135 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0011 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.0036 -0.04135 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0011 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="-0.0154 -0.04135 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0222 0.0011 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.01465 -0.04135 -0.01185" rpy="0 0 0"/>
+      <geometry><box size="0.0237 0.0011 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="-0.0159 -0.0423 -0.01185" rpy="0 0 0"/>
+      <geometry><box size="0.0222 0.0012 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="-0.01855 -0.0338 0" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0142 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="-0.0262 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="-0.0223 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="-0.0262 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="-0.00335 -0.0338 0" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0142 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.01095 -0.0338 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0143 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="-0.0186 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.02485 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.0236 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.0176 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.0053 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.00905 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.02245 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="-0.01675 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.01595 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0167 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="-0.0213 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="-0.0203 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.01515 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.00675 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.0132 -0.0423 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.0012 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.01935 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0145 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.0138 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.0184 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.0176 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.0132 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.0126 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.01675 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.01605 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.01205 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.01155 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.01535 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0147 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.0111 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.0106 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.01405 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.01355 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0102 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.0098 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.01295 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.01245 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.00945 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.00905 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.012 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.0115 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.0111 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.00875 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.00845 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.00815 -0.0338 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0142 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.01075 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="0.02535 -0.0019 0" rpy="0 0 0"/>
+      <geometry><box size="0.0075 0.0164 0.0202"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.01035 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.01005 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0002 0.0206"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="-0.00735 -0.0428 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0002 0.0206"/></geometry>
     </collision>
 </link>
   <link name="RARM_JOINT0_Link">
@@ -1845,8 +4877,8 @@
       <geometry><cylinder radius="0.0364" length="0.1172"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.0271 -0.11975 -0.21965" rpy="0 0 0"/>
-      <geometry><box size="0.102 0.1397 0.0097"/></geometry>
+      <origin xyz="-0.01275 -0.09645 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0713 0.0729 0.0215"/></geometry>
     </collision>
     <collision name="fine/part2">
       <origin xyz="-0.00745 -0.12375 -0.25335" rpy="0 0 0"/>
@@ -1857,12 +4889,12 @@
       <geometry><box size="0.062 0.1317 0.0086"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="-0.01785 -0.09645 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0815 0.0729 0.0215"/></geometry>
+      <origin xyz="-0.0653 -0.1617 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0146 0.0097"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="-0.0429 -0.11965 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0466 0.1183 0.0255"/></geometry>
+      <origin xyz="0.00675 -0.0952 -0.1362" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0512 0.0232"/></geometry>
     </collision>
     <collision name="fine/part6">
       <origin xyz="-0.016 -0.1475 -0.0604" rpy="0 0 0"/>
@@ -1873,24 +4905,24 @@
       <geometry><box size="0.0772 0.1172 0.0391"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="-0.03625 -0.0598 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0523 0.0198 0.0396"/></geometry>
+      <origin xyz="-0.0209 -0.12315 -0.1671" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1215 0.0168"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="0.00675 -0.0952 -0.1414" rpy="0 0 0"/>
-      <geometry><box size="0.0099 0.0512 0.0336"/></geometry>
+      <origin xyz="-0.025 -0.0561 -0.2024" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.0124 0.025"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.04185 -0.159 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0605 0.0612 0.0396"/></geometry>
+      <origin xyz="-0.023 -0.12395 -0.16815" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.1233 0.0147"/></geometry>
     </collision>
     <collision name="fine/part11">
       <origin xyz="-0.03285 -0.14805 -0.1033" rpy="0 0 0"/>
       <geometry><box size="0.0463 0.0203 0.043"/></geometry>
     </collision>
     <collision name="fine/part12">
-      <origin xyz="-0.04575 -0.1253 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0523 0.1282 0.0255"/></geometry>
+      <origin xyz="-0.0221 -0.0692 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.071 0.0182 0.0216"/></geometry>
     </collision>
     <collision name="fine/part13">
       <origin xyz="-0.05585 -0.1228 -0.24815" rpy="0 0 0"/>
@@ -1905,20 +4937,20 @@
       <geometry><box size="0.0053 0.0359 0.0224"/></geometry>
     </collision>
     <collision name="fine/part16">
-      <origin xyz="-0.01555 -0.12375 -0.23065" rpy="0 0 0"/>
-      <geometry><box size="0.0959 0.1317 0.0125"/></geometry>
+      <origin xyz="-0.0015 -0.07025 -0.1338" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.0117 0.0184"/></geometry>
     </collision>
     <collision name="fine/part17">
       <origin xyz="-0.00035 -0.12375 -0.2817" rpy="0 0 0"/>
       <geometry><box size="0.0409 0.1317 0.0068"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.0089 -0.09605 -0.15005" rpy="0 0 0"/>
-      <geometry><box size="0.0216 0.0697 0.0509"/></geometry>
+      <origin xyz="-0.06845 -0.09535 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0253 0.0517 0.0396"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="-0.02245 -0.0963 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0797 0.0724 0.0216"/></geometry>
+      <origin xyz="-0.0134 -0.06745 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0045 0.0396"/></geometry>
     </collision>
     <collision name="fine/part20">
       <origin xyz="-0.01355 -0.0966 -0.07245" rpy="0 0 0"/>
@@ -1937,8 +4969,308 @@
       <geometry><box size="0.0423 0.0075 0.0396"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="-0.06845 -0.09535 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0253 0.0517 0.0396"/></geometry>
+      <origin xyz="-0.03555 -0.12365 -0.15755" rpy="0 0 0"/>
+      <geometry><box size="0.0319 0.1247 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="-0.01025 -0.09535 -0.16765" rpy="0 0 0"/>
+      <geometry><box size="0.0189 0.0645 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="0.01055 -0.09 -0.12125" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.0236 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="-0.0653 -0.1218 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0132 0.1016 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="-0.0251 -0.08995 -0.124" rpy="0 0 0"/>
+      <geometry><box size="0.0744 0.0235 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="-0.0098 -0.09545 -0.165" rpy="0 0 0"/>
+      <geometry><box size="0.0198 0.0651 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="-0.0094 -0.09555 -0.1625" rpy="0 0 0"/>
+      <geometry><box size="0.0206 0.0655 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="-0.01225 -0.12735 -0.1304" rpy="0 0 0"/>
+      <geometry><box size="0.0149 0.0071 0.0116"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="0.01265 -0.09845 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0023 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="-0.03445 -0.1249 -0.1613" rpy="0 0 0"/>
+      <geometry><box size="0.0211 0.127 0.001"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.01225 -0.06665 -0.14295" rpy="0 0 0"/>
+      <geometry><box size="0.0149 0.0109 0.0367"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.02395 -0.0895 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0749 0.0158 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="0.00505 -0.11325 -0.124" rpy="0 0 0"/>
+      <geometry><box size="0.0107 0.0195 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.023 -0.07995 -0.11455" rpy="0 0 0"/>
+      <geometry><box size="0.0714 0.0035 0.0093"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="-0.0251 -0.1026 -0.124" rpy="0 0 0"/>
+      <geometry><box size="0.0718 0.002 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="-0.0124 -0.11975 -0.2235" rpy="0 0 0"/>
+      <geometry><box size="0.0726 0.1397 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="0.0074 -0.1107 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0106 0.0224 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="0.01295 -0.09795 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.0327 0.0082"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="0.00045 -0.11705 -0.13715" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0041 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="0.0058 -0.1121 -0.12295" rpy="0 0 0"/>
+      <geometry><box size="0.0104 0.0208 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.0219 -0.1275 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0512 0.0096 0.0082"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="-0.05375 -0.1022 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0149 0.0412 0.0082"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="0.0063 -0.11215 -0.12085" rpy="0 0 0"/>
+      <geometry><box size="0.0112 0.0209 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.024 -0.12735 -0.124" rpy="0 0 0"/>
+      <geometry><box size="0.0484 0.0089 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.0371 -0.1158 -0.1326" rpy="0 0 0"/>
+      <geometry><box size="0.035 0.1106 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.02345 -0.12725 -0.12085" rpy="0 0 0"/>
+      <geometry><box size="0.0501 0.0095 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.0239 -0.1271 -0.12295" rpy="0 0 0"/>
+      <geometry><box size="0.0496 0.0096 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.0232 -0.12695 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0514 0.0103 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0.00595 -0.1165 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0089 0.0126 0.0082"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.05425 -0.11325 -0.124" rpy="0 0 0"/>
+      <geometry><box size="0.0129 0.0195 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0066 -0.12375 -0.23065" rpy="0 0 0"/>
+      <geometry><box size="0.078 0.1317 0.0125"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="-0.05345 -0.0954 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0103 0.0502 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="-0.0449 -0.05575 -0.1963" rpy="0 0 0"/>
+      <geometry><box size="0.035 0.0117 0.0372"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.0543 -0.11215 -0.12085" rpy="0 0 0"/>
+      <geometry><box size="0.0128 0.0209 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.05465 -0.1121 -0.12295" rpy="0 0 0"/>
+      <geometry><box size="0.0123 0.0208 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.05455 -0.1107 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0119 0.0224 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0593 -0.09 -0.12125" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.0236 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0015 -0.0949 -0.1521" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.056 0.0184"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.02435 -0.12265 -0.1598" rpy="0 0 0"/>
+      <geometry><box size="0.0047 0.1215 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.00735 -0.09495 -0.17225" rpy="0 0 0"/>
+      <geometry><box size="0.0113 0.0571 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.0368 -0.1226 -0.15325" rpy="0 0 0"/>
+      <geometry><box size="0.0344 0.1228 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.0563 -0.125 -0.15325" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.1124 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.01565 -0.11975 -0.21755" rpy="0 0 0"/>
+      <geometry><box size="0.0675 0.1397 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.0553 -0.12715 -0.16815" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.1223 0.0147"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.01225 -0.12415 -0.14865" rpy="0 0 0"/>
+      <geometry><box size="0.0149 0.0119 0.0253"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.0511 -0.11905 -0.23065" rpy="0 0 0"/>
+      <geometry><box size="0.0114 0.1099 0.0125"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.0162 -0.11975 -0.22145" rpy="0 0 0"/>
+      <geometry><box size="0.0756 0.1397 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.06005 -0.17265 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0023 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.03415 -0.1819 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0451 0.0154 0.0396"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="0.0107 -0.10025 -0.1066" rpy="0 0 0"/>
+      <geometry><box size="0.0134 0.0441 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.02065 -0.12735 -0.1066" rpy="0 0 0"/>
+      <geometry><box size="0.0529 0.0103 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.0603 -0.1152 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0118 0.091 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="0.0034 -0.0954 -0.1529" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0334 0.0106"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0528 -0.10025 -0.1066" rpy="0 0 0"/>
+      <geometry><box size="0.014 0.0441 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.04665 -0.12585 -0.1686" rpy="0 0 0"/>
+      <geometry><box size="0.0107 0.1271 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.0305 -0.1253 -0.1686" rpy="0 0 0"/>
+      <geometry><box size="0.0132 0.1276 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.0564 -0.12095 -0.22145" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.1059 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.03925 -0.1255 -0.1686" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.1274 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.05375 -0.1195 -0.2235" rpy="0 0 0"/>
+      <geometry><box size="0.0105 0.109 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.0541 -0.11195 -0.21755" rpy="0 0 0"/>
+      <geometry><box size="0.0098 0.1241 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.0427 -0.12455 -0.1598" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.1263 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.0015 -0.12225 -0.1338" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.0067 0.0184"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.06055 -0.09845 -0.11855" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0023 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.0395 -0.06595 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0458 0.0075 0.0396"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.0484 -0.12565 -0.1613" rpy="0 0 0"/>
+      <geometry><box size="0.0072 0.1255 0.001"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.0561 -0.16715 -0.1429" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0131 0.0144"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="-0.0449 -0.06185 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.035 0.0009 0.0396"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.0685 -0.11275 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0192 0.0837 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.03995 -0.15135 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0567 0.0459 0.0396"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="-0.07015 -0.14975 -0.193" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0427 0.0354"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="-0.0634 -0.1713 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.005 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.0551 -0.1263 -0.15755" rpy="0 0 0"/>
+      <geometry><box size="0.0074 0.1182 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="-0.0163 -0.0952 -0.17225" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.064 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="-0.06005 -0.12235 -0.23065" rpy="0 0 0"/>
+      <geometry><box size="0.0069 0.1029 0.0125"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="-0.05125 -0.12215 -0.1453" rpy="0 0 0"/>
+      <geometry><box size="0.0067 0.1133 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="-0.0338 -0.11985 -0.1453" rpy="0 0 0"/>
+      <geometry><box size="0.0284 0.1179 0.0096"/></geometry>
     </collision>
 </link>
   <link name="RARM_JOINT2_Link">
@@ -2031,8 +5363,8 @@
       <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="-0.04805 0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0055 0.021 0.0252"/></geometry>
+      <origin xyz="-0.02745 0.00515 0" rpy="0 0 0"/>
+      <geometry><box size="0.0163 0.0119 0.0252"/></geometry>
     </collision>
     <collision name="fine/part3">
       <origin xyz="-0.0102 0 0.0153" rpy="0 0 0"/>
@@ -2059,12 +5391,124 @@
       <geometry><box size="0.0062 0.0062 0.002"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.04045 0.0006 -0.00005" rpy="0 0 0"/>
-      <geometry><box size="0.0099 0.021 0.0279"/></geometry>
+      <origin xyz="-0.0167 0.0006 -0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.021 0.0279"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.02475 0.0006 -0.00005" rpy="0 0 0"/>
-      <geometry><box size="0.0217 0.021 0.0279"/></geometry>
+      <origin xyz="-0.0504 0.00455 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0131 0.0158"/></geometry>
+    </collision>
+    <collision name="fine/part11">
+      <origin xyz="-0.04045 0.0071 0" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.008 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part12">
+      <origin xyz="-0.02745 -0.00525 0.0086" rpy="0 0 0"/>
+      <geometry><box size="0.0163 0.0093 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part13">
+      <origin xyz="-0.04905 0.00385 0" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0145 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part14">
+      <origin xyz="-0.047 0.0006 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.021 0.0158"/></geometry>
+    </collision>
+    <collision name="fine/part15">
+      <origin xyz="-0.02745 -0.00525 -0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0163 0.0093 0.0174"/></geometry>
+    </collision>
+    <collision name="fine/part16">
+      <origin xyz="-0.047 0.0019 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0184 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part17">
+      <origin xyz="-0.04505 -0.0072 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0054 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part18">
+      <origin xyz="-0.04975 -0.0085 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0028 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part19">
+      <origin xyz="-0.0504 -0.0085 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0028 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part20">
+      <origin xyz="-0.04975 0.0036 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.015 0.0158"/></geometry>
+    </collision>
+    <collision name="fine/part21">
+      <origin xyz="-0.0436 -0.0072 0" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0054 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part22">
+      <origin xyz="-0.04905 -0.00655 0" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part23">
+      <origin xyz="-0.04975 -0.0055 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0036 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part24">
+      <origin xyz="-0.0504 -0.0061 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0024 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="-0.0504 -0.00345 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0031 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="-0.04975 0.0036 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.015 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="-0.047 -0.0085 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0028 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="-0.0422 -0.0072 0" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0054 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="-0.04045 -0.0007 -0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.008 0.0279"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="-0.0504 0.00455 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0131 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="-0.0416 -0.0072 0" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0054 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="-0.03625 -0.00525 0" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0015 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="-0.0388 -0.0057 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0024 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.04095 -0.0072 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0054 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.03625 -0.00785 0.00315" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0041 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="-0.03625 -0.00785 -0.0094" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0041 0.0064"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.0388 -0.00835 -0.0086" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0031 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="-0.0388 -0.00835 0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0031 0.0174"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT1_Link">
@@ -2085,28 +5529,28 @@
       <geometry><box size="0.0108 0.0228 0.0318"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0.00875 0.0045 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="-0.026 0.0113 0.01485" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.004 0.0021"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.0287 0.0165 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0032 0.0282"/></geometry>
+      <origin xyz="-0.01375 -0.00085 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0011 0.0012"/></geometry>
     </collision>
     <collision name="fine/part2">
       <origin xyz="-0.0166 0.00025 0.0153" rpy="0 0 0"/>
       <geometry><box size="0.002 0.0013 0.0012"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="-0.026 0.0113 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.004 0.0318"/></geometry>
+      <origin xyz="-0.0175 0.01585 0.01315" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0045 0.0019"/></geometry>
     </collision>
     <collision name="fine/part4">
       <origin xyz="-0.0103 0.00195 0.0153" rpy="0 0 0"/>
       <geometry><box size="0.0034 0.0133 0.0012"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0.00875 0.0045 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="0.01075 0.0065 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0042 0.0012"/></geometry>
     </collision>
     <collision name="fine/part6">
       <origin xyz="-0.026 0.0156 0.0044" rpy="0 0 0"/>
@@ -2117,24 +5561,24 @@
       <geometry><box size="0.0034 0.0133 0.0012"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="-0.0175 0.01585 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0045 0.0282"/></geometry>
+      <origin xyz="-0.0233 0.0163 0.01315" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0036 0.0019"/></geometry>
     </collision>
     <collision name="fine/part9">
       <origin xyz="-0.0138 0.0156 0.0044" rpy="0 0 0"/>
       <geometry><box size="0.0038 0.005 0.0194"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.00195 0.0004 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+      <origin xyz="-0.0287 0.0165 0.0057" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0032 0.0132"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="-0.00195 0.0004 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+      <origin xyz="-0.00005 0.00185 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0135 0.0012"/></geometry>
     </collision>
     <collision name="fine/part12">
-      <origin xyz="-0.0287 0.0119 0.003" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0026 0.0258"/></geometry>
+      <origin xyz="-0.0207 0.0083 0.01445" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.01 0.0029"/></geometry>
     </collision>
     <collision name="fine/part13">
       <origin xyz="-0.013 -0.002 0.0153" rpy="0 0 0"/>
@@ -2145,20 +5589,20 @@
       <geometry><box size="0.0022 0.0014 0.0012"/></geometry>
     </collision>
     <collision name="fine/part15">
-      <origin xyz="-0.0175 0.01275 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0007 0.0318"/></geometry>
+      <origin xyz="-0.0287 0.0119 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0026 0.0318"/></geometry>
     </collision>
     <collision name="fine/part16">
       <origin xyz="-0.0166 0.00025 -0.0153" rpy="0 0 0"/>
       <geometry><box size="0.002 0.0013 0.0012"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="-0.0207 0.0083 0.00495" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.01 0.0219"/></geometry>
+      <origin xyz="-0.0207 0.0175 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0012 0.0282"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.0207 0.016 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0042 0.0282"/></geometry>
+      <origin xyz="-0.0175 0.01275 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0007 0.0318"/></geometry>
     </collision>
     <collision name="fine/part19">
       <origin xyz="-0.0207 0.0136 0" rpy="0 0 0"/>
@@ -2197,16 +5641,16 @@
       <geometry><box size="0.0033 0.001 0.0318"/></geometry>
     </collision>
     <collision name="fine/part28">
-      <origin xyz="-0.01375 -0.00085 0" rpy="0 0 0"/>
-      <geometry><box size="0.0037 0.0011 0.0318"/></geometry>
+      <origin xyz="-0.01095 0.0097 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0012"/></geometry>
     </collision>
     <collision name="fine/part29">
-      <origin xyz="-0.026 0.00725 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0013 0.0012"/></geometry>
+      <origin xyz="-0.01095 0.0119 0.003" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0258"/></geometry>
     </collision>
     <collision name="fine/part30">
-      <origin xyz="-0.0287 0.0095 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0026 0.0012"/></geometry>
+      <origin xyz="-0.026 0.00725 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0013 0.0318"/></geometry>
     </collision>
     <collision name="fine/part31">
       <origin xyz="-0.0175 0.01335 0" rpy="0 0 0"/>
@@ -2237,108 +5681,172 @@
       <geometry><box size="0.0038 0.0027 0.0012"/></geometry>
     </collision>
     <collision name="fine/part38">
-      <origin xyz="-0.026 0.00835 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0011 0.0012"/></geometry>
-    </collision>
-    <collision name="fine/part39">
       <origin xyz="-0.0233 0.0083 0.0153" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0072 0.0012"/></geometry>
     </collision>
+    <collision name="fine/part39">
+      <origin xyz="-0.026 0.00835 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0011 0.0318"/></geometry>
+    </collision>
     <collision name="fine/part40">
-      <origin xyz="-0.026 0.009 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0004 0.0012"/></geometry>
+      <origin xyz="-0.0287 0.0095 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0026 0.0318"/></geometry>
     </collision>
     <collision name="fine/part41">
-      <origin xyz="-0.01095 0.0119 0" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0024 0.0318"/></geometry>
+      <origin xyz="-0.0287 0.0165 0.01315" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0032 0.0019"/></geometry>
     </collision>
     <collision name="fine/part42">
       <origin xyz="-0.026 0.0156 -0.00965" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.005 0.0089"/></geometry>
     </collision>
     <collision name="fine/part43">
-      <origin xyz="-0.01095 0.0097 0" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0024 0.0318"/></geometry>
+      <origin xyz="-0.0175 0.0037 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0028 0.0012"/></geometry>
     </collision>
     <collision name="fine/part44">
       <origin xyz="-0.0233 0.0083 -0.0153" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0072 0.0012"/></geometry>
     </collision>
     <collision name="fine/part45">
-      <origin xyz="-0.026 0.00835 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0011 0.0012"/></geometry>
-    </collision>
-    <collision name="fine/part46">
       <origin xyz="-0.0138 0.0076 -0.01495" rpy="0 0 0"/>
       <geometry><box size="0.0038 0.011 0.0019"/></geometry>
     </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.0287 0.014 0.01225" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.002 0.0037"/></geometry>
+    </collision>
     <collision name="fine/part47">
-      <origin xyz="-0.0175 0.0037 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0028 0.0318"/></geometry>
-    </collision>
-    <collision name="fine/part48">
-      <origin xyz="-0.026 0.00725 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0013 0.0012"/></geometry>
-    </collision>
-    <collision name="fine/part49">
       <origin xyz="-0.0207 0.0083 -0.0109" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.01 0.01"/></geometry>
     </collision>
-    <collision name="fine/part50">
-      <origin xyz="-0.0233 0.0163 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0036 0.0282"/></geometry>
+    <collision name="fine/part48">
+      <origin xyz="-0.026 0.009 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0318"/></geometry>
     </collision>
-    <collision name="fine/part51">
+    <collision name="fine/part49">
       <origin xyz="-0.0233 0.0127 -0.01485" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0018 0.0021"/></geometry>
     </collision>
-    <collision name="fine/part52">
-      <origin xyz="-0.0287 0.014 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.002 0.0282"/></geometry>
+    <collision name="fine/part50">
+      <origin xyz="-0.0175 0.0097 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0058 0.0318"/></geometry>
     </collision>
-    <collision name="fine/part53">
+    <collision name="fine/part51">
       <origin xyz="-0.0233 0.0136 0" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0004 0.0282"/></geometry>
     </collision>
-    <collision name="fine/part54">
+    <collision name="fine/part52">
       <origin xyz="-0.0233 0.01415 0" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0009 0.0282"/></geometry>
     </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.01095 0.0119 -0.01285" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0207 0.0155 0.014" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0032 0.0002"/></geometry>
+    </collision>
     <collision name="fine/part55">
-      <origin xyz="-0.026 0.009 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0004 0.0012"/></geometry>
+      <origin xyz="-0.0175 0.018 -0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0002 0.0247"/></geometry>
     </collision>
     <collision name="fine/part56">
-      <origin xyz="-0.0287 0.0095 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0026 0.0012"/></geometry>
+      <origin xyz="-0.0207 0.012 0.0036" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0002 0.0192"/></geometry>
     </collision>
     <collision name="fine/part57">
-      <origin xyz="-0.0175 0.00875 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0077 0.0318"/></geometry>
-    </collision>
-    <collision name="fine/part58">
-      <origin xyz="-0.0287 0.0119 -0.01285" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0026 0.0061"/></geometry>
-    </collision>
-    <collision name="fine/part59">
       <origin xyz="-0.0138 0.0156 -0.00965" rpy="0 0 0"/>
       <geometry><box size="0.0038 0.005 0.0089"/></geometry>
     </collision>
-    <collision name="fine/part60">
+    <collision name="fine/part58">
+      <origin xyz="-0.026 0.0093 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0318"/></geometry>
+    </collision>
+    <collision name="fine/part59">
       <origin xyz="-0.0233 0.0127 0.01395" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0018 0.0039"/></geometry>
     </collision>
-    <collision name="fine/part61">
+    <collision name="fine/part60">
       <origin xyz="-0.0233 0.012 -0.00085" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0002 0.0261"/></geometry>
     </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0175 0.01585 -0.0132" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0045 0.0018"/></geometry>
+    </collision>
     <collision name="fine/part62">
-      <origin xyz="-0.026 0.0093 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0004 0.0012"/></geometry>
+      <origin xyz="-0.0207 0.0155 -0.014" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0032 0.0002"/></geometry>
     </collision>
     <collision name="fine/part63">
-      <origin xyz="-0.026 0.0093 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0004 0.0012"/></geometry>
+      <origin xyz="-0.0175 0.00595 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0021 0.0318"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.0287 0.014 -0.00175" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.002 0.0247"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.0175 0.0037 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0028 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.01095 0.0097 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.01375 -0.00085 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0011 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="0.00265 0.0024 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0124 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.0233 0.0163 -0.0009" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0036 0.0264"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.026 0.0113 -0.001" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.004 0.0298"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="0.00675 0.0045 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0082 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="0.00675 0.0045 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0082 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="0.00265 0.0024 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0124 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.0042 -0.0067 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.0022 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.0287 0.0165 -0.00745" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0032 0.0133"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.00405 0.0004 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0093 0.0164 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0046 0.0014 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0144 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="0.00975 0.0065 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0042 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="0.01175 0.0075 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0022 0.0012"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT2_Link">
@@ -2363,12 +5871,12 @@
       <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.00295 0 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0101 0.0186 0.0012"/></geometry>
+      <origin xyz="-0.04045 -0.00025 0.01315" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0073 0.0015"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="-0.04805 -0.0006 0" rpy="0 0 0"/>
-      <geometry><box size="0.0055 0.021 0.0252"/></geometry>
+      <origin xyz="-0.047 -0.0006 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.021 0.0158"/></geometry>
     </collision>
     <collision name="fine/part3">
       <origin xyz="-0.0102 0 0.0153" rpy="0 0 0"/>
@@ -2387,16 +5895,336 @@
       <geometry><box size="0.006 0.006 0.0021"/></geometry>
     </collision>
     <collision name="fine/part7">
-      <origin xyz="-0.02965 -0.0006 -0.00005" rpy="0 0 0"/>
-      <geometry><box size="0.0315 0.021 0.0279"/></geometry>
+      <origin xyz="-0.0138 0 -0.0149" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0198 0.002"/></geometry>
     </collision>
     <collision name="fine/part8">
       <origin xyz="-0.0419 0 -0.0149" rpy="0 0 0"/>
       <geometry><box size="0.0062 0.0062 0.002"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.0138 0 -0.0149" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0198 0.002"/></geometry>
+      <origin xyz="-0.0339 0.0046 0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0106 0.0174"/></geometry>
+    </collision>
+    <collision name="fine/part10">
+      <origin xyz="-0.0504 0.00335 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0131 0.0158"/></geometry>
+    </collision>
+    <collision name="fine/part11">
+      <origin xyz="-0.0323 0.0098 -0.00515" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0002 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part12">
+      <origin xyz="-0.04905 0.0089 0" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.002 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part13">
+      <origin xyz="-0.00095 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0174 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part14">
+      <origin xyz="-0.0504 -0.0097 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0028 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part15">
+      <origin xyz="-0.04975 -0.0097 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0028 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part16">
+      <origin xyz="-0.04975 0.0024 0.0047" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.015 0.0158"/></geometry>
+    </collision>
+    <collision name="fine/part17">
+      <origin xyz="-0.04975 -0.0067 0" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0036 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part18">
+      <origin xyz="-0.04975 0.0024 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.015 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part19">
+      <origin xyz="-0.04905 -0.00775 0" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part20">
+      <origin xyz="-0.0504 -0.0073 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0024 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part21">
+      <origin xyz="-0.047 -0.0006 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.021 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part22">
+      <origin xyz="-0.0432 0.00655 0" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part23">
+      <origin xyz="-0.04085 0.00655 0" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part24">
+      <origin xyz="-0.04905 0.00175 0" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0127 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part25">
+      <origin xyz="-0.0504 -0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0031 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part26">
+      <origin xyz="-0.04045 -0.00745 0" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0073 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part27">
+      <origin xyz="-0.0307 0.0046 -0.0091" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0106 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part28">
+      <origin xyz="-0.0174 -0.0006 -0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.021 0.0279"/></geometry>
+    </collision>
+    <collision name="fine/part29">
+      <origin xyz="-0.0404 0.00655 0" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part30">
+      <origin xyz="-0.0504 0.00335 -0.00785" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0131 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part31">
+      <origin xyz="-0.04045 -0.00025 -0.0132" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0073 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part32">
+      <origin xyz="0.0008 0.0005 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0162 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part33">
+      <origin xyz="0.0008 -0.008 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0012 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.00465 0 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0067 0.0186 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.03835 0.0082 0" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0034 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="-0.03615 0.00655 0" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0067 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.03835 0.0049 0" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0034 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="-0.0339 -0.0058 0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0106 0.0174"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="-0.0276 0.0098 -0.00025" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0193"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="-0.0307 0.0046 0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0106 0.0174"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="-0.0258 -0.0097 0.00235" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0028 0.0205"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="-0.0307 -0.0058 0.0039" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0106 0.0174"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="-0.0339 -0.0006 -0.0091" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.021 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.0307 -0.00545 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0099 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="-0.0323 -0.011 -0.00515" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0002 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.0276 0.0007 0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0184 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.0276 -0.0016 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0138 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.02355 -0.0032 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0054 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.0276 -0.0097 -0.01175" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0028 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.02355 0.0085 0.01185" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.02125 -0.0006 0" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.021 0.0252"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="-0.0258 -0.001 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.015 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="-0.0307 -0.0107 -0.0091" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0008 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0276 0.00755 -0.01185" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0047 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="-0.0276 -0.0097 0.0052" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0028 0.0148"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="-0.02355 0.002 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0054 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.0258 -0.001 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.015 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.02355 0.0059 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.0258 0.0081 0.0118" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0036 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.0276 0.0098 -0.0105" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0258 0.0081 -0.01175" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0036 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.0258 0.0098 0.00005" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0002 0.0221"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.02355 0.002 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0054 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.0276 -0.011 -0.01065" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.02355 -0.0032 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0054 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.0258 -0.0097 -0.01015" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0028 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.02355 -0.0097 0.0016" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.022"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.02355 0.0085 -0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.02355 0.0059 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.0276 -0.011 -0.00535" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.0276 -0.011 -0.01015" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0276 -0.011 -0.0096" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.02355 -0.0097 -0.01095" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.02355 -0.0071 0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.02355 -0.0071 -0.0125" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0028 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.02355 0.0098 -0.0087" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.0276 -0.011 -0.0092" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.0276 -0.011 -0.0087" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0002 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.02355 0.0098 -0.0075" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.02355 0.0098 -0.00635" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.02355 0.0098 -0.0052" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.02355 0.0098 -0.0042" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.02355 0.0098 -0.00325" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.02355 0.0098 -0.0024" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.001"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.02355 0.0098 -0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.001"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.02355 0.0098 -0.00075" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.02355 0.0098 0" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.02355 0.0098 0.0007" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.02355 0.0098 0.0061" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0002 0.0102"/></geometry>
     </collision>
 </link>
   <link name="LHAND_JOINT3_Link">
@@ -2417,16 +6245,16 @@
       <geometry><box size="0.0108 0.0228 0.0318"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0.00875 -0.0045 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="-0.0042 0.0067 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0056 0.0022 0.0012"/></geometry>
     </collision>
     <collision name="fine/part1">
       <origin xyz="-0.01375 0.00085 0" rpy="0 0 0"/>
       <geometry><box size="0.0037 0.0011 0.0318"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="-0.01095 -0.0097 0" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0024 0.0318"/></geometry>
+      <origin xyz="-0.0175 -0.0023 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0016 0.0012"/></geometry>
     </collision>
     <collision name="fine/part3">
       <origin xyz="-0.028 -0.00725 0" rpy="0 0 0"/>
@@ -2437,12 +6265,12 @@
       <geometry><box size="0.0034 0.0133 0.0012"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0.00875 -0.0045 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0082 0.0012"/></geometry>
+      <origin xyz="0.00265 -0.0024 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0124 0.0012"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.01725 -0.0012 0" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.001 0.0318"/></geometry>
+      <origin xyz="-0.01725 -0.0012 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.001 0.0012"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="-0.0103 -0.00195 -0.0153" rpy="0 0 0"/>
@@ -2453,16 +6281,16 @@
       <geometry><box size="0.0018 0.0012 0.0318"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.026 -0.01485 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0035 0.0282"/></geometry>
+      <origin xyz="-0.0207 -0.015 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0022 0.0282"/></geometry>
     </collision>
     <collision name="fine/part10">
       <origin xyz="-0.00195 -0.0004 -0.0153" rpy="0 0 0"/>
       <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="-0.00195 -0.0004 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0135 0.0164 0.0012"/></geometry>
+      <origin xyz="-0.0138 -0.0055 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.012 0.0012"/></geometry>
     </collision>
     <collision name="fine/part12">
       <origin xyz="-0.0166 -0.00025 0.0153" rpy="0 0 0"/>
@@ -2477,24 +6305,24 @@
       <geometry><box size="0.0022 0.0014 0.0012"/></geometry>
     </collision>
     <collision name="fine/part15">
-      <origin xyz="-0.0175 -0.01555 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0039 0.0282"/></geometry>
+      <origin xyz="-0.0138 -0.0156 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.005 0.0282"/></geometry>
     </collision>
     <collision name="fine/part16">
       <origin xyz="-0.0166 -0.00025 -0.0153" rpy="0 0 0"/>
       <geometry><box size="0.002 0.0013 0.0012"/></geometry>
     </collision>
     <collision name="fine/part17">
-      <origin xyz="-0.0207 -0.015 0.014" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0022 0.0002"/></geometry>
+      <origin xyz="-0.0175 -0.01585 0" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0045 0.0282"/></geometry>
     </collision>
     <collision name="fine/part18">
       <origin xyz="-0.0287 -0.01555 0" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0051 0.0282"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="-0.0138 -0.0156 0.0044" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.005 0.0194"/></geometry>
+      <origin xyz="-0.0287 -0.0095 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0026 0.0318"/></geometry>
     </collision>
     <collision name="fine/part20">
       <origin xyz="-0.02855 -0.008 0" rpy="0 0 0"/>
@@ -2505,8 +6333,8 @@
       <geometry><box size="0.0028 0.0056 0.0012"/></geometry>
     </collision>
     <collision name="fine/part22">
-      <origin xyz="-0.0138 -0.00635 0.00595" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0137 0.0199"/></geometry>
+      <origin xyz="-0.023 -0.0042 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0014 0.0012"/></geometry>
     </collision>
     <collision name="fine/part23">
       <origin xyz="-0.0207 -0.0136 0" rpy="0 0 0"/>
@@ -2517,28 +6345,28 @@
       <geometry><box size="0.0028 0.0034 0.0278"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="-0.023 -0.0042 0" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.0014 0.0318"/></geometry>
+      <origin xyz="-0.0207 -0.00515 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0039 0.0012"/></geometry>
     </collision>
     <collision name="fine/part26">
       <origin xyz="-0.02585 -0.0064 0" rpy="0 0 0"/>
       <geometry><box size="0.0025 0.0006 0.0318"/></geometry>
     </collision>
     <collision name="fine/part27">
-      <origin xyz="-0.0138 -0.00635 -0.0099" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0137 0.012"/></geometry>
+      <origin xyz="-0.01095 -0.0097 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0012"/></geometry>
     </collision>
     <collision name="fine/part28">
-      <origin xyz="-0.0287 -0.0107 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.005 0.0318"/></geometry>
+      <origin xyz="-0.0207 -0.0099 0.001" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.006 0.0298"/></geometry>
     </collision>
     <collision name="fine/part29">
-      <origin xyz="-0.0207 -0.0099 0.0149" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.006 0.002"/></geometry>
+      <origin xyz="-0.0233 -0.01775 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0007 0.0282"/></geometry>
     </collision>
     <collision name="fine/part30">
-      <origin xyz="-0.0207 -0.00515 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0039 0.0318"/></geometry>
+      <origin xyz="-0.0175 -0.012 -0.0011" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0002 0.026"/></geometry>
     </collision>
     <collision name="fine/part31">
       <origin xyz="-0.02045 -0.0029 0" rpy="0 0 0"/>
@@ -2553,8 +6381,8 @@
       <geometry><box size="0.0012 0.0009 0.0318"/></geometry>
     </collision>
     <collision name="fine/part34">
-      <origin xyz="-0.0175 -0.012 -0.0011" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0002 0.026"/></geometry>
+      <origin xyz="-0.026 -0.0089 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0046 0.0318"/></geometry>
     </collision>
     <collision name="fine/part35">
       <origin xyz="-0.0175 -0.01335 0" rpy="0 0 0"/>
@@ -2573,8 +6401,8 @@
       <geometry><box size="0.0028 0.0056 0.0012"/></geometry>
     </collision>
     <collision name="fine/part39">
-      <origin xyz="-0.0233 -0.01775 0.0009" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0007 0.0264"/></geometry>
+      <origin xyz="-0.0207 -0.017 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0022 0.0282"/></geometry>
     </collision>
     <collision name="fine/part40">
       <origin xyz="-0.0233 -0.01545 -0.014" rpy="0 0 0"/>
@@ -2589,60 +6417,84 @@
       <geometry><box size="0.0038 0.0101 0.0041"/></geometry>
     </collision>
     <collision name="fine/part43">
-      <origin xyz="-0.0175 -0.0023 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0016 0.0318"/></geometry>
+      <origin xyz="-0.026 -0.01485 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0035 0.0282"/></geometry>
     </collision>
     <collision name="fine/part44">
-      <origin xyz="-0.026 -0.0089 0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0046 0.0012"/></geometry>
+      <origin xyz="-0.0287 -0.0119 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0026 0.0318"/></geometry>
     </collision>
     <collision name="fine/part45">
-      <origin xyz="-0.0207 -0.01305 0" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0005 0.0318"/></geometry>
-    </collision>
-    <collision name="fine/part46">
-      <origin xyz="-0.026 -0.0089 -0.0153" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0046 0.0012"/></geometry>
-    </collision>
-    <collision name="fine/part47">
-      <origin xyz="-0.0175 -0.00795 -0.01495" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0101 0.0019"/></geometry>
-    </collision>
-    <collision name="fine/part48">
-      <origin xyz="-0.0207 -0.0099 -0.01485" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.006 0.0021"/></geometry>
-    </collision>
-    <collision name="fine/part49">
-      <origin xyz="-0.0175 -0.01775 0" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0007 0.0282"/></geometry>
-    </collision>
-    <collision name="fine/part50">
-      <origin xyz="-0.0138 -0.0156 -0.00965" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.005 0.0089"/></geometry>
-    </collision>
-    <collision name="fine/part51">
       <origin xyz="-0.026 -0.01725 0" rpy="0 0 0"/>
       <geometry><box size="0.0028 0.0017 0.0282"/></geometry>
     </collision>
+    <collision name="fine/part46">
+      <origin xyz="-0.0138 -0.0063 0.0152" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0136 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="-0.0207 -0.01305 0" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0005 0.0318"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.0207 -0.00515 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0039 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="-0.023 -0.0042 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0014 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="-0.0138 -0.01255 0.0053" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0013 0.0186"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="-0.0175 -0.00795 -0.01495" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0101 0.0019"/></geometry>
+    </collision>
     <collision name="fine/part52">
-      <origin xyz="-0.0207 -0.015 -0.014" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0022 0.0002"/></geometry>
+      <origin xyz="-0.0207 -0.0099 -0.01485" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.006 0.0021"/></geometry>
     </collision>
     <collision name="fine/part53">
-      <origin xyz="-0.0207 -0.012 0.00005" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0002 0.0279"/></geometry>
+      <origin xyz="-0.0175 -0.0023 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0016 0.0012"/></geometry>
     </collision>
     <collision name="fine/part54">
-      <origin xyz="-0.0233 -0.01775 -0.01315" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0007 0.0019"/></geometry>
+      <origin xyz="-0.01095 -0.0097 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0024 0.0012"/></geometry>
     </collision>
     <collision name="fine/part55">
-      <origin xyz="-0.0207 -0.017 -0.0044" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0022 0.0194"/></geometry>
+      <origin xyz="-0.0138 -0.0123 -0.0099" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0018 0.012"/></geometry>
     </collision>
     <collision name="fine/part56">
-      <origin xyz="-0.0207 -0.017 0.00965" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0022 0.0089"/></geometry>
+      <origin xyz="0.01075 -0.0065 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0042 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="0.00675 -0.0045 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0082 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.00405 -0.0014 0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0093 0.0144 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="0.00675 -0.0045 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0041 0.0082 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.01725 -0.0012 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.001 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="0.00975 -0.0065 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0042 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="0.01175 -0.0075 -0.0153" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0022 0.0012"/></geometry>
     </collision>
 </link>
   <link name="RHAND_JOINT0_Link">

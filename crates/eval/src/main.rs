@@ -13,6 +13,7 @@
 //! retrieval engine in every mode at every size, executes each answer in the simulator, writes
 //! CSV, JSON, Markdown and PNG files into `--out`, checks them, and prints a JSON summary.
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -359,8 +360,10 @@ fn run() -> Result<()> {
                     )
                 }
             };
+            let never = eval::reach::NeverPairs::load(&shared, &reference)?;
             let engine = retrieval::Engine::new(robot.clone())?;
             let meta = meta();
+            let mut excluded: BTreeMap<String, BTreeMap<String, usize>> = BTreeMap::new();
             let mut rows = Vec::new();
             let mut all_runs = Vec::new();
             for name in &sets {
@@ -371,13 +374,35 @@ fn run() -> Result<()> {
                     other => bail!("--sets: no set `{other}` (1, 2, anywhere)"),
                 };
                 let t = std::time::Instant::now();
-                let drawn =
-                    eval::goalgen::draw(&sc, &reference, set, first_seed, cases, min_clearance)?;
+                // Cases in seed order; with the reference meshes, those whose reference solution
+                // brings an SRDF "Never" pair within the clearance are left out (and counted).
+                let mut drawn = Vec::with_capacity(cases);
+                let mut seed = first_seed;
+                let mut left_out = BTreeMap::new();
+                while drawn.len() < cases {
+                    let n = cases - drawn.len();
+                    for c in eval::goalgen::draw(&sc, &reference, set, seed, n, min_clearance)? {
+                        match &never {
+                            Some(never) => {
+                                let (d, pair) = never.closest(&reference, &c.reference_solution)?;
+                                if d < min_clearance {
+                                    *left_out.entry(pair).or_insert(0usize) += 1;
+                                } else {
+                                    drawn.push(c);
+                                }
+                            }
+                            None => drawn.push(c),
+                        }
+                    }
+                    seed = seed.wrapping_add(n as u64);
+                }
                 eprintln!(
-                    "{name}: {} cases drawn in {:.0} s",
+                    "{name}: {} cases drawn in {:.0} s; left out (reference meshes of a \
+                     \"Never\" pair closer than the clearance): {left_out:?}",
                     drawn.len(),
                     t.elapsed().as_secs_f64()
                 );
+                excluded.insert(format!("{set:?}"), left_out);
                 let index = eval::reach::index_of(&sc, &robot, &data_dir.join(db), entries)?;
                 for &mode in &modes {
                     let runs = eval::reach::ask(
@@ -409,9 +434,9 @@ fn run() -> Result<()> {
                 }
             }
             std::fs::create_dir_all(&out)?;
-            let md = eval::reach::markdown(&rows, &which);
+            let md = eval::reach::markdown(&rows, &which, &excluded);
             std::fs::write(out.join("reach.md"), &md)?;
-            let report = json!({"meta": meta, "checked_on": which, "min_clearance": min_clearance, "rows": rows, "runs": all_runs});
+            let report = json!({"meta": meta, "checked_on": which, "min_clearance": min_clearance, "approach_min": approach_min, "left_out": excluded, "rows": rows, "runs": all_runs});
             std::fs::write(
                 out.join("reach.json"),
                 serde_json::to_string_pretty(&report)?,

@@ -29,6 +29,12 @@ pub struct ReachRun {
     pub seed: u64,
     /// The reference solution's clearance (m).
     pub clearance: f64,
+    /// Without a trajectory: the engine's message (why IK or the approach failed).
+    pub detail: Option<String>,
+    /// For `approach_blocked`: how far (m, in 5 mm steps up to the 5 cm asked) the grasp frame
+    /// backs out along its −z from the reference's own solution with the reference robot free
+    /// of the exact obstacles ([`reference_approach`]).
+    pub reference_approach: Option<f64>,
     /// The reference solution's distance (m) to the goal object's body (the part it grasps),
     /// which the clearance leaves out: how tight the hand is around it.
     pub body_clearance: f64,
@@ -208,6 +214,8 @@ pub fn ask(
                 ReachRun {
                     seed: c.seed,
                     clearance: c.clearance,
+                    detail: None,
+                    reference_approach: None,
                     body_clearance,
                     outcome: if free_ours && free_reference {
                         "solved"
@@ -242,6 +250,16 @@ pub fn ask(
                 }),
                 seed: c.seed,
                 clearance: c.clearance,
+                reference_approach: if f.cause() == "approach_blocked" {
+                    Some(reference_approach(
+                        engine.robot(),
+                        &CollisionWorld::new(reference.clone(), &env)?,
+                        &c.reference_solution,
+                    )?)
+                } else {
+                    None
+                },
+                detail: Some(f.to_string()),
                 body_clearance,
                 outcome: f.cause().to_string(),
                 provenance: None,
@@ -306,12 +324,30 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
 }
 
 /// A Markdown table of `rows`.
-pub fn markdown(rows: &[ReachRow], reference: &str) -> String {
-    let mut s = format!(
-        "Executed on our model and on {reference} at 1 mm.\n\n| set | mode | entries | cases | \
+pub fn markdown(
+    rows: &[ReachRow],
+    reference: &str,
+    left_out: &BTreeMap<String, BTreeMap<String, usize>>,
+) -> String {
+    let mut s = format!("Executed on our model and on {reference} at 1 mm.\n\n");
+    for (set, pairs) in left_out {
+        let n: usize = pairs.values().sum();
+        let by: Vec<String> = pairs.iter().map(|(p, k)| format!("{p} {k}")).collect();
+        s.push_str(&format!(
+            "{set}: {n} drawn goals left out, their reference solution bringing the meshes of a \
+             pair the SRDF disables as \"Never\" closer than the clearance ({}).\n\n",
+            if by.is_empty() {
+                "none".to_string()
+            } else {
+                by.join(", ")
+            }
+        ));
+    }
+    s.push_str(
+        "| set | mode | entries | cases | \
          solved | collided (ours / reference) | no trajectory, by code | median ms | hand ≥ 2 mm \
          from the body: solved / cases |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- \
-         |\n"
+         |\n",
     );
     for r in rows {
         let fails: Vec<String> = r.failures.iter().map(|(k, v)| format!("{k} {v}")).collect();
@@ -387,4 +423,124 @@ pub fn reference_robot(
     }
     let config = robot::RobotConfig::from_file(&assets.join("hiro/robot.toml"))?;
     Ok(Some(Arc::new(Robot::from_parts(model, &config, acm)?)))
+}
+
+/// The raw reference meshes of the link pairs the reference's SRDF disables as "Never" although
+/// a group joint moves them apart (the chest against the upper arm and elbow, ...): MoveIt never
+/// checks them, so the reference robot's own check ([`reference_robot`]) does not either, but
+/// their meshes do meet (in 128 of 2,000 random configurations for the chest and the left upper
+/// arm, `assets/hiro/README.md`). A goal whose reference solution brings such a pair within the
+/// benchmark's clearance is not one the real robot reaches clear of itself.
+pub struct NeverPairs {
+    meshes: Vec<Option<parry3d::shape::TriMesh>>,
+    pairs: Vec<(usize, usize)>,
+}
+
+impl NeverPairs {
+    /// The meshes of `reference` (from [`reference_robot`]) read from `shared`, and its "Never"
+    /// pairs on different frames of the group; `None` without the reference files.
+    pub fn load(shared: &Path, reference: &Robot) -> Result<Option<NeverPairs>, EvalError> {
+        let models = shared.join("reference/hiro/rtmros_hironx/hironx_moveit_config");
+        let urdf = models.join("models/HiroNX.urdf");
+        if !urdf.exists() {
+            return Ok(None);
+        }
+        let model = robot::RobotModel::from_urdf_file(&urdf)?;
+        let packages =
+            robot::mesh::PackagePath::new(vec![shared.join("reference/hiro/rtmros_hironx")]);
+        let dir = urdf.parent().unwrap_or(Path::new("."));
+        let links = reference.model().links();
+        let mut meshes = Vec::with_capacity(links.len());
+        for l in links {
+            meshes.push(match model.link_id(&l.name) {
+                Ok(r) => model
+                    .mesh_triangles(r, dir, &packages)?
+                    .and_then(|t| robot::mesh::parry_trimesh(&t)),
+                Err(_) => None,
+            });
+        }
+        let chain = reference.chain();
+        let mut pairs = Vec::new();
+        for (a, b, reason) in reference.acm().entries() {
+            if reason != robot::acm::Reason::Never || a.1.is_some() || b.1.is_some() {
+                continue;
+            }
+            let (Ok(x), Ok(y)) = (
+                reference.model().link_id(&a.0),
+                reference.model().link_id(&b.0),
+            ) else {
+                continue;
+            };
+            if chain.link_frame(x) != chain.link_frame(y)
+                && meshes[x].is_some()
+                && meshes[y].is_some()
+            {
+                pairs.push((x, y));
+            }
+        }
+        Ok(Some(NeverPairs { meshes, pairs }))
+    }
+
+    /// The smallest distance (m) between the meshes of those pairs at `q`, and the pair.
+    pub fn closest(&self, reference: &Robot, q: &[f64]) -> Result<(f64, String), EvalError> {
+        let poses = reference.fk(q)?;
+        let links = reference.model().links();
+        let mut best = (f64::INFINITY, String::new());
+        for &(a, b) in &self.pairs {
+            let (Some(ma), Some(mb)) = (&self.meshes[a], &self.meshes[b]) else {
+                continue;
+            };
+            let d = parry3d::query::distance(&poses[a].cast(), ma, &poses[b].cast(), mb)
+                .map(f64::from)
+                .unwrap_or(0.0);
+            if d < best.0 {
+                best = (d, format!("{} / {}", links[a].name, links[b].name));
+            }
+        }
+        Ok(best)
+    }
+}
+
+/// How far the grasp frame backs out along its −z (the approach asked, reversed) from `q`, in
+/// 5 mm steps up to 5 cm, with every state (IK seeded with the previous one, as the planner
+/// walks an approach) and every 1 mm of joint motion between them free in `world`: the
+/// reference robot among the exact obstacles. 0 when the first step is blocked or IK loses the
+/// line (a joint jumps more than 0.2 rad).
+pub fn reference_approach(
+    robot: &Robot,
+    world: &CollisionWorld,
+    q: &[f64],
+) -> Result<f64, EvalError> {
+    const STEP: f64 = 0.005;
+    let grasp = robot.grasp_pose(q)?;
+    let mut prev = q.to_vec();
+    let mut free = 0.0;
+    for k in 1..=10 {
+        let d = STEP * f64::from(k);
+        let target = grasp * nalgebra::Translation3::new(0.0, 0.0, -d);
+        let ik = robot::ik::IkOptions {
+            max_solutions: 1,
+            attempts: 1,
+            initial: Some(prev.clone()),
+            ..robot::ik::IkOptions::default()
+        };
+        let Some(sol) = robot::ik::solve(robot, &target, &ik, None)?
+            .into_iter()
+            .next()
+        else {
+            break;
+        };
+        let jump = sol
+            .joints
+            .iter()
+            .zip(&prev)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if jump > 0.2 || !world.check_motion_with(&prev, &sol.joints, 0.001)?.valid {
+            break;
+        }
+        prev = sol.joints;
+        free = d;
+    }
+    Ok(free)
 }
