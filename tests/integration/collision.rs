@@ -512,3 +512,85 @@ fn a_refined_level_must_refine_primitives() {
         "{e}"
     );
 }
+
+#[test]
+fn a_refined_level_of_many_primitives_is_checked_part_by_part() {
+    // A plate (one 0.4 × 0.4 m box on the first level) whose refined level is a grid of 10 × 10
+    // tiles of 3 cm with 1 cm gaps: 100 primitives on one link, more than one bound holds.
+    let mut tiles = String::new();
+    let centre = |k: usize| -0.18 + 0.04 * k as f64;
+    for i in 0..10 {
+        for j in 0..10 {
+            tiles.push_str(&format!(
+                "<collision name=\"fine/t{i}_{j}\"><origin xyz=\"{} {} 0\"/><geometry><box size=\"0.03 0.03 0.02\"/></geometry></collision>\n",
+                centre(i),
+                centre(j)
+            ));
+        }
+    }
+    let urdf = format!(
+        r#"<robot name="plate">
+  <link name="base"/>
+  <link name="plate">
+    <collision name="slab"><geometry><box size="0.4 0.4 0.02"/></geometry></collision>
+    {tiles}
+  </link>
+  <link name="tip"/>
+  <joint name="j" type="revolute"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="t" type="fixed"><parent link="plate"/><child link="tip"/></joint>
+</robot>"#
+    );
+    let d = std::env::temp_dir().join(format!("aad-plate-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("plate.urdf"), &urdf).unwrap();
+    std::fs::write(d.join("plate.acm.toml"), Acm::empty().to_toml("plate")).unwrap();
+    std::fs::write(
+        d.join("robot.toml"),
+        "urdf = \"plate.urdf\"\nacm = \"plate.acm.toml\"\n\n[acceleration_limits]\nj = 1.0\n\n\
+         [group]\nname = \"g\"\njoints = [\"j\"]\ntip_link = \"tip\"\n",
+    )
+    .unwrap();
+    let robot = Arc::new(Robot::load(&d.join("robot.toml")).unwrap());
+    assert_eq!(
+        robot.refined().unwrap().collision_model().colliders().len(),
+        100
+    );
+    // A 4 mm cube at random places over the plate, at its height: in contact exactly when it
+    // overlaps a tile (places within 0.5 mm of a tile's edge are skipped).
+    let mut rng = ChaCha8Rng::seed_from_u64(64);
+    let (mut hits, mut clear) = (0, 0);
+    for _ in 0..300 {
+        use rand::Rng;
+        let (x, y) = (rng.random_range(-0.2..0.2), rng.random_range(-0.2..0.2));
+        // Distance outside the nearest tile along each axis (negative inside), less the cube's
+        // half size.
+        let gap = |v: f64| {
+            (0..10)
+                .map(|k| (v - centre(k)).abs() - 0.015)
+                .fold(f64::INFINITY, f64::min)
+                - 0.002
+        };
+        let (gx, gy) = (gap(x), gap(y));
+        if gx.abs() < 5e-4 || gy.abs() < 5e-4 {
+            continue;
+        }
+        let touches = gx < 0.0 && gy < 0.0;
+        let world = CollisionWorld::new(
+            robot.clone(),
+            &env(vec![cuboid("cube", [0.004, 0.004, 0.004], [x, y, 0.5])]),
+        )
+        .unwrap();
+        assert_eq!(
+            !world.is_valid(&[0.0]).unwrap(),
+            touches,
+            "cube at ({x:.4}, {y:.4})"
+        );
+        if touches {
+            hits += 1;
+        } else {
+            clear += 1;
+        }
+    }
+    assert!(hits > 50 && clear > 50, "{hits} on tiles, {clear} in gaps");
+}
