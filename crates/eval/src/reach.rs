@@ -90,7 +90,8 @@ pub struct ReachRow {
 }
 
 /// The hand–body distance (m) above which a case counts as clear of the body in
-/// [`ReachRow::body_clear`]: twice the planner's approach margin (obstacles grown by 1 mm).
+/// [`ReachRow::body_clear`]: 2 mm (twice the approach margin the planner had when the benchmark was
+/// written; it grows obstacles by 0.5 mm now).
 pub const BODY_SPLIT: f64 = 0.002;
 
 /// Builds the index of the first `entries` entries of the database at `db`.

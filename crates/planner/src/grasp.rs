@@ -13,7 +13,8 @@
 //!    step, so the arm stays on one branch), then keeping as few of those configurations as
 //!    possible such that joint-space interpolation between them keeps the hand within
 //!    [`GraspOptions::approach_tolerance`] of the straight line (and the grasp orientation within
-//!    [`GraspOptions::approach_angle_tolerance`]). Each approach segment is checked at
+//!    [`GraspOptions::approach_angle_tolerance`]); where those segments touch, every step of the
+//!    chain is tried instead. Each approach segment is checked at
 //!    [`GraspOptions::approach_resolution`].
 //! 3. Transit: RRT-Connect from the start to the pre-grasp configuration, then shortcutting.
 //! 4. Timing of the whole path (it stops at the pre-grasp configuration).
@@ -97,13 +98,16 @@ impl Default for GraspOptions {
             approach_step: 0.005,
             approach_tolerance: 0.001,
             approach_angle_tolerance: 1f64.to_radians(),
-            approach_resolution: 0.002,
+            approach_resolution: 0.001,
             plan: PlanOptions::default(),
             shortcut_iterations: 100,
             timing: TimingOptions::default(),
         }
     }
 }
+
+/// Iterations of each step's IK along an approach (seeded with the previous step).
+const APPROACH_IK_ITERATIONS: usize = 200;
 
 /// Why a grasp target got no trajectory.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -762,9 +766,12 @@ impl GraspPlanner {
         let mut failure = None;
         for k in 1..=steps {
             let prev = chain[k - 1].clone();
+            // Seeded with the previous step, a few more iterations than a search from afar
+            // (near a wrist singularity the strict tolerances converge slowly).
             let ik = IkOptions {
                 max_solutions: 1,
                 attempts: 1,
+                iterations: opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
                 initial: Some(prev.clone()),
                 ..opts.ik.clone()
             };
@@ -858,21 +865,31 @@ impl GraspPlanner {
             kept.push(j);
             i = j;
         }
-        let path: Vec<Vec<f64>> = kept.into_iter().map(|k| chain[k].clone()).collect();
         let mut s = self.approach.scratch();
-        for w in path.windows(2) {
-            let m = self.approach.check_motion_unchecked(
-                &w[0],
-                &w[1],
-                opts.approach_resolution,
-                &mut s,
-            );
-            stats.collision_checks += m.states_checked;
-            stats.approach_checks += m.states_checked;
-            if !m.valid {
+        let mut free = |path: &[Vec<f64>], stats: &mut GraspStats| {
+            path.windows(2).all(|w| {
+                let m = self.approach.check_motion_unchecked(
+                    &w[0],
+                    &w[1],
+                    opts.approach_resolution,
+                    &mut s,
+                );
+                stats.collision_checks += m.states_checked;
+                stats.approach_checks += m.states_checked;
+                m.valid
+            })
+        };
+        let mut path: Vec<Vec<f64>> = kept.iter().map(|&k| chain[k].clone()).collect();
+        // The simplified path may stray up to the line tolerance between its configurations; where
+        // that touches, every step of the chain (closer to the line) is tried before giving up.
+        if !free(&path, stats) {
+            let every: Vec<Vec<f64>> = chain.iter().map(|q| (*q).clone()).collect();
+            if every.len() == path.len() || !free(&every, stats) {
                 return Err("the approach collides".into());
             }
+            path = every;
         }
+        let mut s = self.approach.scratch();
         // The pre-grasp configuration also starts the transit, checked with the larger margin.
         stats.collision_checks += 1;
         if !self.transit.is_valid_unchecked(&path[0], &mut s) {
