@@ -1210,20 +1210,7 @@ impl CollisionWorld {
         ensure(cm, s, ib);
         // Each bound's primitives that reach the other bound's box (as the first level's broad
         // phase does).
-        let near = |own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
-            let mut mask: ColliderMask = 0;
-            for (k, i) in own.colliders.clone().enumerate() {
-                let hit = boxes_overlap(
-                    &s.collider_centres[i].coords,
-                    &s.collider_extents[i],
-                    &c,
-                    &e,
-                );
-                mask |= ColliderMask::from(hit) << k;
-            }
-            mask
-        };
-        let (ma, mb) = (near(ba, boxb), near(bb, boxa));
+        let (ma, mb) = (near_mask(s, ba, boxb), near_mask(s, bb, boxa));
         let mut rows = ma;
         while rows != 0 {
             let ka = rows.trailing_zeros() as usize;
@@ -1243,22 +1230,7 @@ impl CollisionWorld {
                     continue;
                 }
                 let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                // The first level's cheap exact rejection: one primitive misses the other's
-                // bounding sphere.
-                let local = |c: &RobotCollider, p: &Point3<f64>| {
-                    let in_frame =
-                        s.rot[c.frame].tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
-                    c.offset
-                        .inverse_transform_point(&Point3::from(in_frame))
-                        .coords
-                };
-                if sphere_misses_local(&a.primitive, &local(a, &s.collider_centres[j]), b.radius)
-                    || sphere_misses_local(
-                        &b.primitive,
-                        &local(b, &s.collider_centres[i]),
-                        a.radius,
-                    )
-                {
+                if spheres_rule_out(cm, s, i, j) {
                     continue;
                 }
                 let pa = s.frames[a.frame] * a.offset;
@@ -1494,20 +1466,7 @@ impl CollisionWorld {
                 ensure(cm, s, ia);
                 ensure(cm, s, ib);
                 // Colliders of each link that reach the other link's box.
-                let near = |s: &Scratch, own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)| {
-                    let mut mask: ColliderMask = 0;
-                    for (k, i) in own.colliders.clone().enumerate() {
-                        let hit = boxes_overlap(
-                            &s.collider_centres[i].coords,
-                            &s.collider_extents[i],
-                            &c,
-                            &e,
-                        );
-                        mask |= ColliderMask::from(hit) << k;
-                    }
-                    mask
-                };
-                let (ma, mb) = (near(s, ba, (cb, eb)), near(s, bb, (ca, ea)));
+                let (ma, mb) = (near_mask(s, ba, (cb, eb)), near_mask(s, bb, (ca, ea)));
                 if ma == 0 || mb == 0 {
                     continue;
                 }
@@ -1529,24 +1488,8 @@ impl CollisionWorld {
                             continue;
                         }
                         let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                        // Cheap exact rejections before parry: one primitive misses the other's
-                        // bounding sphere.
-                        let local = |s: &Scratch, c: &RobotCollider, p: &Point3<f64>| {
-                            let in_frame = s.rot[c.frame]
-                                .tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
-                            c.offset
-                                .inverse_transform_point(&Point3::from(in_frame))
-                                .coords
-                        };
-                        if sphere_misses_local(
-                            &a.primitive,
-                            &local(s, a, &s.collider_centres[j]),
-                            b.radius,
-                        ) || sphere_misses_local(
-                            &b.primitive,
-                            &local(s, b, &s.collider_centres[i]),
-                            a.radius,
-                        ) {
+                        // Cheap exact rejections before parry.
+                        if spheres_rule_out(cm, s, i, j) {
                             continue;
                         }
                         let pa = s.frames[a.frame] * a.offset;
@@ -2045,6 +1988,36 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
 
 /// Places the colliders of link bound `b` (world centres and box half-extents) for the current
 /// check, at most once per check (`s.stamp`).
+/// One bit per collider of `own` (its colliders' world boxes current in `s`) whose box meets the
+/// world box `(c, e)` (centre, half-extents).
+fn near_mask(s: &Scratch, own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)) -> ColliderMask {
+    let mut mask: ColliderMask = 0;
+    for (k, i) in own.colliders.clone().enumerate() {
+        let hit = boxes_overlap(
+            &s.collider_centres[i].coords,
+            &s.collider_extents[i],
+            &c,
+            &e,
+        );
+        mask |= ColliderMask::from(hit) << k;
+    }
+    mask
+}
+
+/// Whether colliders `i` and `j` of `cm` (centres current in `s`) are apart by the cheap exact
+/// test: one primitive misses the other's bounding sphere.
+fn spheres_rule_out(cm: &CollisionModel, s: &Scratch, i: usize, j: usize) -> bool {
+    let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+    let local = |c: &RobotCollider, p: &Point3<f64>| {
+        let in_frame = s.rot[c.frame].tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
+        c.offset
+            .inverse_transform_point(&Point3::from(in_frame))
+            .coords
+    };
+    sphere_misses_local(&a.primitive, &local(a, &s.collider_centres[j]), b.radius)
+        || sphere_misses_local(&b.primitive, &local(b, &s.collider_centres[i]), a.radius)
+}
+
 fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
     if s.link_stamp[b] != s.stamp {
         s.link_stamp[b] = s.stamp;
