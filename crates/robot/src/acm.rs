@@ -361,6 +361,27 @@ impl Acm {
         let mut poses = vec![Iso::identity(); links.len()];
         let mut world: Vec<Vec<(Iso, Point3<f64>)>> =
             cols.iter().map(|c| Vec::with_capacity(c.len())).collect();
+        // Each link's bounding sphere in its frame (about the mean of its primitives' centres):
+        // a link pair whose spheres are apart has no primitive pair in contact in that sample.
+        let link_spheres: Vec<(Point3<f64>, f64)> = cols
+            .iter()
+            .map(|c| {
+                if c.is_empty() {
+                    return (Point3::origin(), 0.0);
+                }
+                let centre = c
+                    .iter()
+                    .map(|x| x.origin.translation.vector)
+                    .sum::<nalgebra::Vector3<f64>>()
+                    / c.len() as f64;
+                let r = c
+                    .iter()
+                    .map(|x| (x.origin.translation.vector - centre).norm() + x.radius)
+                    .fold(0.0, f64::max);
+                (Point3::from(centre), r)
+            })
+            .collect();
+        let mut near_b: Vec<usize> = Vec::new();
         for _ in 0..samples {
             for (v, &j) in vars.iter_mut().zip(model.variables()) {
                 let l = model.joints()[j].limits;
@@ -384,12 +405,26 @@ impl Acm {
                 }
             }
             for (ci, &(a, b)) in candidates.iter().enumerate() {
+                let ((ca, ra), (cb, rb)) = (link_spheres[a], link_spheres[b]);
+                if ((poses[a] * ca) - (poses[b] * cb)).norm() > ra + rb {
+                    continue;
+                }
                 let nb = cols[b].len();
                 hits.clear();
                 hits.resize(cols[a].len() * nb, false);
                 let mut any = false;
+                // Only the primitives that reach the other link's sphere.
+                let (wa, wb) = (poses[a] * ca, poses[b] * cb);
+                near_b.clear();
+                near_b.extend(
+                    (0..nb).filter(|&ib| (world[b][ib].1 - wa).norm() <= ra + cols[b][ib].radius),
+                );
                 for (ia, (ca, (pa, ctr_a))) in cols[a].iter().zip(&world[a]).enumerate() {
-                    for (ib, (cb, (pb, ctr_b))) in cols[b].iter().zip(&world[b]).enumerate() {
+                    if (ctr_a - wb).norm() > rb + ca.radius {
+                        continue;
+                    }
+                    for &ib in &near_b {
+                        let (cb, (pb, ctr_b)) = (&cols[b][ib], &world[b][ib]);
                         let hit = (ctr_a - ctr_b).norm() <= ca.radius + cb.radius
                             && parry3d::query::intersection_test(
                                 &to_parry(pa),
