@@ -244,7 +244,10 @@ impl Acm {
     /// from the first level's, and a link pair allowed on one level is allowed on both (the
     /// first level's reason kept) — a pair the check skips on either level can never be
     /// confirmed by both. Refined primitive pairs never seen colliding stay checked (they
-    /// would be most of the matrix). The report is the first level's.
+    /// would be most of the matrix). A refined-level "always" entry that names a first-level
+    /// primitive of a link without a refined level (that link's primitives are the same on both
+    /// levels) allows that primitive on the first level too: the refined level could never
+    /// confirm a contact through it. The report is the first level's.
     pub fn generate(model: &RobotModel, samples: usize, seed: u64) -> Result<(Acm, AcmReport)> {
         let (mut acm, report) = Self::generate_level(model, samples, seed)?;
         if let Some(view) = model.refined_view() {

@@ -1063,7 +1063,9 @@ impl CollisionWorld {
         if self.static_blocked {
             return false;
         }
-        let (Some(fine), Some(mut rs)) = (&self.refined, s.refined.take()) else {
+        let (Some(fine), Some(mut rs)) =
+            (&self.refined, self.refined.as_ref().and(s.refined.take()))
+        else {
             let mut hit = false;
             self.visit_collisions(q, s, self_pairs, |_, _, _, _| {
                 hit = true;
@@ -1094,7 +1096,7 @@ impl CollisionWorld {
                 rs.rot.copy_from_slice(&sc.rot);
                 rs.stamp = rs.stamp.wrapping_add(1);
                 if rs.stamp == 0 {
-                    rs.link_stamp.fill(u32::MAX);
+                    rs.link_stamp.fill(0);
                     rs.stamp = 1;
                 }
                 synced = true;
@@ -1373,7 +1375,7 @@ impl CollisionWorld {
         // Collider centres are computed per link, at most once per check.
         s.stamp = s.stamp.wrapping_add(1);
         if s.stamp == 0 {
-            s.link_stamp.fill(u32::MAX);
+            s.link_stamp.fill(0);
             s.stamp = 1;
         }
         // Environment first: it is the common cause of an invalid state while planning.
