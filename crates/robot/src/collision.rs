@@ -332,11 +332,21 @@ impl CollisionModel {
         // thousands of them).
         type Parts<'a> = Vec<(Option<&'a str>, Option<&'a str>)>;
         let mut by_links: std::collections::HashMap<(usize, usize), Parts> = Default::default();
+        // Entries naming a primitive this model does not have (the other level's) match nothing.
+        let parts: std::collections::HashSet<(usize, &str)> = colliders
+            .iter()
+            .filter_map(|c| Some((c.link, c.part.as_deref()?)))
+            .collect();
         for (a, b, _) in acm.entries() {
             let (Ok(x), Ok(y)) = (model.link_id(&a.0), model.link_id(&b.0)) else {
                 continue;
             };
             let (pa, pb) = (a.1.as_deref(), b.1.as_deref());
+            if pa.is_some_and(|p| !parts.contains(&(x, p)))
+                || pb.is_some_and(|p| !parts.contains(&(y, p)))
+            {
+                continue;
+            }
             by_links.entry((x, y)).or_default().push((pa, pb));
             by_links.entry((y, x)).or_default().push((pb, pa));
         }
@@ -627,7 +637,9 @@ impl CollisionModel {
     pub(crate) fn check_rigid_pairs(&self, robot: &Robot) -> Result<()> {
         for &[i, j] in &self.rigid_pairs {
             let (a, b) = (&self.colliders[i as usize], &self.colliders[j as usize]);
-            if intersects(&a.offset, &a.shape, &b.offset, &b.shape) {
+            // Bounding spheres apart: apart (most pairs of a refined level).
+            let gap = (a.offset.translation.vector - b.offset.translation.vector).norm();
+            if gap <= a.radius + b.radius && intersects(&a.offset, &a.shape, &b.offset, &b.shape) {
                 let links = robot.model().links();
                 let label = |c: &RobotCollider| match &c.part {
                     Some(p) => format!("{} ({p})", links[c.link].name),
