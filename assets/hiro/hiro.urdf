@@ -449,56 +449,56 @@
       <geometry><cylinder radius="0.0368" length="0.0781"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="0.07515 0.00755 0.52405" rpy="0 0 0"/>
-      <geometry><box size="0.0065 0.1575 0.0089"/></geometry>
+      <origin xyz="0.0615 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.0476 0.025"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="0.06865 0 0.26385" rpy="0 0 0"/>
-      <geometry><box size="0.0083 0.0788 0.0037"/></geometry>
+      <origin xyz="0.0054 -0.1352 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.1042 0.0144"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="0.0574 0 0.54475" rpy="0 0 0"/>
-      <geometry><box size="0.0254 0.1448 0.0039"/></geometry>
+      <origin xyz="-0.0954 0.0924 0.35705" rpy="0 0 0"/>
+      <geometry><box size="0.041 0.0108 0.0013"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0.0657 0 0.35125" rpy="0 0 0"/>
-      <geometry><box size="0.0054 0.0598 0.0129"/></geometry>
+      <origin xyz="0.059 0.05595 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0161 0.0129"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.12725 0 0.3702" rpy="0 0 0"/>
-      <geometry><box size="0.1047 0.2082 0.0196"/></geometry>
+      <origin xyz="0.0772 0 0.5148" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.1816 0.0434"/></geometry>
     </collision>
     <collision name="fine/part7">
       <origin xyz="-0.0049 -0.001 0.34075" rpy="0 0 0"/>
       <geometry><box size="0.0152 0.0152 0.0085"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="-0.09275 0 0.29395" rpy="0 0 0"/>
-      <geometry><box size="0.0357 0.1526 0.0093"/></geometry>
+      <origin xyz="-0.0753 0 0.52295" rpy="0 0 0"/>
+      <geometry><box size="0.083 0.2298 0.0597"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="0.00595 0.17425 0.52725" rpy="0 0 0"/>
-      <geometry><box size="0.0523 0.0261 0.0057"/></geometry>
+      <origin xyz="0.06865 0 0.26385" rpy="0 0 0"/>
+      <geometry><box size="0.0083 0.0788 0.0037"/></geometry>
     </collision>
     <collision name="fine/part10">
       <origin xyz="0.0054 0 0.54635" rpy="0 0 0"/>
       <geometry><box size="0.0788 0.2134 0.0153"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="0.0423 -0.1409 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.079 0.0314"/></geometry>
+      <origin xyz="0.0054 0.1352 0.5316" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.1042 0.0144"/></geometry>
     </collision>
     <collision name="fine/part12">
-      <origin xyz="-0.11515 0.06075 0.26885" rpy="0 0 0"/>
-      <geometry><box size="0.0025 0.0015 0.0055"/></geometry>
+      <origin xyz="0.0711 0.0924 0.4244" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0074 0.045"/></geometry>
     </collision>
     <collision name="fine/part13">
-      <origin xyz="0.0061 0.21225 0.51195" rpy="0 0 0"/>
-      <geometry><box size="0.0536 0.0097 0.0063"/></geometry>
+      <origin xyz="0.0776 0.05885 0.42345" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0021 0.0469"/></geometry>
     </collision>
     <collision name="fine/part14">
-      <origin xyz="0.08265 0 0.48865" rpy="0 0 0"/>
-      <geometry><box size="0.0019 0.0796 0.0039"/></geometry>
+      <origin xyz="-0.1196 0.0526 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0024 0.0032"/></geometry>
     </collision>
     <collision name="fine/part15">
       <origin xyz="-0.0049 -0.001 0.34825" rpy="0 0 0"/>
@@ -509,960 +509,1236 @@
       <geometry><box size="0.0231 0.077 0.0083"/></geometry>
     </collision>
     <collision name="fine/part17">
+      <origin xyz="-0.125 0 0.29275" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1124 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part18">
       <origin xyz="0.05785 0.10105 0.42675" rpy="0 0 0"/>
       <geometry><box size="0.0259 0.0101 0.0403"/></geometry>
     </collision>
-    <collision name="fine/part18">
-      <origin xyz="0.0737 0 0.53255" rpy="0 0 0"/>
-      <geometry><box size="0.0084 0.173 0.0083"/></geometry>
-    </collision>
     <collision name="fine/part19">
-      <origin xyz="0.00585 0.20035 0.5191" rpy="0 0 0"/>
-      <geometry><box size="0.0499 0.0125 0.007"/></geometry>
+      <origin xyz="0.06985 0 0.3271" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.04 0.0338"/></geometry>
     </collision>
     <collision name="fine/part20">
-      <origin xyz="-0.11305 0 0.29275" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.141 0.0117"/></geometry>
+      <origin xyz="-0.14885 0 0.52235" rpy="0 0 0"/>
+      <geometry><box size="0.0645 0.2112 0.0585"/></geometry>
     </collision>
     <collision name="fine/part21">
-      <origin xyz="-0.06495 0 0.5496" rpy="0 0 0"/>
-      <geometry><box size="0.0623 0.1996 0.0064"/></geometry>
+      <origin xyz="0.0054 0.16205 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.1213 0.0314"/></geometry>
     </collision>
     <collision name="fine/part22">
-      <origin xyz="0.03985 0.10655 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.0099 0.0469 0.0144"/></geometry>
+      <origin xyz="0.0054 -0.16205 0.5088" rpy="0 0 0"/>
+      <geometry><box size="0.0788 0.1213 0.0314"/></geometry>
     </collision>
     <collision name="fine/part23">
       <origin xyz="-0.1528 0 0.46995" rpy="0 0 0"/>
       <geometry><box size="0.068 0.2082 0.0465"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="0.0423 0.1409 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.079 0.0314"/></geometry>
+      <origin xyz="-0.1241 0 0.4134" rpy="0 0 0"/>
+      <geometry><box size="0.115 0.2126 0.067"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="-0.02335 0.10405 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.1911 0.0253 0.0465"/></geometry>
+      <origin xyz="-0.10595 0 0.36105" rpy="0 0 0"/>
+      <geometry><box size="0.0621 0.2066 0.0013"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.09505 0 0.33045" rpy="0 0 0"/>
-      <geometry><box size="0.0403 0.1696 0.0291"/></geometry>
-    </collision>
-    <collision name="fine/part27">
-      <origin xyz="-0.1198 0.0526 0.2644" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0066 0.0022"/></geometry>
-    </collision>
-    <collision name="fine/part28">
-      <origin xyz="-0.125 0 0.29215" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.1124 0.0129"/></geometry>
-    </collision>
-    <collision name="fine/part29">
-      <origin xyz="0.0798 0 0.4266" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.1104 0.0406"/></geometry>
-    </collision>
-    <collision name="fine/part30">
-      <origin xyz="-0.15825 0.0984 0.40815" rpy="0 0 0"/>
-      <geometry><box size="0.0397 0.0098 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part31">
-      <origin xyz="-0.1197 0 0.3374" rpy="0 0 0"/>
-      <geometry><box size="0.0094 0.1564 0.0152"/></geometry>
-    </collision>
-    <collision name="fine/part32">
-      <origin xyz="-0.15795 0.08295 0.38935" rpy="0 0 0"/>
-      <geometry><box size="0.0391 0.0409 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part33">
-      <origin xyz="0.0756 0.05355 0.3869" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0073 0.0024"/></geometry>
-    </collision>
-    <collision name="fine/part34">
-      <origin xyz="0.03555 0.1377 0.51955" rpy="0 0 0"/>
-      <geometry><box size="0.0087 0.0582 0.0099"/></geometry>
-    </collision>
-    <collision name="fine/part35">
-      <origin xyz="-0.1219 0.05115 0.26875" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.0025 0.0057"/></geometry>
-    </collision>
-    <collision name="fine/part36">
-      <origin xyz="-0.08525 0.0694 0.26785" rpy="0 0 0"/>
-      <geometry><box size="0.0207 0.0022 0.0075"/></geometry>
-    </collision>
-    <collision name="fine/part37">
-      <origin xyz="0.0771 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.0046 0.1784 0.0465"/></geometry>
-    </collision>
-    <collision name="fine/part38">
-      <origin xyz="0.0669 0 0.33255" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0574 0.0249"/></geometry>
-    </collision>
-    <collision name="fine/part39">
-      <origin xyz="0.00535 0.1805 0.5098" rpy="0 0 0"/>
-      <geometry><box size="0.0691 0.0276 0.0294"/></geometry>
-    </collision>
-    <collision name="fine/part40">
-      <origin xyz="0.0794 0 0.50635" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.1282 0.0265"/></geometry>
-    </collision>
-    <collision name="fine/part41">
-      <origin xyz="0.0364 -0.1616 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.007 0.106 0.0314"/></geometry>
-    </collision>
-    <collision name="fine/part42">
-      <origin xyz="0.0774 -0.0093 0.39955" rpy="0 0 0"/>
-      <geometry><box size="0.0046 0.1186 0.0139"/></geometry>
-    </collision>
-    <collision name="fine/part43">
-      <origin xyz="0.07305 -0.08305 0.5108" rpy="0 0 0"/>
-      <geometry><box size="0.0101 0.0241 0.0354"/></geometry>
-    </collision>
-    <collision name="fine/part44">
-      <origin xyz="-0.0753 0.1093 0.5062" rpy="0 0 0"/>
-      <geometry><box size="0.083 0.0112 0.0262"/></geometry>
-    </collision>
-    <collision name="fine/part45">
-      <origin xyz="0.0584 0.0929 0.5108" rpy="0 0 0"/>
-      <geometry><box size="0.0274 0.0418 0.0354"/></geometry>
-    </collision>
-    <collision name="fine/part46">
-      <origin xyz="-0.16 0 0.4322" rpy="0 0 0"/>
-      <geometry><box size="0.0432 0.2066 0.0294"/></geometry>
-    </collision>
-    <collision name="fine/part47">
-      <origin xyz="-0.10255 0.10435 0.4134" rpy="0 0 0"/>
-      <geometry><box size="0.0719 0.0039 0.067"/></geometry>
-    </collision>
-    <collision name="fine/part48">
-      <origin xyz="0.0768 0.05795 0.40065" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0039 0.0117"/></geometry>
-    </collision>
-    <collision name="fine/part49">
-      <origin xyz="-0.06495 0.10215 0.5328" rpy="0 0 0"/>
-      <geometry><box size="0.0623 0.0097 0.0274"/></geometry>
-    </collision>
-    <collision name="fine/part50">
-      <origin xyz="-0.0753 -0.1093 0.5062" rpy="0 0 0"/>
-      <geometry><box size="0.083 0.0112 0.0262"/></geometry>
-    </collision>
-    <collision name="fine/part51">
-      <origin xyz="0.0587 -0.1044 0.5108" rpy="0 0 0"/>
-      <geometry><box size="0.028 0.0188 0.0354"/></geometry>
-    </collision>
-    <collision name="fine/part52">
-      <origin xyz="0.06915 0 0.33255" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0404 0.0249"/></geometry>
-    </collision>
-    <collision name="fine/part53">
-      <origin xyz="-0.10635 0 0.5355" rpy="0 0 0"/>
-      <geometry><box size="0.0209 0.2118 0.0328"/></geometry>
-    </collision>
-    <collision name="fine/part54">
-      <origin xyz="0.006 0.15425 0.52845" rpy="0 0 0"/>
-      <geometry><box size="0.055 0.0141 0.0081"/></geometry>
-    </collision>
-    <collision name="fine/part55">
-      <origin xyz="-0.1169 0.06205 0.27735" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0025 0.0087"/></geometry>
-    </collision>
-    <collision name="fine/part56">
-      <origin xyz="-0.12545 0 0.2757" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.097 0.0086"/></geometry>
-    </collision>
-    <collision name="fine/part57">
-      <origin xyz="0.03985 -0.1066 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.0099 0.047 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part58">
-      <origin xyz="-0.12615 0 0.30435" rpy="0 0 0"/>
-      <geometry><box size="0.0037 0.119 0.0117"/></geometry>
-    </collision>
-    <collision name="fine/part59">
-      <origin xyz="0.06125 0 0.242" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0496 0.025"/></geometry>
-    </collision>
-    <collision name="fine/part60">
-      <origin xyz="-0.0113 -0.1038 0.41745" rpy="0 0 0"/>
-      <geometry><box size="0.1108 0.012 0.0589"/></geometry>
-    </collision>
-    <collision name="fine/part61">
-      <origin xyz="0.06975 0.0771 0.38825" rpy="0 0 0"/>
-      <geometry><box size="0.0037 0.0122 0.0079"/></geometry>
-    </collision>
-    <collision name="fine/part62">
-      <origin xyz="-0.09125 0 0.30725" rpy="0 0 0"/>
-      <geometry><box size="0.0327 0.1594 0.0175"/></geometry>
-    </collision>
-    <collision name="fine/part63">
-      <origin xyz="-0.0883 0 0.27485" rpy="0 0 0"/>
-      <geometry><box size="0.0268 0.1438 0.0069"/></geometry>
-    </collision>
-    <collision name="fine/part64">
-      <origin xyz="-0.01085 0.1029 0.41365" rpy="0 0 0"/>
-      <geometry><box size="0.1117 0.0138 0.0665"/></geometry>
-    </collision>
-    <collision name="fine/part65">
-      <origin xyz="0.0568 0.0896 0.4047" rpy="0 0 0"/>
-      <geometry><box size="0.0248 0.013 0.0428"/></geometry>
-    </collision>
-    <collision name="fine/part66">
-      <origin xyz="-0.1149 -0.0122 0.35125" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.1712 0.0129"/></geometry>
-    </collision>
-    <collision name="fine/part67">
-      <origin xyz="0.06025 0 0.3184" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.1212 0.0532"/></geometry>
-    </collision>
-    <collision name="fine/part68">
-      <origin xyz="-0.06495 -0.10215 0.5328" rpy="0 0 0"/>
-      <geometry><box size="0.0623 0.0097 0.0274"/></geometry>
-    </collision>
-    <collision name="fine/part69">
-      <origin xyz="0.0766 0.069 0.4283" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.0044 0.0372"/></geometry>
-    </collision>
-    <collision name="fine/part70">
-      <origin xyz="0.07165 0.0547 0.37835" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0158 0.0033"/></geometry>
-    </collision>
-    <collision name="fine/part71">
-      <origin xyz="-0.1793 0 0.40815" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.19 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part72">
-      <origin xyz="-0.1246 0.0392 0.26975" rpy="0 0 0"/>
-      <geometry><box size="0.0006 0.0054 0.0037"/></geometry>
-    </collision>
-    <collision name="fine/part73">
-      <origin xyz="0.0005 -0.1387 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.069 0.0666 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part74">
-      <origin xyz="0.07155 0.0771 0.399" rpy="0 0 0"/>
-      <geometry><box size="0.0057 0.0122 0.0138"/></geometry>
-    </collision>
-    <collision name="fine/part75">
-      <origin xyz="-0.126 0 0.28285" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.1032 0.0059"/></geometry>
-    </collision>
-    <collision name="fine/part76">
-      <origin xyz="0.07685 0.07565 0.43645" rpy="0 0 0"/>
-      <geometry><box size="0.0023 0.0093 0.0209"/></geometry>
-    </collision>
-    <collision name="fine/part77">
-      <origin xyz="-0.1177 0 0.3058" rpy="0 0 0"/>
-      <geometry><box size="0.0054 0.1428 0.0146"/></geometry>
-    </collision>
-    <collision name="fine/part78">
-      <origin xyz="-0.13105 0.0547 0.3343" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.0074 0.0214"/></geometry>
-    </collision>
-    <collision name="fine/part79">
-      <origin xyz="-0.01085 -0.1645 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.0463 0.1164 0.0314"/></geometry>
-    </collision>
-    <collision name="fine/part80">
-      <origin xyz="-0.08735 0 0.26335" rpy="0 0 0"/>
-      <geometry><box size="0.0267 0.1382 0.0019"/></geometry>
-    </collision>
-    <collision name="fine/part81">
-      <origin xyz="-0.01075 -0.10025 0.3823" rpy="0 0 0"/>
-      <geometry><box size="0.1119 0.0137 0.0038"/></geometry>
-    </collision>
-    <collision name="fine/part82">
-      <origin xyz="-0.15825 -0.0984 0.40815" rpy="0 0 0"/>
-      <geometry><box size="0.0397 0.0098 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part83">
-      <origin xyz="-0.11305 0 0.27655" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.1324 0.0103"/></geometry>
-    </collision>
-    <collision name="fine/part84">
-      <origin xyz="0.06995 0.08655 0.3991" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0069 0.01"/></geometry>
-    </collision>
-    <collision name="fine/part85">
-      <origin xyz="-0.1198 0.05385 0.26845" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0079 0.0063"/></geometry>
-    </collision>
-    <collision name="fine/part86">
-      <origin xyz="-0.12245 0.047 0.2647" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0064 0.0026"/></geometry>
-    </collision>
-    <collision name="fine/part87">
-      <origin xyz="0.02255 -0.16875 0.5088" rpy="0 0 0"/>
-      <geometry><box size="0.0209 0.1071 0.0314"/></geometry>
-    </collision>
-    <collision name="fine/part88">
-      <origin xyz="0.07225 0.06545 0.396" rpy="0 0 0"/>
-      <geometry><box size="0.0049 0.0115 0.024"/></geometry>
-    </collision>
-    <collision name="fine/part89">
-      <origin xyz="-0.1214 0 0.27485" rpy="0 0 0"/>
-      <geometry><box size="0.0056 0.1184 0.0069"/></geometry>
-    </collision>
-    <collision name="fine/part90">
-      <origin xyz="0.06835 -0.0242 0.30905" rpy="0 0 0"/>
-      <geometry><box size="0.0013 0.0072 0.0201"/></geometry>
-    </collision>
-    <collision name="fine/part91">
-      <origin xyz="0.0712 0 0.38205" rpy="0 0 0"/>
-      <geometry><box size="0.004 0.1422 0.0043"/></geometry>
-    </collision>
-    <collision name="fine/part92">
-      <origin xyz="-0.00795 0 0.242" rpy="0 0 0"/>
-      <geometry><box size="0.1117 0.1276 0.025"/></geometry>
-    </collision>
-    <collision name="fine/part93">
-      <origin xyz="0.0702 0.0062 0.2929" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.0538 0.0546"/></geometry>
-    </collision>
-    <collision name="fine/part94">
-      <origin xyz="-0.1039 0 0.26385" rpy="0 0 0"/>
-      <geometry><box size="0.003 0.1318 0.0017"/></geometry>
-    </collision>
-    <collision name="fine/part95">
-      <origin xyz="-0.1269 0 0.33515" rpy="0 0 0"/>
-      <geometry><box size="0.0052 0.1402 0.0197"/></geometry>
-    </collision>
-    <collision name="fine/part96">
-      <origin xyz="-0.0894 0 0.28015" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.1454 0.0039"/></geometry>
-    </collision>
-    <collision name="fine/part97">
-      <origin xyz="-0.0077 -0.09885 0.38605" rpy="0 0 0"/>
-      <geometry><box size="0.118 0.0169 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part98">
-      <origin xyz="-0.10255 -0.10435 0.4134" rpy="0 0 0"/>
-      <geometry><box size="0.0719 0.0039 0.067"/></geometry>
-    </collision>
-    <collision name="fine/part99">
-      <origin xyz="0.00295 0.13975 0.50395" rpy="0 0 0"/>
-      <geometry><box size="0.0739 0.0541 0.0217"/></geometry>
-    </collision>
-    <collision name="fine/part100">
-      <origin xyz="0.07535 0.06195 0.39325" rpy="0 0 0"/>
-      <geometry><box size="0.0015 0.0045 0.0073"/></geometry>
-    </collision>
-    <collision name="fine/part101">
-      <origin xyz="0.0738 -0.00785 0.37355" rpy="0 0 0"/>
-      <geometry><box size="0.007 0.1095 0.0129"/></geometry>
-    </collision>
-    <collision name="fine/part102">
-      <origin xyz="0.0761 0.0466 0.38605" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.0068 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part103">
-      <origin xyz="0.0632 -0.0155 0.38605" rpy="0 0 0"/>
-      <geometry><box size="0.024 0.1508 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part104">
-      <origin xyz="0.0805 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0916 0.0465"/></geometry>
-    </collision>
-    <collision name="fine/part105">
-      <origin xyz="-0.1321 0 0.29305" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0548 0.0111"/></geometry>
-    </collision>
-    <collision name="fine/part106">
-      <origin xyz="0.06135 -0.02315 0.4266" rpy="0 0 0"/>
-      <geometry><box size="0.0347 0.1661 0.0406"/></geometry>
-    </collision>
-    <collision name="fine/part107">
-      <origin xyz="0.0734 0.0771 0.4263" rpy="0 0 0"/>
-      <geometry><box size="0.0048 0.0122 0.0412"/></geometry>
-    </collision>
-    <collision name="fine/part108">
-      <origin xyz="-0.1172 0 0.2959" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.1352 0.0054"/></geometry>
-    </collision>
-    <collision name="fine/part109">
-      <origin xyz="0.0596 -0.07775 0.39725" rpy="0 0 0"/>
-      <geometry><box size="0.0312 0.0425 0.0185"/></geometry>
-    </collision>
-    <collision name="fine/part110">
-      <origin xyz="0.0736 0.08705 0.4304" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0079 0.033"/></geometry>
-    </collision>
-    <collision name="fine/part111">
-      <origin xyz="-0.1047 0 0.2757" rpy="0 0 0"/>
-      <geometry><box size="0.0062 0.1394 0.0052"/></geometry>
-    </collision>
-    <collision name="fine/part112">
-      <origin xyz="-0.11555 0.01495 0.2643" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.0899 0.0022"/></geometry>
-    </collision>
-    <collision name="fine/part113">
-      <origin xyz="0.07725 0.0633 0.4278" rpy="0 0 0"/>
-      <geometry><box size="0.0025 0.0072 0.0382"/></geometry>
-    </collision>
-    <collision name="fine/part114">
-      <origin xyz="0.07675 0.053 0.39725" rpy="0 0 0"/>
-      <geometry><box size="0.0031 0.0064 0.0185"/></geometry>
-    </collision>
-    <collision name="fine/part115">
-      <origin xyz="-0.1177 0 0.31805" rpy="0 0 0"/>
-      <geometry><box size="0.0054 0.1474 0.0101"/></geometry>
-    </collision>
-    <collision name="fine/part116">
       <origin xyz="-0.10245 0 0.35905" rpy="0 0 0"/>
       <geometry><box size="0.0551 0.2048 0.0029"/></geometry>
     </collision>
-    <collision name="fine/part117">
-      <origin xyz="-0.12795 0 0.2757" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0616 0.0086"/></geometry>
+    <collision name="fine/part27">
+      <origin xyz="-0.13105 0.0547 0.3343" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0074 0.0214"/></geometry>
     </collision>
-    <collision name="fine/part118">
-      <origin xyz="-0.0887 -0.0681 0.26785" rpy="0 0 0"/>
-      <geometry><box size="0.0276 0.0048 0.0075"/></geometry>
+    <collision name="fine/part28">
+      <origin xyz="-0.02335 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.1911 0.2334 0.0465"/></geometry>
     </collision>
-    <collision name="fine/part119">
-      <origin xyz="-0.12055 0 0.2808" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.1216 0.0052"/></geometry>
+    <collision name="fine/part29">
+      <origin xyz="-0.00395 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.1197 0.1276 0.025"/></geometry>
     </collision>
-    <collision name="fine/part120">
-      <origin xyz="0.08265 0 0.4681" rpy="0 0 0"/>
-      <geometry><box size="0.0019 0.0794 0.0048"/></geometry>
+    <collision name="fine/part30">
+      <origin xyz="-0.1149 -0.0122 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.1712 0.0129"/></geometry>
     </collision>
-    <collision name="fine/part121">
-      <origin xyz="-0.1047 0.06515 0.2653" rpy="0 0 0"/>
-      <geometry><box size="0.0046 0.0023 0.0014"/></geometry>
-    </collision>
-    <collision name="fine/part122">
-      <origin xyz="0.06105 0 0.35125" rpy="0 0 0"/>
-      <geometry><box size="0.0043 0.128 0.0129"/></geometry>
-    </collision>
-    <collision name="fine/part123">
-      <origin xyz="0.05925 0 0.5398" rpy="0 0 0"/>
-      <geometry><box size="0.0291 0.1746 0.0064"/></geometry>
-    </collision>
-    <collision name="fine/part124">
-      <origin xyz="0.0737 0.0545 0.38295" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0074 0.0025"/></geometry>
-    </collision>
-    <collision name="fine/part125">
-      <origin xyz="-0.14595 0.09685 0.54535" rpy="0 0 0"/>
-      <geometry><box size="0.0587 0.0091 0.0071"/></geometry>
-    </collision>
-    <collision name="fine/part126">
-      <origin xyz="-0.13515 -0.00365 0.32755" rpy="0 0 0"/>
-      <geometry><box size="0.0115 0.1095 0.0349"/></geometry>
-    </collision>
-    <collision name="fine/part127">
-      <origin xyz="0.06255 0 0.3104" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0928 0.0692"/></geometry>
-    </collision>
-    <collision name="fine/part128">
-      <origin xyz="-0.0976 0.06935 0.26845" rpy="0 0 0"/>
-      <geometry><box size="0.0042 0.0015 0.0063"/></geometry>
-    </collision>
-    <collision name="fine/part129">
-      <origin xyz="0.05325 0 0.242" rpy="0 0 0"/>
-      <geometry><box size="0.0111 0.0844 0.025"/></geometry>
-    </collision>
-    <collision name="fine/part130">
-      <origin xyz="-0.1229 -0.0426 0.26875" rpy="0 0 0"/>
-      <geometry><box size="0.003 0.0196 0.0057"/></geometry>
-    </collision>
-    <collision name="fine/part131">
-      <origin xyz="0.0005 0.12635 0.5316" rpy="0 0 0"/>
-      <geometry><box size="0.069 0.0419 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part132">
-      <origin xyz="0.077 -0.00505 0.39035" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.1101 0.0047"/></geometry>
-    </collision>
-    <collision name="fine/part133">
-      <origin xyz="-0.1047 0.06545 0.26665" rpy="0 0 0"/>
-      <geometry><box size="0.0046 0.0023 0.0015"/></geometry>
-    </collision>
-    <collision name="fine/part134">
-      <origin xyz="-0.09275 0 0.2836" rpy="0 0 0"/>
-      <geometry><box size="0.0357 0.1468 0.0032"/></geometry>
-    </collision>
-    <collision name="fine/part135">
-      <origin xyz="-0.0234 0.1422 0.51955" rpy="0 0 0"/>
-      <geometry><box size="0.0084 0.0492 0.0099"/></geometry>
-    </collision>
-    <collision name="fine/part136">
-      <origin xyz="-0.1269 0 0.31775" rpy="0 0 0"/>
-      <geometry><box size="0.0052 0.129 0.0153"/></geometry>
-    </collision>
-    <collision name="fine/part137">
-      <origin xyz="-0.10155 0 0.2636" rpy="0 0 0"/>
-      <geometry><box size="0.0019 0.133 0.0014"/></geometry>
-    </collision>
-    <collision name="fine/part138">
-      <origin xyz="-0.1223 0 0.3058" rpy="0 0 0"/>
-      <geometry><box size="0.0042 0.1334 0.0146"/></geometry>
-    </collision>
-    <collision name="fine/part139">
-      <origin xyz="0.06565 0 0.2929" rpy="0 0 0"/>
-      <geometry><box size="0.0045 0.0842 0.0546"/></geometry>
-    </collision>
-    <collision name="fine/part140">
-      <origin xyz="0.0572 0.0841 0.53255" rpy="0 0 0"/>
-      <geometry><box size="0.025 0.0266 0.0083"/></geometry>
-    </collision>
-    <collision name="fine/part141">
-      <origin xyz="-0.1788 0 0.38935" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.1898 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part142">
-      <origin xyz="-0.1197 0 0.3264" rpy="0 0 0"/>
-      <geometry><box size="0.0094 0.1504 0.007"/></geometry>
-    </collision>
-    <collision name="fine/part143">
-      <origin xyz="0.0633 0 0.35975" rpy="0 0 0"/>
-      <geometry><box size="0.0088 0.1304 0.0043"/></geometry>
-    </collision>
-    <collision name="fine/part144">
-      <origin xyz="0.08335 0 0.4806" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.086 0.0124"/></geometry>
-    </collision>
-    <collision name="fine/part145">
-      <origin xyz="-0.1037 0 0.2694" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.1354 0.0044"/></geometry>
-    </collision>
-    <collision name="fine/part146">
-      <origin xyz="0.07565 -0.0036 0.38205" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.1092 0.0043"/></geometry>
-    </collision>
-    <collision name="fine/part147">
-      <origin xyz="0.07565 0.0629 0.39835" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0064 0.0033"/></geometry>
-    </collision>
-    <collision name="fine/part148">
-      <origin xyz="-0.10915 0 0.27485" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.134 0.0069"/></geometry>
-    </collision>
-    <collision name="fine/part149">
-      <origin xyz="-0.10695 0.06505 0.2694" rpy="0 0 0"/>
-      <geometry><box size="0.0043 0.0033 0.0044"/></geometry>
-    </collision>
-    <collision name="fine/part150">
-      <origin xyz="0.06915 -0.02685 0.28235" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0125 0.0335"/></geometry>
-    </collision>
-    <collision name="fine/part151">
-      <origin xyz="-0.1292 0 0.28285" rpy="0 0 0"/>
-      <geometry><box size="0.003 0.0636 0.0059"/></geometry>
-    </collision>
-    <collision name="fine/part152">
-      <origin xyz="-0.11135 0 0.30725" rpy="0 0 0"/>
-      <geometry><box size="0.0077 0.1518 0.0175"/></geometry>
-    </collision>
-    <collision name="fine/part153">
-      <origin xyz="-0.1318 0 0.30435" rpy="0 0 0"/>
-      <geometry><box size="0.008 0.099 0.0117"/></geometry>
-    </collision>
-    <collision name="fine/part154">
-      <origin xyz="-0.12845 0 0.29455" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.1028 0.0081"/></geometry>
-    </collision>
-    <collision name="fine/part155">
-      <origin xyz="-0.1099 0.06245 0.2656" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0017 0.0018"/></geometry>
-    </collision>
-    <collision name="fine/part156">
-      <origin xyz="-0.15795 -0.08295 0.38935" rpy="0 0 0"/>
-      <geometry><box size="0.0391 0.0409 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part157">
-      <origin xyz="-0.1226 0 0.2938" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.1236 0.0096"/></geometry>
-    </collision>
-    <collision name="fine/part158">
-      <origin xyz="-0.02335 -0.10405 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.1911 0.0253 0.0465"/></geometry>
-    </collision>
-    <collision name="fine/part159">
-      <origin xyz="0.006 0.2008 0.5054" rpy="0 0 0"/>
-      <geometry><box size="0.0648 0.0134 0.0206"/></geometry>
-    </collision>
-    <collision name="fine/part160">
-      <origin xyz="0.006 0.21505 0.502" rpy="0 0 0"/>
-      <geometry><box size="0.0618 0.0153 0.0138"/></geometry>
-    </collision>
-    <collision name="fine/part161">
-      <origin xyz="-0.11005 0 0.26395" rpy="0 0 0"/>
-      <geometry><box size="0.0023 0.1258 0.0017"/></geometry>
-    </collision>
-    <collision name="fine/part162">
+    <collision name="fine/part31">
       <origin xyz="0.05785 0 0.25825" rpy="0 0 0"/>
       <geometry><box size="0.0137 0.0768 0.0079"/></geometry>
     </collision>
-    <collision name="fine/part163">
-      <origin xyz="0.0704 0.0875 0.40675" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0088 0.0055"/></geometry>
+    <collision name="fine/part32">
+      <origin xyz="0.0593 0 0.5199" rpy="0 0 0"/>
+      <geometry><box size="0.0292 0.2276 0.0536"/></geometry>
     </collision>
-    <collision name="fine/part164">
-      <origin xyz="-0.10575 -0.0648 0.26665" rpy="0 0 0"/>
-      <geometry><box size="0.0067 0.0036 0.0015"/></geometry>
+    <collision name="fine/part33">
+      <origin xyz="-0.11555 0.05825 0.2643" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0033 0.0022"/></geometry>
     </collision>
-    <collision name="fine/part165">
-      <origin xyz="0.08305 0 0.47245" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0838 0.0043"/></geometry>
+    <collision name="fine/part34">
+      <origin xyz="-0.1177 0 0.3361" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.1564 0.0178"/></geometry>
     </collision>
-    <collision name="fine/part166">
-      <origin xyz="0.0572 -0.0841 0.53255" rpy="0 0 0"/>
-      <geometry><box size="0.025 0.0266 0.0083"/></geometry>
+    <collision name="fine/part35">
+      <origin xyz="-0.1174 0 0.3029" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.1402 0.0088"/></geometry>
     </collision>
-    <collision name="fine/part167">
-      <origin xyz="-0.10575 -0.0645 0.2653" rpy="0 0 0"/>
-      <geometry><box size="0.0067 0.0036 0.0014"/></geometry>
+    <collision name="fine/part36">
+      <origin xyz="0.06025 0 0.3184" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.1212 0.0532"/></geometry>
     </collision>
-    <collision name="fine/part168">
-      <origin xyz="-0.10715 0 0.26385" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.1296 0.0017"/></geometry>
+    <collision name="fine/part37">
+      <origin xyz="-0.1199 0 0.29345" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1298 0.0103"/></geometry>
     </collision>
-    <collision name="fine/part169">
-      <origin xyz="-0.09855 0.06735 0.26785" rpy="0 0 0"/>
-      <geometry><box size="0.0061 0.0027 0.0075"/></geometry>
+    <collision name="fine/part38">
+      <origin xyz="-0.09505 0 0.33345" rpy="0 0 0"/>
+      <geometry><box size="0.0403 0.1696 0.0231"/></geometry>
     </collision>
-    <collision name="fine/part170">
-      <origin xyz="-0.11055 0.06285 0.269" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.0033 0.0052"/></geometry>
-    </collision>
-    <collision name="fine/part171">
-      <origin xyz="0.0647 0.0022 0.33255" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0674 0.0249"/></geometry>
-    </collision>
-    <collision name="fine/part172">
-      <origin xyz="-0.108 0.0639 0.26665" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.0018 0.0015"/></geometry>
-    </collision>
-    <collision name="fine/part173">
-      <origin xyz="-0.12265 0.0478 0.26875" rpy="0 0 0"/>
-      <geometry><box size="0.0023 0.0044 0.0057"/></geometry>
-    </collision>
-    <collision name="fine/part174">
-      <origin xyz="-0.108 0.06355 0.2653" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.0017 0.0014"/></geometry>
-    </collision>
-    <collision name="fine/part175">
+    <collision name="fine/part39">
       <origin xyz="-0.14635 0 0.35905" rpy="0 0 0"/>
       <geometry><box size="0.0331 0.1762 0.0029"/></geometry>
     </collision>
-    <collision name="fine/part176">
-      <origin xyz="-0.1229 -0.0031 0.2647" rpy="0 0 0"/>
-      <geometry><box size="0.003 0.0942 0.0026"/></geometry>
+    <collision name="fine/part40">
+      <origin xyz="-0.1198 0.0393 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0076 0.0002"/></geometry>
     </collision>
-    <collision name="fine/part177">
-      <origin xyz="0.0755 0.069 0.40555" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0044 0.0087"/></geometry>
+    <collision name="fine/part41">
+      <origin xyz="-0.09125 0 0.3029" rpy="0 0 0"/>
+      <geometry><box size="0.0327 0.156 0.0088"/></geometry>
     </collision>
-    <collision name="fine/part178">
-      <origin xyz="0.07565 0.05795 0.3915" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0039 0.007"/></geometry>
+    <collision name="fine/part42">
+      <origin xyz="-0.01085 0.1029 0.41365" rpy="0 0 0"/>
+      <geometry><box size="0.1117 0.0138 0.0665"/></geometry>
     </collision>
-    <collision name="fine/part179">
-      <origin xyz="-0.1172 0 0.2918" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.1326 0.003"/></geometry>
+    <collision name="fine/part43">
+      <origin xyz="0.0738 -0.01175 0.37715" rpy="0 0 0"/>
+      <geometry><box size="0.007 0.1017 0.0057"/></geometry>
     </collision>
-    <collision name="fine/part180">
-      <origin xyz="-0.14885 -0.0066 0.52235" rpy="0 0 0"/>
-      <geometry><box size="0.0645 0.198 0.0585"/></geometry>
+    <collision name="fine/part44">
+      <origin xyz="-0.1111 0.0616 0.2642" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0014 0.0022"/></geometry>
     </collision>
-    <collision name="fine/part181">
-      <origin xyz="-0.1226 0 0.2862" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.119 0.0058"/></geometry>
+    <collision name="fine/part45">
+      <origin xyz="0.07375 0 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.1972 0.0465"/></geometry>
     </collision>
-    <collision name="fine/part182">
-      <origin xyz="-0.12845 0 0.28815" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.0938 0.0049"/></geometry>
-    </collision>
-    <collision name="fine/part183">
-      <origin xyz="0.07075 0.0896 0.4281" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.013 0.0376"/></geometry>
-    </collision>
-    <collision name="fine/part184">
-      <origin xyz="0.07515 0.02365 0.5064" rpy="0 0 0"/>
-      <geometry><box size="0.0065 0.1475 0.0266"/></geometry>
-    </collision>
-    <collision name="fine/part185">
-      <origin xyz="-0.1198 -0.05385 0.26845" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0079 0.0063"/></geometry>
-    </collision>
-    <collision name="fine/part186">
-      <origin xyz="0.00605 -0.17955 0.5262" rpy="0 0 0"/>
-      <geometry><box size="0.0489 0.0155 0.0036"/></geometry>
-    </collision>
-    <collision name="fine/part187">
-      <origin xyz="-0.1199 0 0.29615" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.1298 0.0049"/></geometry>
-    </collision>
-    <collision name="fine/part188">
-      <origin xyz="0.0735 0 0.46995" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.1972 0.0465"/></geometry>
-    </collision>
-    <collision name="fine/part189">
-      <origin xyz="-0.11305 0 0.2843" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.1352 0.0054"/></geometry>
-    </collision>
-    <collision name="fine/part190">
-      <origin xyz="-0.113 0 0.269" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.1252 0.0052"/></geometry>
-    </collision>
-    <collision name="fine/part191">
-      <origin xyz="0.06425 -0.0336 0.32795" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0046 0.0157"/></geometry>
-    </collision>
-    <collision name="fine/part192">
-      <origin xyz="-0.10695 -0.06505 0.2694" rpy="0 0 0"/>
-      <geometry><box size="0.0043 0.0033 0.0044"/></geometry>
-    </collision>
-    <collision name="fine/part193">
-      <origin xyz="-0.1198 -0.05235 0.2644" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0071 0.0022"/></geometry>
-    </collision>
-    <collision name="fine/part194">
-      <origin xyz="0.07655 0.0734 0.4199" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0048 0.0126"/></geometry>
-    </collision>
-    <collision name="fine/part195">
-      <origin xyz="-0.11605 -0.05865 0.26845" rpy="0 0 0"/>
-      <geometry><box size="0.0043 0.0057 0.0063"/></geometry>
-    </collision>
-    <collision name="fine/part196">
-      <origin xyz="-0.0954 0.0924 0.35705" rpy="0 0 0"/>
-      <geometry><box size="0.041 0.0108 0.0013"/></geometry>
-    </collision>
-    <collision name="fine/part197">
-      <origin xyz="-0.09275 0 0.28725" rpy="0 0 0"/>
-      <geometry><box size="0.0357 0.1486 0.0043"/></geometry>
-    </collision>
-    <collision name="fine/part198">
-      <origin xyz="0.0647 0 0.37315" rpy="0 0 0"/>
-      <geometry><box size="0.0116 0.14 0.0137"/></geometry>
-    </collision>
-    <collision name="fine/part199">
+    <collision name="fine/part46">
       <origin xyz="-0.10145 0.08015 0.35125" rpy="0 0 0"/>
       <geometry><box size="0.0531 0.0139 0.0129"/></geometry>
     </collision>
-    <collision name="fine/part200">
-      <origin xyz="-0.12375 0.03925 0.26875" rpy="0 0 0"/>
-      <geometry><box size="0.0013 0.0129 0.0057"/></geometry>
+    <collision name="fine/part47">
+      <origin xyz="-0.1193 0.06055 0.28285" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0017 0.0049"/></geometry>
     </collision>
-    <collision name="fine/part201">
-      <origin xyz="-0.102 0.06685 0.26785" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.0023 0.0075"/></geometry>
+    <collision name="fine/part48">
+      <origin xyz="-0.112 0.06215 0.26975" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0035 0.0037"/></geometry>
     </collision>
-    <collision name="fine/part202">
-      <origin xyz="-0.11765 0 0.26435" rpy="0 0 0"/>
-      <geometry><box size="0.0011 0.1146 0.0021"/></geometry>
+    <collision name="fine/part49">
+      <origin xyz="-0.11305 0 0.2934" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.141 0.0104"/></geometry>
     </collision>
-    <collision name="fine/part203">
-      <origin xyz="-0.02875 0.11205 0.51955" rpy="0 0 0"/>
-      <geometry><box size="0.0105 0.0115 0.0099"/></geometry>
+    <collision name="fine/part50">
+      <origin xyz="0.0826 0 0.48805" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0844 0.0069"/></geometry>
     </collision>
-    <collision name="fine/part204">
-      <origin xyz="-0.1233 0 0.2808" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.1096 0.0052"/></geometry>
+    <collision name="fine/part51">
+      <origin xyz="-0.1318 0 0.3058" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0914 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part205">
-      <origin xyz="-0.1223 0 0.31805" rpy="0 0 0"/>
-      <geometry><box size="0.0042 0.1388 0.0101"/></geometry>
+    <collision name="fine/part52">
+      <origin xyz="0.0709 0 0.30465" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0248 0.0113"/></geometry>
     </collision>
-    <collision name="fine/part206">
-      <origin xyz="0.07625 0.0633 0.40435" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.0072 0.0089"/></geometry>
+    <collision name="fine/part53">
+      <origin xyz="-0.10505 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.1378 0.0069"/></geometry>
     </collision>
-    <collision name="fine/part207">
-      <origin xyz="-0.12505 0 0.26425" rpy="0 0 0"/>
-      <geometry><box size="0.0015 0.0622 0.0017"/></geometry>
+    <collision name="fine/part54">
+      <origin xyz="0.00715 -0.03025 0.43035" rpy="0 0 0"/>
+      <geometry><box size="0.1477 0.1591 0.0331"/></geometry>
     </collision>
-    <collision name="fine/part208">
-      <origin xyz="-0.0309 0.11095 0.51015" rpy="0 0 0"/>
-      <geometry><box size="0.0062 0.0037 0.0093"/></geometry>
+    <collision name="fine/part55">
+      <origin xyz="-0.0874 0 0.26965" rpy="0 0 0"/>
+      <geometry><box size="0.025 0.141 0.0039"/></geometry>
     </collision>
-    <collision name="fine/part209">
+    <collision name="fine/part56">
+      <origin xyz="-0.1198 0.03405 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0033 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.1177 0 0.31195" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.1444 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="0.0568 0.0896 0.4047" rpy="0 0 0"/>
+      <geometry><box size="0.0248 0.013 0.0428"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="0.0736 0.086 0.4304" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0058 0.033"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="0.0771 0.07095 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0329 0.0465"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="0.07835 -0.01635 0.46995" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.1421 0.0465"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.0894 0 0.29185" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1526 0.0135"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.1246 0.0392 0.26975" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0054 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="0.0728 0.07465 0.3983" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0073 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="-0.12555 0 0.27655" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0988 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.1172 0 0.2788" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1266 0.0058"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="0.0695 0 0.30465" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.041 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.09505 0 0.31195" rpy="0 0 0"/>
+      <geometry><box size="0.0403 0.1596 0.0095"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.1087 0.06405 0.26935" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0029 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.0894 0 0.2762" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1438 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.08695 0 0.26335" rpy="0 0 0"/>
+      <geometry><box size="0.0259 0.1382 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.1087 0.0628 0.2642" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0024 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.0894 0 0.28015" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1454 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.1247 0.0351 0.2689" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0032 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.11305 0 0.28375" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.1348 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.11915 0.0549 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0026 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="0.0697 0.08565 0.3975" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0051 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.12825 0 0.27655" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0638 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="-0.12605 0 0.2843" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.1044 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="0.07315 0.06545 0.3945" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0115 0.0244"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.10245 0.0664 0.2653" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0008 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="0.07745 0.066 0.42795" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0018 0.0379"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="0.0764 0.0443 0.39035" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.01 0.0127"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="0.06705 0 0.33735" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0528 0.0153"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.1223 0 0.3343" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1488 0.0214"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.1226 0 0.29345" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1236 0.0103"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="-0.0866 0 0.26485" rpy="0 0 0"/>
+      <geometry><box size="0.0234 0.1388 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="0.07295 0.0771 0.42535" rpy="0 0 0"/>
+      <geometry><box size="0.0047 0.0122 0.0431"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.1057 0.06515 0.2652" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0009 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="-0.0894 0 0.2836" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1468 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.1172 0 0.29575" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1352 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.1219 0.04895 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0025 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="0.07675 0 0.38345" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.086 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="0.0698 0.0771 0.3941" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0122 0.0196"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.1172 0.06345 0.28785" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0041 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="0.07655 -0.0111 0.3927" rpy="0 0 0"/>
+      <geometry><box size="0.0055 0.1012 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="0.07275 0.0545 0.38515" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0108 0.0105"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="-0.112 0.0601 0.2642" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0018 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="0.0829 0 0.4829" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.087 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="-0.1253 0 0.3156" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.1264 0.011"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="-0.1195 0.0554 0.26945" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.002 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="0.07515 0.062 0.39215" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0046 0.0075"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="-0.1321 0 0.29305" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0548 0.0111"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="-0.13515 -0.00365 0.329" rpy="0 0 0"/>
+      <geometry><box size="0.0115 0.1095 0.032"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="0.07615 0.07375 0.4164" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0055 0.0114"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="-0.11625 0.0592 0.27035" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0018 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="-0.112 0.06125 0.26605" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0029 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.1227 0.04095 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0061 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="-0.1294 0 0.2843" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0648 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="-0.1007 0 0.26855" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1374 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="-0.0894 0 0.2721" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.1416 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.10065 0 0.2636" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.1336 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="0.0673 0.02765 0.28795" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0227 0.0447"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="-0.1072 0 0.29185" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.147 0.0135"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="-0.11515 0.06075 0.26985" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0015 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="0.08225 0 0.4671" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0804 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="0.07545 0.0545 0.3909" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0108 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="-0.1229 -0.0426 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0196 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="-0.1173 0.057 0.2646" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0006 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="0.0633 0 0.35975" rpy="0 0 0"/>
+      <geometry><box size="0.0088 0.1304 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.11605 -0.05865 0.26845" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0057 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="-0.1226 0 0.28685" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1186 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="0.0756 0.0633 0.4038" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0072 0.0162"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="-0.12845 0 0.2949" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.1028 0.0074"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="-0.1258 -0.0075 0.2675" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0688 0.0082"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="-0.12495 0.03015 0.2685" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0069 0.0062"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="-0.1223 0 0.3202" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1392 0.0072"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="0.06505 0 0.3652" rpy="0 0 0"/>
+      <geometry><box size="0.0109 0.1016 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part129">
+      <origin xyz="-0.11765 0.0579 0.27" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0024 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part130">
+      <origin xyz="0.0652 -0.02445 0.33935" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0079 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part131">
+      <origin xyz="-0.10925 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.1336 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part132">
       <origin xyz="-0.1072 0 0.28015" rpy="0 0 0"/>
       <geometry><box size="0.0068 0.1396 0.0039"/></geometry>
     </collision>
-    <collision name="fine/part210">
-      <origin xyz="-0.1198 0.0002 0.2636" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0984 0.0006"/></geometry>
+    <collision name="fine/part133">
+      <origin xyz="-0.0874 0 0.2667" rpy="0 0 0"/>
+      <geometry><box size="0.025 0.1396 0.0024"/></geometry>
     </collision>
-    <collision name="fine/part211">
-      <origin xyz="0.06445 0 0.36405" rpy="0 0 0"/>
-      <geometry><box size="0.0111 0.1328 0.0047"/></geometry>
+    <collision name="fine/part134">
+      <origin xyz="0.07135 0.00955 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0271 0.0335"/></geometry>
     </collision>
-    <collision name="fine/part212">
-      <origin xyz="0.07705 -0.0606 0.5064" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0212 0.0266"/></geometry>
+    <collision name="fine/part135">
+      <origin xyz="0.07695 0.0528 0.38955" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0074 0.0039"/></geometry>
     </collision>
-    <collision name="fine/part213">
-      <origin xyz="-0.1172 0 0.286" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.1312 0.0088"/></geometry>
+    <collision name="fine/part136">
+      <origin xyz="-0.122 0 0.3029" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.1318 0.0088"/></geometry>
     </collision>
-    <collision name="fine/part214">
-      <origin xyz="-0.11145 -0.06145 0.2656" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.0037 0.0018"/></geometry>
+    <collision name="fine/part137">
+      <origin xyz="0.077 0.03625 0.38645" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0065 0.0049"/></geometry>
     </collision>
-    <collision name="fine/part215">
-      <origin xyz="-0.11255 0 0.264" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.123 0.0016"/></geometry>
+    <collision name="fine/part138">
+      <origin xyz="0.0783 0.0535 0.4243" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0088 0.0452"/></geometry>
     </collision>
-    <collision name="fine/part216">
-      <origin xyz="-0.14805 0.09895 0.51755" rpy="0 0 0"/>
-      <geometry><box size="0.0629 0.0133 0.0489"/></geometry>
+    <collision name="fine/part139">
+      <origin xyz="-0.1198 -0.05265 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0071 0.0032"/></geometry>
     </collision>
-    <collision name="fine/part217">
-      <origin xyz="-0.1172 -0.06015 0.27655" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.0063 0.0103"/></geometry>
+    <collision name="fine/part140">
+      <origin xyz="0.07755 0.0611 0.42345" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0028 0.0469"/></geometry>
     </collision>
-    <collision name="fine/part218">
-      <origin xyz="-0.1047 0 0.27235" rpy="0 0 0"/>
-      <geometry><box size="0.0062 0.1368 0.0019"/></geometry>
+    <collision name="fine/part141">
+      <origin xyz="-0.1229 0.04715 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0023 0.0057"/></geometry>
     </collision>
-    <collision name="fine/part219">
-      <origin xyz="0.0768 -0.00695 0.38605" rpy="0 0 0"/>
-      <geometry><box size="0.0036 0.1005 0.0041"/></geometry>
+    <collision name="fine/part142">
+      <origin xyz="-0.1187 0.05705 0.27025" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0015 0.0027"/></geometry>
     </collision>
-    <collision name="fine/part220">
-      <origin xyz="-0.1252 0 0.2656" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0668 0.0014"/></geometry>
+    <collision name="fine/part143">
+      <origin xyz="0.00645 -0.0293 0.3998" rpy="0 0 0"/>
+      <geometry><box size="0.1463 0.1572 0.0064"/></geometry>
     </collision>
-    <collision name="fine/part221">
-      <origin xyz="-0.1199 0 0.2886" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.1272 0.0106"/></geometry>
+    <collision name="fine/part144">
+      <origin xyz="-0.1198 -0.05405 0.26895" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0075 0.0053"/></geometry>
     </collision>
-    <collision name="fine/part222">
-      <origin xyz="-0.11055 -0.06285 0.269" rpy="0 0 0"/>
-      <geometry><box size="0.0033 0.0033 0.0052"/></geometry>
+    <collision name="fine/part145">
+      <origin xyz="-0.1223 0 0.31195" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1356 0.0095"/></geometry>
     </collision>
-    <collision name="fine/part223">
-      <origin xyz="-0.1124 0.06085 0.2656" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.0025 0.0018"/></geometry>
+    <collision name="fine/part146">
+      <origin xyz="0.0777 0.0535 0.40085" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0088 0.0021"/></geometry>
     </collision>
-    <collision name="fine/part224">
+    <collision name="fine/part147">
+      <origin xyz="0.066 0 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.0562 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part148">
+      <origin xyz="-0.124 0.03715 0.2686" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0087 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part149">
+      <origin xyz="-0.1177 0 0.32195" rpy="0 0 0"/>
+      <geometry><box size="0.0054 0.1494 0.0107"/></geometry>
+    </collision>
+    <collision name="fine/part150">
+      <origin xyz="0.075 0.06875 0.403" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0039 0.006"/></geometry>
+    </collision>
+    <collision name="fine/part151">
+      <origin xyz="0.06135 -0.008 0.35125" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.112 0.0129"/></geometry>
+    </collision>
+    <collision name="fine/part152">
+      <origin xyz="-0.1172 0 0.27455" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1236 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part153">
+      <origin xyz="0.05935 0 0.3652" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.134 0.007"/></geometry>
+    </collision>
+    <collision name="fine/part154">
+      <origin xyz="-0.12225 0.0503 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0042 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part155">
+      <origin xyz="-0.1172 0 0.29235" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1324 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part156">
+      <origin xyz="-0.1061 -0.03275 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0657 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part157">
+      <origin xyz="-0.1172 0 0.28545" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1288 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part158">
+      <origin xyz="-0.10315 -0.0459 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0418 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part159">
+      <origin xyz="-0.09985 0 0.26485" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.1356 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part160">
       <origin xyz="-0.11555 -0.04485 0.2643" rpy="0 0 0"/>
       <geometry><box size="0.0033 0.0301 0.0022"/></geometry>
     </collision>
+    <collision name="fine/part161">
+      <origin xyz="-0.1199 0 0.28685" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1244 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part162">
+      <origin xyz="0.07075 0.086 0.41915" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0058 0.0369"/></geometry>
+    </collision>
+    <collision name="fine/part163">
+      <origin xyz="-0.112 -0.062 0.2692" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0038 0.0048"/></geometry>
+    </collision>
+    <collision name="fine/part164">
+      <origin xyz="-0.10445 -0.0661 0.26915" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.0038 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part165">
+      <origin xyz="0.07225 0 0.37075" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.07 0.0073"/></geometry>
+    </collision>
+    <collision name="fine/part166">
+      <origin xyz="-0.11135 0 0.3029" rpy="0 0 0"/>
+      <geometry><box size="0.0077 0.148 0.0088"/></geometry>
+    </collision>
+    <collision name="fine/part167">
+      <origin xyz="-0.09505 0 0.3193" rpy="0 0 0"/>
+      <geometry><box size="0.0403 0.1614 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part168">
+      <origin xyz="0.07695 0.069 0.4302" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0044 0.0334"/></geometry>
+    </collision>
+    <collision name="fine/part169">
+      <origin xyz="0.06365 0.03345 0.3053" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0259 0.0794"/></geometry>
+    </collision>
+    <collision name="fine/part170">
+      <origin xyz="0.06365 -0.03845 0.2904" rpy="0 0 0"/>
+      <geometry><box size="0.0043 0.0159 0.0496"/></geometry>
+    </collision>
+    <collision name="fine/part171">
+      <origin xyz="0.0037 -0.0843 0.38645" rpy="0 0 0"/>
+      <geometry><box size="0.1408 0.046 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part172">
+      <origin xyz="0.08275 0 0.47155" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0848 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part173">
+      <origin xyz="-0.1229 -0.00605 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.0883 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part174">
+      <origin xyz="0.00325 -0.0826 0.38205" rpy="0 0 0"/>
+      <geometry><box size="0.1399 0.049 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part175">
+      <origin xyz="-0.12785 0 0.3156" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.1174 0.011"/></geometry>
+    </collision>
+    <collision name="fine/part176">
+      <origin xyz="-0.1061 0.0307 0.2631" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0616 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part177">
+      <origin xyz="-0.10595 0.0657 0.26975" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0024 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part178">
+      <origin xyz="-0.10315 0.018 0.2631" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0862 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part179">
+      <origin xyz="0.07055 0.06545 0.3868" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0115 0.0138"/></geometry>
+    </collision>
+    <collision name="fine/part180">
+      <origin xyz="-0.11555 0.00655 0.2633" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0731 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part181">
+      <origin xyz="-0.11305 0 0.28705" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.136 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part182">
+      <origin xyz="-0.112 0.06155 0.26745" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0029 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part183">
+      <origin xyz="0.0764 0.05885 0.3953" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0021 0.0034"/></geometry>
+    </collision>
+    <collision name="fine/part184">
+      <origin xyz="-0.12765 0 0.28915" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0946 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part185">
+      <origin xyz="-0.11765 -0.00025 0.26335" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.1007 0.0001"/></geometry>
+    </collision>
+    <collision name="fine/part186">
+      <origin xyz="0.0631 -0.0337 0.33005" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0178 0.0299"/></geometry>
+    </collision>
+    <collision name="fine/part187">
+      <origin xyz="-0.10315 0.0651 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.002 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part188">
+      <origin xyz="0.07665 0.00445 0.3814" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0595 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part189">
+      <origin xyz="-0.1061 0.06305 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0035 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part190">
+      <origin xyz="0.06705 0 0.32" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0632 0.0196"/></geometry>
+    </collision>
+    <collision name="fine/part191">
+      <origin xyz="0.0759 0.0799 0.43765" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0042 0.0185"/></geometry>
+    </collision>
+    <collision name="fine/part192">
+      <origin xyz="0.0652 -0.0275 0.32585" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0048 0.0159"/></geometry>
+    </collision>
+    <collision name="fine/part193">
+      <origin xyz="-0.1071 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.1358 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part194">
+      <origin xyz="-0.1172 0.059 0.2723" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.004 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part195">
+      <origin xyz="-0.11555 0.0498 0.26345" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0138 0.0005"/></geometry>
+    </collision>
+    <collision name="fine/part196">
+      <origin xyz="0.07575 0.069 0.4097" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0044 0.0078"/></geometry>
+    </collision>
+    <collision name="fine/part197">
+      <origin xyz="-0.1226 0 0.28325" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.117 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part198">
+      <origin xyz="0.06745 -0.0269 0.30605" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0032 0.0085"/></geometry>
+    </collision>
+    <collision name="fine/part199">
+      <origin xyz="-0.12515 0 0.30435" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.119 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part200">
+      <origin xyz="0.07555 -0.01415 0.38645" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.0947 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part201">
+      <origin xyz="0.06835 -0.02085 0.29825" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0091 0.0241"/></geometry>
+    </collision>
+    <collision name="fine/part202">
+      <origin xyz="0.06715 -0.03405 0.28795" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0099 0.0447"/></geometry>
+    </collision>
+    <collision name="fine/part203">
+      <origin xyz="-0.1144 0.0603 0.26715" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0006 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part204">
+      <origin xyz="-0.112 -0.06125 0.26605" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0029 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part205">
+      <origin xyz="-0.11555 0.0586 0.2673" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.003 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part206">
+      <origin xyz="0.0731 -0.0045 0.38205" rpy="0 0 0"/>
+      <geometry><box size="0.0046 0.1076 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part207">
+      <origin xyz="-0.112 -0.05445 0.2642" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0157 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part208">
+      <origin xyz="-0.1087 -0.06385 0.2684" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0033 0.0064"/></geometry>
+    </collision>
+    <collision name="fine/part209">
+      <origin xyz="0.0695 0 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0558 0.0335"/></geometry>
+    </collision>
+    <collision name="fine/part210">
+      <origin xyz="-0.1172 0 0.29075" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1318 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part211">
+      <origin xyz="-0.10595 0.0651 0.26735" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0018 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part212">
+      <origin xyz="-0.1121 0.0647 0.27975" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.003 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part213">
+      <origin xyz="-0.11765 0.057 0.2669" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0024 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part214">
+      <origin xyz="-0.1087 -0.05595 0.2642" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0161 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part215">
+      <origin xyz="0.0709 0.0574 0.3789" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0104 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part216">
+      <origin xyz="0.0647 0 0.37" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.1354 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part217">
+      <origin xyz="-0.11975 0.05755 0.27445" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0027 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part218">
+      <origin xyz="-0.1072 0 0.2836" rpy="0 0 0"/>
+      <geometry><box size="0.0068 0.141 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part219">
+      <origin xyz="0.0775 0.06385 0.42565" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0029 0.0425"/></geometry>
+    </collision>
+    <collision name="fine/part220">
+      <origin xyz="-0.112 0.00435 0.2632" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.1023 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part221">
+      <origin xyz="-0.1087 0.06335 0.26625" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0023 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part222">
+      <origin xyz="-0.12315 0 0.27485" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.1068 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part223">
+      <origin xyz="0.0767 0.05885 0.39855" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0021 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part224">
+      <origin xyz="0.0575 0 0.242" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0618 0.025"/></geometry>
+    </collision>
     <collision name="fine/part225">
-      <origin xyz="-0.1172 0.059 0.27655" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.004 0.0103"/></geometry>
+      <origin xyz="0.0722 0.04565 0.37755" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0133 0.0049"/></geometry>
     </collision>
     <collision name="fine/part226">
-      <origin xyz="-0.11605 0.05795 0.26845" rpy="0 0 0"/>
-      <geometry><box size="0.0043 0.0043 0.0063"/></geometry>
+      <origin xyz="0.0677 -0.0288 0.28795" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.001 0.0447"/></geometry>
     </collision>
     <collision name="fine/part227">
-      <origin xyz="-0.1253 0 0.2667" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0706 0.0012"/></geometry>
+      <origin xyz="-0.12045 0.0524 0.26895" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0042 0.0053"/></geometry>
     </collision>
     <collision name="fine/part228">
-      <origin xyz="-0.1258 -0.0026 0.26935" rpy="0 0 0"/>
-      <geometry><box size="0.003 0.0786 0.0045"/></geometry>
+      <origin xyz="-0.1172 -0.059 0.2723" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.004 0.0018"/></geometry>
     </collision>
     <collision name="fine/part229">
+      <origin xyz="0.07115 -0.0144 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0174 0.0335"/></geometry>
+    </collision>
+    <collision name="fine/part230">
+      <origin xyz="-0.12365 0.04375 0.26875" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0049 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part231">
+      <origin xyz="0.0831 0 0.4792" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0878 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part232">
+      <origin xyz="-0.1087 0.0045 0.2632" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.105 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part233">
+      <origin xyz="-0.1121 0 0.27275" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.1284 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part234">
+      <origin xyz="-0.11465 0.06325 0.27975" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0023 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part235">
+      <origin xyz="-0.15095 0 0.36105" rpy="0 0 0"/>
+      <geometry><box size="0.0283 0.1848 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part236">
+      <origin xyz="0.0766 0.07445 0.43445" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0069 0.0249"/></geometry>
+    </collision>
+    <collision name="fine/part237">
+      <origin xyz="-0.10315 0.0626 0.2631" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0032 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part238">
+      <origin xyz="-0.1302 0 0.28915" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.057 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part239">
+      <origin xyz="-0.1184 0.05665 0.26795" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0007 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part240">
+      <origin xyz="-0.12455 0.02935 0.2645" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0053 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part241">
+      <origin xyz="0.07685 0.0573 0.39585" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0012 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part242">
+      <origin xyz="0.0044 -0.0846 0.3927" rpy="0 0 0"/>
+      <geometry><box size="0.1422 0.046 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part243">
+      <origin xyz="0.0647 0 0.3725" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.1366 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part244">
+      <origin xyz="-0.12245 0.04585 0.2647" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0041 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part245">
+      <origin xyz="-0.1087 0.0593 0.2632" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.005 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part246">
+      <origin xyz="-0.0894 0 0.27345" rpy="0 0 0"/>
+      <geometry><box size="0.029 0.142 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part247">
+      <origin xyz="0.0066 -0.02955 0.4084" rpy="0 0 0"/>
+      <geometry><box size="0.1466 0.1577 0.0112"/></geometry>
+    </collision>
+    <collision name="fine/part248">
+      <origin xyz="-0.13515 0 0.3078" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.05 0.0106"/></geometry>
+    </collision>
+    <collision name="fine/part249">
+      <origin xyz="-0.1121 -0.0642 0.27785" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.004 0.0077"/></geometry>
+    </collision>
+    <collision name="fine/part250">
+      <origin xyz="-0.1121 0.0637 0.27595" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.003 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part251">
+      <origin xyz="0.069 0 0.37735" rpy="0 0 0"/>
+      <geometry><box size="0.003 0.14 0.0053"/></geometry>
+    </collision>
+    <collision name="fine/part252">
+      <origin xyz="-0.1172 0.06215 0.28335" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0041 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part253">
+      <origin xyz="0.0652 -0.0317 0.32195" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0038 0.0137"/></geometry>
+    </collision>
+    <collision name="fine/part254">
+      <origin xyz="-0.1269 0 0.3367" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.1402 0.0166"/></geometry>
+    </collision>
+    <collision name="fine/part255">
+      <origin xyz="-0.1198 -0.03475 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0289 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part256">
+      <origin xyz="-0.1269 0 0.3247" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.131 0.0076"/></geometry>
+    </collision>
+    <collision name="fine/part257">
+      <origin xyz="-0.1172 -0.06215 0.28335" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0041 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part258">
+      <origin xyz="0.06815 -0.0269 0.28375" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0032 0.0363"/></geometry>
+    </collision>
+    <collision name="fine/part259">
+      <origin xyz="-0.11895 0.0554 0.26685" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.002 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part260">
+      <origin xyz="-0.1198 -0.00055 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0397 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part261">
+      <origin xyz="0.0647 0 0.37415" rpy="0 0 0"/>
+      <geometry><box size="0.0116 0.1372 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part262">
+      <origin xyz="-0.1172 -0.06345 0.28785" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0041 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part263">
+      <origin xyz="-0.10295 0.06695 0.2699" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0021 0.0034"/></geometry>
+    </collision>
+    <collision name="fine/part264">
+      <origin xyz="-0.10295 0.0664 0.2675" rpy="0 0 0"/>
+      <geometry><box size="0.0031 0.0016 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part265">
+      <origin xyz="-0.1198 0.0218 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0052 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part266">
+      <origin xyz="-0.1198 0.04535 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0049 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part267">
+      <origin xyz="-0.11465 -0.06275 0.27785" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0033 0.0077"/></geometry>
+    </collision>
+    <collision name="fine/part268">
+      <origin xyz="-0.11465 0 0.27275" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.1246 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part269">
+      <origin xyz="-0.1198 0.02645 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0043 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part270">
+      <origin xyz="-0.11465 0.06225 0.27595" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0023 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part271">
+      <origin xyz="-0.112 0.05735 0.2632" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0039 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part272">
+      <origin xyz="-0.1198 0.03055 0.2634" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0041 0.0002"/></geometry>
+    </collision>
+    <collision name="fine/part273">
+      <origin xyz="-0.1277 0 0.30435" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.1098 0.0117"/></geometry>
+    </collision>
+    <collision name="fine/part274">
+      <origin xyz="0.07705 0.05295 0.3956" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0077 0.0086"/></geometry>
+    </collision>
+    <collision name="fine/part275">
+      <origin xyz="-0.1226 0 0.2798" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1144 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part276">
+      <origin xyz="-0.1199 0 0.2785" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1186 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part277">
+      <origin xyz="-0.1199 0 0.2789" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1188 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part278">
+      <origin xyz="-0.1199 0 0.2793" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.1192 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part279">
+      <origin xyz="-0.11765 0.0534 0.26435" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0068 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part280">
+      <origin xyz="-0.1199 -0.05895 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0049 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part281">
+      <origin xyz="-0.1204 0 0.27785" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.1184 0.0009"/></geometry>
+    </collision>
+    <collision name="fine/part282">
+      <origin xyz="-0.1204 -0.0547 0.27445" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0084 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part283">
+      <origin xyz="-0.1199 0.0582 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0034 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part284">
+      <origin xyz="-0.12075 0.0534 0.27445" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0058 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part285">
+      <origin xyz="0.07575 0.0365 0.382" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.005 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part286">
+      <origin xyz="0.0765 -0.0321 0.3814" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0138 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part287">
+      <origin xyz="0.08295 0 0.4753" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0868 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part288">
+      <origin xyz="-0.11765 -0.05385 0.26435" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0069 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part289">
+      <origin xyz="0.07165 -0.00485 0.28235" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0019 0.0335"/></geometry>
+    </collision>
+    <collision name="fine/part290">
+      <origin xyz="-0.1198 0.04955 0.2649" rpy="0 0 0"/>
+      <geometry><box size="0.0034 0.0039 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part291">
+      <origin xyz="-0.12315 0 0.36335" rpy="0 0 0"/>
+      <geometry><box size="0.0965 0.2082 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part292">
+      <origin xyz="-0.12725 0 0.3725" rpy="0 0 0"/>
+      <geometry><box size="0.1047 0.2082 0.015"/></geometry>
+    </collision>
+    <collision name="fine/part293">
       <origin xyz="-0.016 -0.10352 0.3679" rpy="0.2618 0 0"/>
       <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
     </collision>
-    <collision name="fine/part230">
+    <collision name="fine/part294">
       <origin xyz="-0.02045 -0.07911 0.31025" rpy="0.2618 0 0"/>
       <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
     </collision>
-    <collision name="fine/part231">
+    <collision name="fine/part295">
       <origin xyz="0.00005 -0.06055 0.25544" rpy="0.2618 0 0"/>
       <geometry><box size="0.0683 0.0159 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part232">
+    <collision name="fine/part296">
       <origin xyz="-0.0267 -0.09708 0.29617" rpy="0.2618 0 0"/>
       <geometry><box size="0.0546 0.0112 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part233">
+    <collision name="fine/part297">
       <origin xyz="-0.0044 -0.0866 0.29898" rpy="0.2618 0 0"/>
       <geometry><box size="0.114 0.0107 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part234">
+    <collision name="fine/part298">
       <origin xyz="0.03255 -0.10084 0.31018" rpy="0.2618 0 0"/>
       <geometry><box size="0.0401 0.0112 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part235">
+    <collision name="fine/part299">
       <origin xyz="0.0471 -0.07646 0.31619" rpy="0.2618 0 0"/>
       <geometry><box size="0.026 0.018 0.1402"/></geometry>
     </collision>
-    <collision name="fine/part236">
+    <collision name="fine/part300">
       <origin xyz="0.0476 -0.04452 0.25823" rpy="0.2618 0 0"/>
       <geometry><box size="0.021 0.0141 0.0117"/></geometry>
     </collision>
-    <collision name="fine/part237">
+    <collision name="fine/part301">
       <origin xyz="-0.02765 -0.10935 0.29289" rpy="0.2618 0 0"/>
       <geometry><box size="0.0255 0.0144 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part238">
+    <collision name="fine/part302">
       <origin xyz="-0.05455 -0.05069 0.25808" rpy="0.2618 0 0"/>
       <geometry><box size="0.0411 0.0261 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part239">
+    <collision name="fine/part303">
       <origin xyz="0.0349 -0.1131 0.30689" rpy="0.2618 0 0"/>
       <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part240">
-      <origin xyz="0.06205 -0.06001 0.31604" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0083 0.0141 0.1158"/></geometry>
+    <collision name="fine/part304">
+      <origin xyz="0.06205 -0.05467 0.2961" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0083 0.0141 0.0745"/></geometry>
     </collision>
-    <collision name="fine/part241">
-      <origin xyz="0.06475 -0.07713 0.37994" rpy="0.2618 0 0"/>
-      <geometry><box size="0.0117 0.0141 0.0167"/></geometry>
+    <collision name="fine/part305">
+      <origin xyz="0.06475 -0.07179 0.35999" rpy="0.2618 0 0"/>
+      <geometry><box size="0.0117 0.0141 0.058"/></geometry>
     </collision>
-    <collision name="fine/part242">
-      <origin xyz="-0.016 0.10352 0.3679" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.1182 0.0077 0.0263"/></geometry>
+    <collision name="fine/part306">
+      <origin xyz="-0.02045 0.07993 0.3133" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0098 0.0948"/></geometry>
     </collision>
-    <collision name="fine/part243">
-      <origin xyz="-0.02045 0.07911 0.31025" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.1093 0.0098 0.1011"/></geometry>
+    <collision name="fine/part307">
+      <origin xyz="-0.01665 0.10559 0.36636" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1169 0.0029 0.0192"/></geometry>
     </collision>
-    <collision name="fine/part244">
+    <collision name="fine/part308">
       <origin xyz="0.00005 0.06055 0.25544" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0683 0.0159 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part245">
+    <collision name="fine/part309">
       <origin xyz="-0.02765 0.10935 0.29289" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0255 0.0144 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part246">
+    <collision name="fine/part310">
       <origin xyz="-0.0044 0.0866 0.29898" rpy="-0.2618 0 0"/>
       <geometry><box size="0.114 0.0107 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part247">
-      <origin xyz="0.0349 0.1131 0.30689" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0146 0.0144 0.0392"/></geometry>
+    <collision name="fine/part311">
+      <origin xyz="0.05035 0.07772 0.32088" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0195 0.018 0.1305"/></geometry>
     </collision>
-    <collision name="fine/part248">
-      <origin xyz="0.06475 0.07713 0.37994" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0117 0.0141 0.0167"/></geometry>
+    <collision name="fine/part312">
+      <origin xyz="0.03985 0.10938 0.30789" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0047 0.0067 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part249">
+    <collision name="fine/part313">
       <origin xyz="0.0476 0.04452 0.25823" rpy="-0.2618 0 0"/>
       <geometry><box size="0.021 0.0141 0.0117"/></geometry>
     </collision>
-    <collision name="fine/part250">
+    <collision name="fine/part314">
       <origin xyz="-0.0267 0.09708 0.29617" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0546 0.0112 0.0682"/></geometry>
     </collision>
-    <collision name="fine/part251">
+    <collision name="fine/part315">
       <origin xyz="-0.05455 0.05069 0.25808" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0411 0.0261 0.0146"/></geometry>
     </collision>
-    <collision name="fine/part252">
+    <collision name="fine/part316">
       <origin xyz="0.03255 0.10084 0.31018" rpy="-0.2618 0 0"/>
       <geometry><box size="0.0401 0.0112 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part253">
-      <origin xyz="0.06205 0.06001 0.31604" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0083 0.0141 0.1158"/></geometry>
+    <collision name="fine/part317">
+      <origin xyz="0.0326 0.1131 0.30689" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.01 0.0144 0.0392"/></geometry>
     </collision>
-    <collision name="fine/part254">
-      <origin xyz="0.039 0.07646 0.31619" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0098 0.018 0.1402"/></geometry>
+    <collision name="fine/part318">
+      <origin xyz="0.0374 0.0731 0.30363" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0066 0.018 0.1142"/></geometry>
     </collision>
-    <collision name="fine/part255">
-      <origin xyz="0.05195 0.07792 0.32165" rpy="-0.2618 0 0"/>
-      <geometry><box size="0.0163 0.018 0.1289"/></geometry>
+    <collision name="fine/part319">
+      <origin xyz="0.06205 0.05895 0.31208" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0083 0.0141 0.1076"/></geometry>
+    </collision>
+    <collision name="fine/part320">
+      <origin xyz="-0.02045 0.06696 0.26449" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1093 0.0086 0.0064"/></geometry>
+    </collision>
+    <collision name="fine/part321">
+      <origin xyz="-0.016 0.10216 0.36826" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.1182 0.0049 0.0263"/></geometry>
+    </collision>
+    <collision name="fine/part322">
+      <origin xyz="0.05935 0.07606 0.37593" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0009 0.0141 0.025"/></geometry>
+    </collision>
+    <collision name="fine/part323">
+      <origin xyz="0.0646 0.07268 0.37663" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0098 0.0072 0.0072"/></geometry>
+    </collision>
+    <collision name="fine/part324">
+      <origin xyz="0.06515 0.07757 0.3837" rpy="-0.2618 0 0"/>
+      <geometry><box size="0.0109 0.013 0.0092"/></geometry>
     </collision>
 </link>
   <link name="HEAD_JOINT0_Link">
@@ -2285,8 +2561,8 @@
       <geometry><cylinder radius="0.0364" length="0.1172"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.00225 0.1056 -0.0099" rpy="0 0 0"/>
-      <geometry><box size="0.0771 0.103 0.02"/></geometry>
+      <origin xyz="-0.0612 0.1199 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.0934 0.0096"/></geometry>
     </collision>
     <collision name="fine/part2">
       <origin xyz="-0.00745 0.12375 -0.25335" rpy="0 0 0"/>
@@ -2297,1012 +2573,1184 @@
       <geometry><box size="0.062 0.1317 0.0086"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="0.0007 0.0622 -0.08915" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.001 0.0147"/></geometry>
+      <origin xyz="-0.00225 0.1056 -0.01945" rpy="0 0 0"/>
+      <geometry><box size="0.0771 0.103 0.0391"/></geometry>
     </collision>
     <collision name="fine/part5">
       <origin xyz="-0.04185 0.159 -0.1951" rpy="0 0 0"/>
       <geometry><box size="0.0605 0.0612 0.0396"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.0212 0.1267 -0.1086" rpy="0 0 0"/>
-      <geometry><box size="0.0564 0.0116 0.0108"/></geometry>
+      <origin xyz="-0.016 0.1475 -0.0604" rpy="0 0 0"/>
+      <geometry><box size="0.0596 0.0192 0.043"/></geometry>
     </collision>
     <collision name="fine/part7">
-      <origin xyz="-0.0346 0.0555 -0.18005" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0112 0.0017"/></geometry>
+      <origin xyz="0.00675 0.1 -0.1414" rpy="0 0 0"/>
+      <geometry><box size="0.0099 0.0416 0.0336"/></geometry>
     </collision>
     <collision name="fine/part8">
       <origin xyz="-0.01555 0.12375 -0.23065" rpy="0 0 0"/>
       <geometry><box size="0.0959 0.1317 0.0125"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.00315 0.06255 -0.10765" rpy="0 0 0"/>
-      <geometry><box size="0.0025 0.0011 0.0089"/></geometry>
+      <origin xyz="-0.03735 0.05585 -0.1788" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0105 0.0008"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.02565 0.0613 -0.1342" rpy="0 0 0"/>
-      <geometry><box size="0.0121 0.0016 0.0192"/></geometry>
+      <origin xyz="-0.0093 0.10325 -0.051" rpy="0 0 0"/>
+      <geometry><box size="0.0832 0.0603 0.0242"/></geometry>
     </collision>
     <collision name="fine/part11">
       <origin xyz="-0.03285 0.14805 -0.1033" rpy="0 0 0"/>
       <geometry><box size="0.0463 0.0203 0.043"/></geometry>
     </collision>
     <collision name="fine/part12">
-      <origin xyz="0.02705 0.09495 -0.051" rpy="0 0 0"/>
-      <geometry><box size="0.0105 0.0509 0.0242"/></geometry>
+      <origin xyz="-0.0134 0.06745 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0045 0.0396"/></geometry>
     </collision>
     <collision name="fine/part13">
       <origin xyz="-0.05585 0.1228 -0.24815" rpy="0 0 0"/>
       <geometry><box size="0.0123 0.1022 0.0229"/></geometry>
     </collision>
     <collision name="fine/part14">
-      <origin xyz="-0.03625 0.06535 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0523 0.0087 0.0396"/></geometry>
+      <origin xyz="-0.0089 0.10025 -0.15005" rpy="0 0 0"/>
+      <geometry><box size="0.0216 0.0613 0.0509"/></geometry>
     </collision>
     <collision name="fine/part15">
       <origin xyz="-0.04335 0.09455 -0.0278" rpy="0 0 0"/>
       <geometry><box size="0.0053 0.0359 0.0224"/></geometry>
     </collision>
     <collision name="fine/part16">
-      <origin xyz="-0.0131 0.06685 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.0047 0.0189"/></geometry>
+      <origin xyz="0.01175 0.06685 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0103 0.0047 0.0189"/></geometry>
     </collision>
     <collision name="fine/part17">
       <origin xyz="-0.00035 0.12375 -0.2817" rpy="0 0 0"/>
       <geometry><box size="0.0409 0.1317 0.0068"/></geometry>
     </collision>
     <collision name="fine/part18">
-      <origin xyz="0.0046 0.1165 -0.13095" rpy="0 0 0"/>
-      <geometry><box size="0.0056 0.0086 0.0127"/></geometry>
+      <origin xyz="-0.011 0.1012 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0768 0.0642 0.0189"/></geometry>
     </collision>
     <collision name="fine/part19">
-      <origin xyz="-0.05585 0.0744 -0.12785" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0038 0.0065"/></geometry>
+      <origin xyz="0.0018 0.06725 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0041 0.0216"/></geometry>
     </collision>
     <collision name="fine/part20">
-      <origin xyz="-0.05995 0.12475 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0423 0.0075 0.0396"/></geometry>
+      <origin xyz="-0.01935 0.10085 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0309 0.0553 0.0396"/></geometry>
     </collision>
     <collision name="fine/part21">
       <origin xyz="-0.0703 0.11965 -0.2291" rpy="0 0 0"/>
       <geometry><box size="0.0138 0.0975 0.0094"/></geometry>
     </collision>
     <collision name="fine/part22">
-      <origin xyz="-0.01935 0.099 -0.1951" rpy="0 0 0"/>
-      <geometry><box size="0.0309 0.059 0.0396"/></geometry>
+      <origin xyz="-0.05995 0.12475 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0423 0.0075 0.0396"/></geometry>
     </collision>
     <collision name="fine/part23">
       <origin xyz="-0.06845 0.09535 -0.1951" rpy="0 0 0"/>
       <geometry><box size="0.0253 0.0517 0.0396"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="-0.02185 0.06725 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0575 0.0041 0.0216"/></geometry>
+      <origin xyz="-0.0128 0.07145 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0104 0.0039 0.0396"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="0.00195 0.0636 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0097 0.0022 0.0215"/></geometry>
+      <origin xyz="-0.00415 0.0648 -0.1309" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0018 0.0126"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.0151 0.0606 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0006 0.0008 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part27">
-      <origin xyz="-0.0172 0.06685 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.059 0.0047 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part28">
-      <origin xyz="-0.0145 0.09665 -0.051" rpy="0 0 0"/>
-      <geometry><box size="0.0728 0.0735 0.0242"/></geometry>
-    </collision>
-    <collision name="fine/part29">
-      <origin xyz="0.0083 0.09535 -0.1278" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0351 0.0064"/></geometry>
-    </collision>
-    <collision name="fine/part30">
-      <origin xyz="0.00085 0.04365 -0.01745" rpy="0 0 0"/>
-      <geometry><box size="0.0711 0.0075 0.0351"/></geometry>
-    </collision>
-    <collision name="fine/part31">
-      <origin xyz="-0.02115 0.06415 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0477 0.0023 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part32">
-      <origin xyz="0.00155 0.12375 -0.21965" rpy="0 0 0"/>
-      <geometry><box size="0.0447 0.1317 0.0097"/></geometry>
-    </collision>
-    <collision name="fine/part33">
-      <origin xyz="-0.0494 0.11975 -0.21965" rpy="0 0 0"/>
-      <geometry><box size="0.0574 0.1397 0.0097"/></geometry>
-    </collision>
-    <collision name="fine/part34">
-      <origin xyz="-0.0156 0.1299 -0.1259" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.002 0.0026"/></geometry>
-    </collision>
-    <collision name="fine/part35">
-      <origin xyz="-0.00215 0.09615 -0.15975" rpy="0 0 0"/>
-      <geometry><box size="0.0081 0.0369 0.0315"/></geometry>
-    </collision>
-    <collision name="fine/part36">
-      <origin xyz="-0.013 0.06305 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.0488 0.0033 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part37">
-      <origin xyz="-0.00145 0.06125 -0.06975" rpy="0 0 0"/>
-      <geometry><box size="0.0035 0.0005 0.0135"/></geometry>
-    </collision>
-    <collision name="fine/part38">
-      <origin xyz="-0.0049 0.1233 -0.15005" rpy="0 0 0"/>
-      <geometry><box size="0.0136 0.0122 0.0509"/></geometry>
-    </collision>
-    <collision name="fine/part39">
-      <origin xyz="-0.0424 0.0555 -0.2024" rpy="0 0 0"/>
-      <geometry><box size="0.04 0.0112 0.0104"/></geometry>
-    </collision>
-    <collision name="fine/part40">
-      <origin xyz="-0.0425 0.0555 -0.1919" rpy="0 0 0"/>
-      <geometry><box size="0.034 0.0112 0.0032"/></geometry>
-    </collision>
-    <collision name="fine/part41">
-      <origin xyz="-0.0072 0.0717 -0.15005" rpy="0 0 0"/>
-      <geometry><box size="0.0182 0.0124 0.0509"/></geometry>
-    </collision>
-    <collision name="fine/part42">
-      <origin xyz="-0.0433 0.0634 -0.1302" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0006 0.0058"/></geometry>
-    </collision>
-    <collision name="fine/part43">
-      <origin xyz="-0.00545 0.1399 -0.03165" rpy="0 0 0"/>
-      <geometry><box size="0.0625 0.0344 0.0147"/></geometry>
-    </collision>
-    <collision name="fine/part44">
-      <origin xyz="-0.03715 0.06245 -0.09515" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0005 0.0163"/></geometry>
-    </collision>
-    <collision name="fine/part45">
-      <origin xyz="-0.0221 0.07315 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0696 0.0081 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part46">
-      <origin xyz="-0.0424 0.0555 -0.19475" rpy="0 0 0"/>
-      <geometry><box size="0.0366 0.0112 0.0029"/></geometry>
-    </collision>
-    <collision name="fine/part47">
-      <origin xyz="-0.03805 0.05035 -0.17965" rpy="0 0 0"/>
-      <geometry><box size="0.0013 0.0009 0.0025"/></geometry>
-    </collision>
-    <collision name="fine/part48">
-      <origin xyz="-0.03905 0.05035 -0.17955" rpy="0 0 0"/>
-      <geometry><box size="0.0011 0.0009 0.0027"/></geometry>
-    </collision>
-    <collision name="fine/part49">
-      <origin xyz="-0.04265 0.1509 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0107 0.0558 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part50">
-      <origin xyz="-0.02535 0.131 -0.1286" rpy="0 0 0"/>
-      <geometry><box size="0.0115 0.0016 0.008"/></geometry>
-    </collision>
-    <collision name="fine/part51">
-      <origin xyz="-0.0423 0.0555 -0.19665" rpy="0 0 0"/>
-      <geometry><box size="0.0376 0.0112 0.0013"/></geometry>
-    </collision>
-    <collision name="fine/part52">
-      <origin xyz="0.00725 0.09505 -0.1399" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0181 0.0054"/></geometry>
-    </collision>
-    <collision name="fine/part53">
-      <origin xyz="-0.0323 0.06195 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0074 0.0015 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part54">
-      <origin xyz="-0.0386 0.05585 -0.17845" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0105 0.0011"/></geometry>
-    </collision>
-    <collision name="fine/part55">
-      <origin xyz="0.0104 0.09515 -0.1289" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0243 0.0086"/></geometry>
-    </collision>
-    <collision name="fine/part56">
-      <origin xyz="-0.0332 0.05035 -0.18285" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.0009 0.0039"/></geometry>
-    </collision>
-    <collision name="fine/part57">
-      <origin xyz="-0.0321 0.0555 -0.183" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0112 0.0036"/></geometry>
-    </collision>
-    <collision name="fine/part58">
-      <origin xyz="-0.03065 0.0555 -0.1837" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0112 0.0022"/></geometry>
-    </collision>
-    <collision name="fine/part59">
-      <origin xyz="-0.0033 0.085 -0.03165" rpy="0 0 0"/>
-      <geometry><box size="0.075 0.0756 0.0147"/></geometry>
-    </collision>
-    <collision name="fine/part60">
-      <origin xyz="-0.0379 0.0636 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0062 0.0022 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part61">
-      <origin xyz="-0.0366 0.0555 -0.17975" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0112 0.0023"/></geometry>
-    </collision>
-    <collision name="fine/part62">
-      <origin xyz="0.00615 0.10585 -0.1383" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0033 0.0022"/></geometry>
-    </collision>
-    <collision name="fine/part63">
-      <origin xyz="-0.0333 0.05585 -0.18125" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0105 0.0011"/></geometry>
-    </collision>
-    <collision name="fine/part64">
-      <origin xyz="-0.02245 0.0788 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0733 0.0036 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part65">
-      <origin xyz="-0.0234 0.1109 -0.11665" rpy="0 0 0"/>
-      <geometry><box size="0.076 0.0426 0.0055"/></geometry>
-    </collision>
-    <collision name="fine/part66">
-      <origin xyz="-0.0275 0.0613 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.001 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part67">
-      <origin xyz="-0.0202 0.1224 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.1204 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part68">
-      <origin xyz="-0.00955 0.0621 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0063 0.002 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part69">
-      <origin xyz="-0.04065 0.0627 -0.1155" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0008 0.0186"/></geometry>
-    </collision>
-    <collision name="fine/part70">
-      <origin xyz="-0.0424 0.05825 -0.18875" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0057 0.0033"/></geometry>
-    </collision>
-    <collision name="fine/part71">
-      <origin xyz="0.00555 0.0954 -0.13755" rpy="0 0 0"/>
-      <geometry><box size="0.0003 0.0272 0.0007"/></geometry>
-    </collision>
-    <collision name="fine/part72">
-      <origin xyz="-0.0172 0.105 -0.0892" rpy="0 0 0"/>
-      <geometry><box size="0.0802 0.0558 0.0148"/></geometry>
-    </collision>
-    <collision name="fine/part73">
-      <origin xyz="-0.0024 0.0621 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0012 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part74">
-      <origin xyz="-0.05055 0.0555 -0.18025" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0112 0.0013"/></geometry>
-    </collision>
-    <collision name="fine/part75">
-      <origin xyz="-0.0542 0.0555 -0.18375" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0112 0.0021"/></geometry>
-    </collision>
-    <collision name="fine/part76">
-      <origin xyz="-0.0257 0.06105 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0007 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part77">
-      <origin xyz="-0.0054 0.06245 -0.1121" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0013 0.0178"/></geometry>
-    </collision>
-    <collision name="fine/part78">
       <origin xyz="-0.05775 0.12495 -0.13735" rpy="0 0 0"/>
       <geometry><box size="0.0067 0.0975 0.0255"/></geometry>
     </collision>
-    <collision name="fine/part79">
-      <origin xyz="-0.01455 0.0614 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0014 0.0216"/></geometry>
+    <collision name="fine/part27">
+      <origin xyz="-0.04245 0.05585 -0.18555" rpy="0 0 0"/>
+      <geometry><box size="0.0273 0.0105 0.0019"/></geometry>
     </collision>
-    <collision name="fine/part80">
-      <origin xyz="-0.0227 0.0822 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0752 0.0034 0.0216"/></geometry>
+    <collision name="fine/part28">
+      <origin xyz="-0.0094 0.0636 -0.051" rpy="0 0 0"/>
+      <geometry><box size="0.0492 0.0022 0.0242"/></geometry>
     </collision>
-    <collision name="fine/part81">
-      <origin xyz="-0.0426 0.05 -0.1854" rpy="0 0 0"/>
-      <geometry><box size="0.0236 0.0002 0.0016"/></geometry>
+    <collision name="fine/part29">
+      <origin xyz="-0.00845 0.06125 -0.0893" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0007 0.015"/></geometry>
     </collision>
-    <collision name="fine/part82">
-      <origin xyz="-0.0133 0.0608 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0008 0.0215"/></geometry>
+    <collision name="fine/part30">
+      <origin xyz="0.00085 0.04365 -0.012" rpy="0 0 0"/>
+      <geometry><box size="0.0711 0.0075 0.0242"/></geometry>
     </collision>
-    <collision name="fine/part83">
-      <origin xyz="0.0046 0.0806 -0.13095" rpy="0 0 0"/>
-      <geometry><box size="0.0056 0.022 0.0127"/></geometry>
+    <collision name="fine/part31">
+      <origin xyz="0.00675 0.06685 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0111 0.0047 0.0215"/></geometry>
     </collision>
-    <collision name="fine/part84">
-      <origin xyz="-0.04225 0.0555 -0.21375" rpy="0 0 0"/>
-      <geometry><box size="0.0355 0.0112 0.0023"/></geometry>
+    <collision name="fine/part32">
+      <origin xyz="0.00505 0.07445 -0.13665" rpy="0 0 0"/>
+      <geometry><box size="0.0065 0.0097 0.0241"/></geometry>
     </collision>
-    <collision name="fine/part85">
-      <origin xyz="-0.0533 0.11795 -0.1318" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0979 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part86">
-      <origin xyz="0.00445 0.1081 -0.1424" rpy="0 0 0"/>
-      <geometry><box size="0.0023 0.0018 0.0072"/></geometry>
-    </collision>
-    <collision name="fine/part87">
-      <origin xyz="-0.0442 0.06475 -0.131" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0025 0.0128"/></geometry>
-    </collision>
-    <collision name="fine/part88">
-      <origin xyz="-0.0247 0.0609 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0008 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part89">
-      <origin xyz="0.0058 0.1051 -0.1393" rpy="0 0 0"/>
-      <geometry><box size="0.0004 0.0076 0.0042"/></geometry>
-    </collision>
-    <collision name="fine/part90">
-      <origin xyz="-0.0175 0.07315 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0712 0.0081 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part91">
-      <origin xyz="-0.0528 0.0555 -0.183" rpy="0 0 0"/>
-      <geometry><box size="0.0014 0.0112 0.0036"/></geometry>
-    </collision>
-    <collision name="fine/part92">
-      <origin xyz="-0.0488 0.0555 -0.1799" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0112 0.002"/></geometry>
-    </collision>
-    <collision name="fine/part93">
-      <origin xyz="-0.01295 0.1012 -0.0695" rpy="0 0 0"/>
-      <geometry><box size="0.0807 0.0642 0.013"/></geometry>
-    </collision>
-    <collision name="fine/part94">
-      <origin xyz="0.0065 0.10365 -0.13405" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0097 0.0065"/></geometry>
-    </collision>
-    <collision name="fine/part95">
-      <origin xyz="-0.0425 0.0555 -0.2117" rpy="0 0 0"/>
-      <geometry><box size="0.0372 0.0112 0.002"/></geometry>
-    </collision>
-    <collision name="fine/part96">
-      <origin xyz="-0.0156 0.12395 -0.1603" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.0047 0.0304"/></geometry>
-    </collision>
-    <collision name="fine/part97">
-      <origin xyz="-0.05485 0.072 -0.1302" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0012 0.0058"/></geometry>
-    </collision>
-    <collision name="fine/part98">
-      <origin xyz="-0.04265 0.06315 -0.1334" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0011 0.0176"/></geometry>
-    </collision>
-    <collision name="fine/part99">
-      <origin xyz="-0.02835 0.0617 -0.14685" rpy="0 0 0"/>
-      <geometry><box size="0.0175 0.0014 0.0065"/></geometry>
-    </collision>
-    <collision name="fine/part100">
-      <origin xyz="-0.0301 0.05035 -0.1854" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0009 0.0016"/></geometry>
-    </collision>
-    <collision name="fine/part101">
-      <origin xyz="-0.0424 0.05585 -0.1854" rpy="0 0 0"/>
-      <geometry><box size="0.027 0.0105 0.0016"/></geometry>
-    </collision>
-    <collision name="fine/part102">
-      <origin xyz="-0.0389 0.0623 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0006 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part103">
-      <origin xyz="-0.02385 0.06075 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0007 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part104">
-      <origin xyz="-0.0142 0.06075 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0014 0.0009 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part105">
-      <origin xyz="-0.03605 0.0623 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0069 0.0016 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part106">
-      <origin xyz="-0.04725 0.0663 -0.1334" rpy="0 0 0"/>
-      <geometry><box size="0.0015 0.0024 0.0176"/></geometry>
-    </collision>
-    <collision name="fine/part107">
-      <origin xyz="-0.046 0.1549 -0.15325" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0582 0.0065"/></geometry>
-    </collision>
-    <collision name="fine/part108">
-      <origin xyz="-0.0489 0.15455 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0615 0.008"/></geometry>
-    </collision>
-    <collision name="fine/part109">
-      <origin xyz="-0.0419 0.06295 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0009 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part110">
-      <origin xyz="-0.051 0.05035 -0.18275" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.0009 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part111">
-      <origin xyz="-0.05505 0.05035 -0.1854" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0009 0.0016"/></geometry>
-    </collision>
-    <collision name="fine/part112">
-      <origin xyz="-0.0241 0.0853 -0.11935" rpy="0 0 0"/>
-      <geometry><box size="0.0736 0.0032 0.0109"/></geometry>
-    </collision>
-    <collision name="fine/part113">
+    <collision name="fine/part33">
       <origin xyz="-0.0631 0.09475 -0.1298" rpy="0 0 0"/>
       <geometry><box size="0.0014 0.0133 0.0076"/></geometry>
     </collision>
-    <collision name="fine/part114">
-      <origin xyz="-0.0425 0.0555 -0.20945" rpy="0 0 0"/>
-      <geometry><box size="0.0384 0.0112 0.0027"/></geometry>
-    </collision>
-    <collision name="fine/part115">
-      <origin xyz="-0.003 0.11585 -0.15635" rpy="0 0 0"/>
-      <geometry><box size="0.0098 0.0029 0.0383"/></geometry>
-    </collision>
-    <collision name="fine/part116">
-      <origin xyz="-0.04625 0.06575 -0.13025" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0015 0.0113"/></geometry>
-    </collision>
-    <collision name="fine/part117">
-      <origin xyz="0.0063 0.11035 -0.1302" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.0039 0.0086"/></geometry>
-    </collision>
-    <collision name="fine/part118">
-      <origin xyz="-0.0412 0.06265 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.0005 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part119">
-      <origin xyz="-0.0476 0.05 -0.18275" rpy="0 0 0"/>
-      <geometry><box size="0.0044 0.0002 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part120">
-      <origin xyz="-0.04925 0.15045 -0.1429" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0567 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part121">
-      <origin xyz="-0.0477 0.0555 -0.1797" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0112 0.0024"/></geometry>
-    </collision>
-    <collision name="fine/part122">
-      <origin xyz="-0.02405 0.08825 -0.11935" rpy="0 0 0"/>
-      <geometry><box size="0.0747 0.0029 0.0109"/></geometry>
-    </collision>
-    <collision name="fine/part123">
-      <origin xyz="-0.02815 0.1565 -0.1351" rpy="0 0 0"/>
-      <geometry><box size="0.0163 0.0372 0.021"/></geometry>
-    </collision>
-    <collision name="fine/part124">
-      <origin xyz="-0.05125 0.1185 -0.1318" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.101 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part125">
-      <origin xyz="-0.00645 0.06145 -0.08855" rpy="0 0 0"/>
-      <geometry><box size="0.0057 0.0011 0.0135"/></geometry>
-    </collision>
-    <collision name="fine/part126">
-      <origin xyz="-0.0212 0.1228 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.1214 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part127">
-      <origin xyz="-0.0533 0.1226 -0.1445" rpy="0 0 0"/>
-      <geometry><box size="0.0026 0.1088 0.0112"/></geometry>
-    </collision>
-    <collision name="fine/part128">
-      <origin xyz="-0.03385 0.05035 -0.18275" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0009 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part129">
-      <origin xyz="-0.04785 0.12505 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.1205 0.008"/></geometry>
-    </collision>
-    <collision name="fine/part130">
-      <origin xyz="-0.04175 0.1257 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.127 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part131">
-      <origin xyz="-0.04625 0.06505 -0.14025" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0013 0.0091"/></geometry>
-    </collision>
-    <collision name="fine/part132">
-      <origin xyz="-0.02385 0.12665 -0.12205" rpy="0 0 0"/>
-      <geometry><box size="0.0529 0.0107 0.0055"/></geometry>
-    </collision>
-    <collision name="fine/part133">
-      <origin xyz="-0.0111 0.06345 -0.13575" rpy="0 0 0"/>
-      <geometry><box size="0.0172 0.0045 0.0223"/></geometry>
-    </collision>
-    <collision name="fine/part134">
-      <origin xyz="0.0072 0.10555 -0.12205" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.0319 0.0055"/></geometry>
-    </collision>
-    <collision name="fine/part135">
-      <origin xyz="0.0008 0.0507 -0.01215" rpy="0 0 0"/>
-      <geometry><box size="0.071 0.007 0.0245"/></geometry>
-    </collision>
-    <collision name="fine/part136">
-      <origin xyz="-0.0141 0.0639 -0.16115" rpy="0 0 0"/>
-      <geometry><box size="0.0112 0.0036 0.0287"/></geometry>
-    </collision>
-    <collision name="fine/part137">
-      <origin xyz="-0.02215 0.12315 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0011 0.1225 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part138">
-      <origin xyz="-0.04485 0.0643 -0.14175" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0016 0.0089"/></geometry>
-    </collision>
-    <collision name="fine/part139">
-      <origin xyz="-0.0438 0.06315 -0.13945" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0011 0.0129"/></geometry>
-    </collision>
-    <collision name="fine/part140">
-      <origin xyz="-0.0471 0.12605 -0.1556" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.1237 0.0112"/></geometry>
-    </collision>
-    <collision name="fine/part141">
-      <origin xyz="-0.04925 0.1167 -0.13025" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.1004 0.0113"/></geometry>
-    </collision>
-    <collision name="fine/part142">
-      <origin xyz="-0.02955 0.12355 -0.1544" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.1247 0.0088"/></geometry>
-    </collision>
-    <collision name="fine/part143">
-      <origin xyz="-0.05525 0.07155 -0.13625" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0021 0.0065"/></geometry>
-    </collision>
-    <collision name="fine/part144">
-      <origin xyz="0.0055 0.0954 -0.13805" rpy="0 0 0"/>
-      <geometry><box size="0.0004 0.0272 0.0007"/></geometry>
-    </collision>
-    <collision name="fine/part145">
-      <origin xyz="-0.04395 0.06315 -0.1479" rpy="0 0 0"/>
-      <geometry><box size="0.0021 0.0011 0.0044"/></geometry>
-    </collision>
-    <collision name="fine/part146">
-      <origin xyz="0.0036 0.09345 -0.15225" rpy="0 0 0"/>
-      <geometry><box size="0.0036 0.0311 0.0119"/></geometry>
-    </collision>
-    <collision name="fine/part147">
-      <origin xyz="-0.00645 0.0618 -0.09925" rpy="0 0 0"/>
-      <geometry><box size="0.0057 0.001 0.0081"/></geometry>
-    </collision>
-    <collision name="fine/part148">
-      <origin xyz="-0.02325 0.06065 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0007 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part149">
-      <origin xyz="0.01075 0.10395 -0.1086" rpy="0 0 0"/>
-      <geometry><box size="0.0133 0.0343 0.0108"/></geometry>
-    </collision>
-    <collision name="fine/part150">
-      <origin xyz="-0.04725 0.0654 -0.1461" rpy="0 0 0"/>
-      <geometry><box size="0.0015 0.0016 0.008"/></geometry>
-    </collision>
-    <collision name="fine/part151">
-      <origin xyz="0.0058 0.09555 -0.1433" rpy="0 0 0"/>
-      <geometry><box size="0.0004 0.0147 0.0042"/></geometry>
-    </collision>
-    <collision name="fine/part152">
-      <origin xyz="-0.0437 0.0632 -0.15165" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0014 0.0033"/></geometry>
-    </collision>
-    <collision name="fine/part153">
-      <origin xyz="-0.0437 0.15805 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0625 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part154">
-      <origin xyz="-0.0156 0.1271 -0.15435" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.0018 0.0415"/></geometry>
-    </collision>
-    <collision name="fine/part155">
-      <origin xyz="-0.05885 0.075 -0.14375" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0026 0.0127"/></geometry>
-    </collision>
-    <collision name="fine/part156">
-      <origin xyz="-0.0285 0.15385 -0.14925" rpy="0 0 0"/>
-      <geometry><box size="0.0178 0.0499 0.0017"/></geometry>
-    </collision>
-    <collision name="fine/part157">
-      <origin xyz="-0.0031 0.1056 -0.02205" rpy="0 0 0"/>
-      <geometry><box size="0.0754 0.103 0.0047"/></geometry>
-    </collision>
-    <collision name="fine/part158">
-      <origin xyz="-0.05525 0.15115 -0.1548" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0653 0.0096"/></geometry>
-    </collision>
-    <collision name="fine/part159">
-      <origin xyz="-0.04925 0.067 -0.141" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0022 0.0052"/></geometry>
-    </collision>
-    <collision name="fine/part160">
-      <origin xyz="-0.04365 0.05 -0.18275" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0002 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part161">
-      <origin xyz="-0.0471 0.12615 -0.1683" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.1263 0.0144"/></geometry>
-    </collision>
-    <collision name="fine/part162">
-      <origin xyz="-0.04525 0.06395 -0.14805" rpy="0 0 0"/>
-      <geometry><box size="0.0013 0.0009 0.0041"/></geometry>
-    </collision>
-    <collision name="fine/part163">
-      <origin xyz="-0.0189 0.0605 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0072 0.001 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part164">
-      <origin xyz="-0.0559 0.10555 -0.12205" rpy="0 0 0"/>
-      <geometry><box size="0.0128 0.0319 0.0055"/></geometry>
-    </collision>
-    <collision name="fine/part165">
-      <origin xyz="-0.04785 0.12625 -0.1667" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.1261 0.0176"/></geometry>
-    </collision>
-    <collision name="fine/part166">
-      <origin xyz="0.00375 0.0773 -0.14185" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0092 0.0093"/></geometry>
-    </collision>
-    <collision name="fine/part167">
-      <origin xyz="0.0054 0.0954 -0.1386" rpy="0 0 0"/>
-      <geometry><box size="0.0006 0.0272 0.0006"/></geometry>
-    </collision>
-    <collision name="fine/part168">
-      <origin xyz="-0.0368 0.15325 -0.13655" rpy="0 0 0"/>
-      <geometry><box size="0.0012 0.0485 0.0239"/></geometry>
-    </collision>
-    <collision name="fine/part169">
-      <origin xyz="-0.0227 0.06055 -0.09255" rpy="0 0 0"/>
-      <geometry><box size="0.0006 0.0007 0.0215"/></geometry>
-    </collision>
-    <collision name="fine/part170">
-      <origin xyz="-0.02955 0.1253 -0.1691" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.1276 0.0128"/></geometry>
-    </collision>
-    <collision name="fine/part171">
-      <origin xyz="-0.0437 0.063 -0.1659" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0012 0.0192"/></geometry>
-    </collision>
-    <collision name="fine/part172">
-      <origin xyz="-0.046 0.12605 -0.1659" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.1265 0.0192"/></geometry>
-    </collision>
-    <collision name="fine/part173">
-      <origin xyz="0.0054 0.09455 -0.1391" rpy="0 0 0"/>
-      <geometry><box size="0.0006 0.0255 0.0006"/></geometry>
-    </collision>
-    <collision name="fine/part174">
-      <origin xyz="-0.04705 0.05585 -0.1786" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0105 0.0006"/></geometry>
-    </collision>
-    <collision name="fine/part175">
-      <origin xyz="-0.05175 0.12685 -0.1675" rpy="0 0 0"/>
-      <geometry><box size="0.0045 0.1251 0.016"/></geometry>
-    </collision>
-    <collision name="fine/part176">
-      <origin xyz="-0.0563 0.12695 -0.1675" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.1189 0.016"/></geometry>
-    </collision>
-    <collision name="fine/part177">
-      <origin xyz="-0.0577 0.1257 -0.1548" rpy="0 0 0"/>
-      <geometry><box size="0.0022 0.111 0.0096"/></geometry>
-    </collision>
-    <collision name="fine/part178">
-      <origin xyz="-0.04925 0.0674 -0.1371" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.002 0.0028"/></geometry>
-    </collision>
-    <collision name="fine/part179">
-      <origin xyz="-0.01105 0.06095 -0.0892" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0009 0.0148"/></geometry>
-    </collision>
-    <collision name="fine/part180">
-      <origin xyz="-0.06175 0.11605 -0.13735" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.0759 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part181">
-      <origin xyz="-0.0217 0.0853 -0.1086" rpy="0 0 0"/>
-      <geometry><box size="0.0746 0.0032 0.0108"/></geometry>
-    </collision>
-    <collision name="fine/part182">
-      <origin xyz="-0.04245 0.0555 -0.2079" rpy="0 0 0"/>
-      <geometry><box size="0.0387 0.0112 0.0008"/></geometry>
-    </collision>
-    <collision name="fine/part183">
-      <origin xyz="-0.0343 0.06175 -0.1342" rpy="0 0 0"/>
-      <geometry><box size="0.0056 0.0009 0.0192"/></geometry>
-    </collision>
-    <collision name="fine/part184">
-      <origin xyz="-0.01105 0.06125 -0.0999" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0007 0.0068"/></geometry>
-    </collision>
-    <collision name="fine/part185">
-      <origin xyz="-0.0355 0.05115 -0.1866" rpy="0 0 0"/>
-      <geometry><box size="0.014 0.0025 0.0012"/></geometry>
-    </collision>
-    <collision name="fine/part186">
-      <origin xyz="-0.01345 0.1475 -0.051" rpy="0 0 0"/>
-      <geometry><box size="0.0545 0.0192 0.0242"/></geometry>
-    </collision>
-    <collision name="fine/part187">
-      <origin xyz="-0.02795 0.1533 -0.14695" rpy="0 0 0"/>
-      <geometry><box size="0.0167 0.0484 0.0031"/></geometry>
-    </collision>
-    <collision name="fine/part188">
-      <origin xyz="-0.02965 0.0613 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0063 0.0012 0.0216"/></geometry>
-    </collision>
-    <collision name="fine/part189">
-      <origin xyz="-0.0643 0.11545 -0.1418" rpy="0 0 0"/>
-      <geometry><box size="0.0038 0.0703 0.0166"/></geometry>
-    </collision>
-    <collision name="fine/part190">
-      <origin xyz="-0.0489 0.1265 -0.1667" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.1258 0.0176"/></geometry>
-    </collision>
-    <collision name="fine/part191">
-      <origin xyz="0.00615 0.09345 -0.1409" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0219 0.0074"/></geometry>
-    </collision>
-    <collision name="fine/part192">
-      <origin xyz="-0.0612 0.1218 -0.16275" rpy="0 0 0"/>
-      <geometry><box size="0.005 0.1016 0.0255"/></geometry>
-    </collision>
-    <collision name="fine/part193">
-      <origin xyz="-0.02355 0.1475 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.0445 0.0192 0.0189"/></geometry>
-    </collision>
-    <collision name="fine/part194">
-      <origin xyz="0.0044 0.0954 -0.14615" rpy="0 0 0"/>
-      <geometry><box size="0.0024 0.0272 0.0007"/></geometry>
-    </collision>
-    <collision name="fine/part195">
-      <origin xyz="-0.04705 0.05035 -0.1796" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0009 0.0026"/></geometry>
-    </collision>
-    <collision name="fine/part196">
-      <origin xyz="-0.0531 0.12645 -0.1548" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.1177 0.0096"/></geometry>
-    </collision>
-    <collision name="fine/part197">
+    <collision name="fine/part34">
+      <origin xyz="0.00155 0.12375 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0447 0.1317 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.0494 0.11975 -0.21965" rpy="0 0 0"/>
+      <geometry><box size="0.0574 0.1397 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="0.00415 0.06305 -0.0695" rpy="0 0 0"/>
+      <geometry><box size="0.0145 0.0033 0.013"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="-0.00375 0.061 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.001 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="0.0001 0.04365 -0.02945" rpy="0 0 0"/>
+      <geometry><box size="0.0504 0.0075 0.0111"/></geometry>
+    </collision>
+    <collision name="fine/part39">
       <origin xyz="-0.06775 0.12535 -0.16275" rpy="0 0 0"/>
       <geometry><box size="0.0083 0.0943 0.0255"/></geometry>
     </collision>
-    <collision name="fine/part198">
-      <origin xyz="-0.054 0.10395 -0.1086" rpy="0 0 0"/>
-      <geometry><box size="0.013 0.0343 0.0108"/></geometry>
+    <collision name="fine/part40">
+      <origin xyz="-0.0099 0.0613 -0.051" rpy="0 0 0"/>
+      <geometry><box size="0.0432 0.0028 0.0242"/></geometry>
     </collision>
-    <collision name="fine/part199">
-      <origin xyz="-0.04625 0.06455 -0.14735" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0009 0.0055"/></geometry>
+    <collision name="fine/part41">
+      <origin xyz="-0.01095 0.0647 -0.156" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.002 0.012"/></geometry>
     </collision>
-    <collision name="fine/part200">
-      <origin xyz="-0.0156 0.12935 -0.13045" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.0023 0.0023"/></geometry>
+    <collision name="fine/part42">
+      <origin xyz="-0.02115 0.06415 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0477 0.0023 0.0216"/></geometry>
     </collision>
-    <collision name="fine/part201">
-      <origin xyz="-0.0197 0.10485 -0.0999" rpy="0 0 0"/>
-      <geometry><box size="0.0778 0.0555 0.0068"/></geometry>
+    <collision name="fine/part43">
+      <origin xyz="-0.05 0.1173 -0.131" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.1018 0.0128"/></geometry>
     </collision>
-    <collision name="fine/part202">
-      <origin xyz="-0.03895 0.1255 -0.17305" rpy="0 0 0"/>
-      <geometry><box size="0.0051 0.1274 0.0049"/></geometry>
+    <collision name="fine/part44">
+      <origin xyz="-0.0221 0.07465 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0696 0.0051 0.0216"/></geometry>
     </collision>
-    <collision name="fine/part203">
-      <origin xyz="-0.04325 0.05585 -0.17815" rpy="0 0 0"/>
-      <geometry><box size="0.0071 0.0105 0.0009"/></geometry>
+    <collision name="fine/part45">
+      <origin xyz="-0.05185 0.0949 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0053 0.0356 0.0189"/></geometry>
     </collision>
-    <collision name="fine/part204">
-      <origin xyz="-0.0156 0.1296 -0.1282" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.0022 0.0024"/></geometry>
+    <collision name="fine/part46">
+      <origin xyz="-0.00335 0.0676 -0.13575" rpy="0 0 0"/>
+      <geometry><box size="0.0105 0.0042 0.0223"/></geometry>
     </collision>
-    <collision name="fine/part205">
-      <origin xyz="-0.0509 0.06745 -0.15215" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0021 0.0043"/></geometry>
+    <collision name="fine/part47">
+      <origin xyz="-0.0533 0.1147 -0.12785" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.09 0.0065"/></geometry>
     </collision>
-    <collision name="fine/part206">
-      <origin xyz="0.0083 0.09505 -0.1341" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0265 0.0064"/></geometry>
+    <collision name="fine/part48">
+      <origin xyz="-0.0395 0.06535 -0.1951" rpy="0 0 0"/>
+      <geometry><box size="0.0458 0.0087 0.0396"/></geometry>
     </collision>
-    <collision name="fine/part207">
-      <origin xyz="-0.0509 0.1543 -0.1548" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0646 0.0096"/></geometry>
+    <collision name="fine/part49">
+      <origin xyz="-0.0092 0.0689 -0.051" rpy="0 0 0"/>
+      <geometry><box size="0.0688 0.0088 0.0242"/></geometry>
     </collision>
-    <collision name="fine/part208">
-      <origin xyz="-0.0509 0.06705 -0.15685" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0021 0.0055"/></geometry>
+    <collision name="fine/part50">
+      <origin xyz="-0.0392 0.1531 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.0514 0.0255"/></geometry>
     </collision>
-    <collision name="fine/part209">
-      <origin xyz="-0.046 0.0642 -0.15205" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0012 0.0041"/></geometry>
+    <collision name="fine/part51">
+      <origin xyz="0.0008 0.0507 -0.01745" rpy="0 0 0"/>
+      <geometry><box size="0.071 0.007 0.0351"/></geometry>
     </collision>
-    <collision name="fine/part210">
-      <origin xyz="-0.04625 0.05035 -0.17955" rpy="0 0 0"/>
-      <geometry><box size="0.0011 0.0009 0.0027"/></geometry>
+    <collision name="fine/part52">
+      <origin xyz="-0.01785 0.105 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0815 0.0558 0.0215"/></geometry>
     </collision>
-    <collision name="fine/part211">
-      <origin xyz="-0.04925 0.0666 -0.1468" rpy="0 0 0"/>
-      <geometry><box size="0.0027 0.0022 0.0066"/></geometry>
+    <collision name="fine/part53">
+      <origin xyz="-0.0175 0.07315 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0712 0.0081 0.0215"/></geometry>
     </collision>
-    <collision name="fine/part212">
-      <origin xyz="-0.02955 0.1251 -0.16075" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.1274 0.0041"/></geometry>
+    <collision name="fine/part54">
+      <origin xyz="-0.0551 0.07135 -0.13455" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0017 0.0105"/></geometry>
     </collision>
-    <collision name="fine/part213">
-      <origin xyz="-0.03795 0.05 -0.18275" rpy="0 0 0"/>
-      <geometry><box size="0.0079 0.0002 0.0041"/></geometry>
+    <collision name="fine/part55">
+      <origin xyz="-0.0098 0.0676 -0.16115" rpy="0 0 0"/>
+      <geometry><box size="0.013 0.0042 0.0287"/></geometry>
     </collision>
-    <collision name="fine/part214">
-      <origin xyz="-0.04235 0.05415 -0.18875" rpy="0 0 0"/>
-      <geometry><box size="0.0301 0.0029 0.0033"/></geometry>
+    <collision name="fine/part56">
+      <origin xyz="-0.02215 0.0707 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0635 0.0032 0.0216"/></geometry>
     </collision>
-    <collision name="fine/part215">
-      <origin xyz="0.0055 0.11035 -0.13585" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0039 0.0029"/></geometry>
+    <collision name="fine/part57">
+      <origin xyz="-0.0032 0.06255 -0.10795" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0011 0.0095"/></geometry>
     </collision>
-    <collision name="fine/part216">
-      <origin xyz="-0.03835 0.1586 -0.16035" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0608 0.0207"/></geometry>
+    <collision name="fine/part58">
+      <origin xyz="-0.0425 0.0555 -0.1919" rpy="0 0 0"/>
+      <geometry><box size="0.034 0.0112 0.0032"/></geometry>
     </collision>
-    <collision name="fine/part217">
-      <origin xyz="-0.0424 0.055 -0.1866" rpy="0 0 0"/>
-      <geometry><box size="0.0278 0.0054 0.0012"/></geometry>
+    <collision name="fine/part59">
+      <origin xyz="-0.0161 0.064 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0072 0.0034 0.0255"/></geometry>
     </collision>
-    <collision name="fine/part218">
+    <collision name="fine/part60">
+      <origin xyz="-0.00585 0.06135 -0.08785" rpy="0 0 0"/>
+      <geometry><box size="0.0033 0.0005 0.0121"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.0487 0.1552 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0628 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="-0.03065 0.0555 -0.1837" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0112 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="-0.042 0.06685 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0094 0.0047 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.0462 0.1487 -0.14105" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.049 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="0.0025 0.0631 -0.08585" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.002 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="-0.0127 0.06345 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.014 0.0045 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="-0.04615 0.06725 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0089 0.0041 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.03845 0.06685 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0093 0.0047 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="-0.02245 0.0788 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0733 0.0036 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.05115 0.15 -0.1437" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0576 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="-0.0321 0.0555 -0.183" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0112 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0206 0.12275 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.1213 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.01415 0.0607 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0008 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.0533 0.1181 -0.1352" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0984 0.0084"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.00565 0.06245 -0.1127" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0013 0.019"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.0424 0.0555 -0.2041" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.0112 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="-0.046 0.15325 -0.15165" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0563 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="-0.0261 0.0613 -0.0773" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0004 0.0092"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="0.00295 0.0638 -0.0949" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0018 0.0102"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="-0.0424 0.05825 -0.1884" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.0057 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.03035 0.06305 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0033 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.03625 0.0555 -0.17995" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0112 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.05885 0.075 -0.14375" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0026 0.0127"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="-0.0341 0.06305 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0138 0.0033 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="-0.0332 0.06175 -0.167" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0003 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="-0.0076 0.06235 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0015 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="0.00025 0.0637 -0.10155" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.002 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.0333 0.05585 -0.18125" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0105 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="-0.04235 0.05415 -0.1884" rpy="0 0 0"/>
+      <geometry><box size="0.0301 0.0029 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="-0.04395 0.1173 -0.13845" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.1086 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="-0.04365 0.1582 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.062 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.04395 0.1152 -0.13025" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.1038 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="-0.02955 0.0614 -0.09705" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0004 0.0125"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="-0.0542 0.0555 -0.18375" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0112 0.0021"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.0316 0.05035 -0.18555" rpy="0 0 0"/>
+      <geometry><box size="0.0052 0.0009 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="-0.03565 0.1202 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.1172 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="-0.01645 0.0607 -0.07245" rpy="0 0 0"/>
+      <geometry><box size="0.0177 0.0016 0.0189"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="0.00175 0.06305 -0.0789" rpy="0 0 0"/>
+      <geometry><box size="0.0129 0.0033 0.006"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="-0.039 0.15835 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.0082 0.0617 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="0.00505 0.06385 -0.08585" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0017 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="-0.046 0.1539 -0.15395" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0572 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="-0.03785 0.06215 -0.12625" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0005 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="-0.04505 0.05035 -0.18555" rpy="0 0 0"/>
+      <geometry><box size="0.0221 0.0009 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="-0.02665 0.1199 -0.14685" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.1178 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="-0.03755 0.06235 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0089 0.0015 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="-0.01035 0.0619 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0039 0.0014 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="-0.0506 0.0555 -0.1803" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0112 0.0012"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.0426 0.1528 -0.1413" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.052 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="-0.02815 0.0613 -0.09325" rpy="0 0 0"/>
+      <geometry><box size="0.0015 0.0006 0.0201"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="-0.0426 0.11355 -0.12865" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.1019 0.0081"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="-0.05625 0.0746 -0.13735" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0034 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.0462 0.14955 -0.14395" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0501 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="-0.05115 0.0682 -0.14175" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.002 0.0089"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="-0.056 0.07255 -0.138" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0009 0.0242"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="-0.0333 0.05035 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0009 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="-0.0528 0.0555 -0.183" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0112 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="-0.0577 0.1223 -0.15155" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.1024 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="-0.0536 0.05135 -0.1884" rpy="0 0 0"/>
+      <geometry><box size="0.0076 0.0029 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="-0.05525 0.1505 -0.154" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.064 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="-0.022 0.1231 -0.16275" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.1222 0.0255"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.04885 0.0555 -0.1799" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0112 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="-0.05545 0.0711 -0.14235" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0022 0.0053"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="-0.03995 0.05585 -0.1781" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0105 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="-0.04125 0.06275 -0.12625" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0005 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="-0.05175 0.12685 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.0045 0.1251 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="-0.02375 0.1211 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.1188 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="-0.0249 0.1142 -0.1306" rpy="0 0 0"/>
+      <geometry><box size="0.0106 0.1074 0.012"/></geometry>
+    </collision>
+    <collision name="fine/part128">
+      <origin xyz="-0.0327 0.11745 -0.1342" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.1125 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part129">
+      <origin xyz="-0.02245 0.10965 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0797 0.0457 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part130">
+      <origin xyz="-0.0304 0.062 -0.17045" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0008 0.0101"/></geometry>
+    </collision>
+    <collision name="fine/part131">
+      <origin xyz="-0.0271 0.06125 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part132">
+      <origin xyz="-0.0426 0.06305 -0.1386" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0011 0.0122"/></geometry>
+    </collision>
+    <collision name="fine/part133">
+      <origin xyz="-0.0308 0.0615 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0048 0.001 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part134">
+      <origin xyz="-0.0477 0.05585 -0.1789" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0105 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part135">
+      <origin xyz="-0.0462 0.1517 -0.14745" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0542 0.0053"/></geometry>
+    </collision>
+    <collision name="fine/part136">
+      <origin xyz="-0.00285 0.06235 -0.0908" rpy="0 0 0"/>
+      <geometry><box size="0.0083 0.0019 0.002"/></geometry>
+    </collision>
+    <collision name="fine/part137">
+      <origin xyz="-0.04125 0.0625 -0.1462" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0002 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part138">
+      <origin xyz="-0.02555 0.12535 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.0065 0.1273 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part139">
+      <origin xyz="-0.0116 0.0609 -0.0892" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.001 0.0148"/></geometry>
+    </collision>
+    <collision name="fine/part140">
+      <origin xyz="-0.0348 0.15915 -0.164" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0593 0.009"/></geometry>
+    </collision>
+    <collision name="fine/part141">
+      <origin xyz="-0.0643 0.11545 -0.1418" rpy="0 0 0"/>
+      <geometry><box size="0.0038 0.0703 0.0166"/></geometry>
+    </collision>
+    <collision name="fine/part142">
+      <origin xyz="-0.0305 0.1174 -0.1342" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.1126 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part143">
+      <origin xyz="-0.0116 0.0612 -0.0999" rpy="0 0 0"/>
+      <geometry><box size="0.0044 0.0008 0.0068"/></geometry>
+    </collision>
+    <collision name="fine/part144">
+      <origin xyz="0.0003 0.06325 -0.09585" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0021 0.0083"/></geometry>
+    </collision>
+    <collision name="fine/part145">
+      <origin xyz="-0.04125 0.06255 -0.1362" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0003 0.0168"/></geometry>
+    </collision>
+    <collision name="fine/part146">
+      <origin xyz="-0.0389 0.05035 -0.1796" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0009 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part147">
+      <origin xyz="-0.051 0.05035 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0009 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part148">
+      <origin xyz="-0.0348 0.0619 -0.1619" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0048"/></geometry>
+    </collision>
+    <collision name="fine/part149">
+      <origin xyz="-0.0295 0.0618 -0.16255" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0006 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part150">
+      <origin xyz="-0.0399 0.06245 -0.1342" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0005 0.0192"/></geometry>
+    </collision>
+    <collision name="fine/part151">
+      <origin xyz="-0.0137 0.0615 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.0014 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part152">
+      <origin xyz="-0.02625 0.06115 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part153">
+      <origin xyz="-0.0377 0.05035 -0.17965" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0009 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part154">
       <origin xyz="-0.0517 0.05585 -0.18105" rpy="0 0 0"/>
       <geometry><box size="0.0012 0.0105 0.0007"/></geometry>
     </collision>
+    <collision name="fine/part155">
+      <origin xyz="-0.0531 0.15305 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0645 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part156">
+      <origin xyz="-0.0487 0.1264 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.126 0.016"/></geometry>
+    </collision>
+    <collision name="fine/part157">
+      <origin xyz="-0.0531 0.0687 -0.15185" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0014 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part158">
+      <origin xyz="-0.01645 0.0612 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0012 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part159">
+      <origin xyz="-0.0227 0.0822 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0752 0.0034 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part160">
+      <origin xyz="-0.015 0.06065 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0009 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part161">
+      <origin xyz="-0.0017 0.0626 -0.09585" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0014 0.0083"/></geometry>
+    </collision>
+    <collision name="fine/part162">
+      <origin xyz="-0.0399 0.06235 -0.14685" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0003 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part163">
+      <origin xyz="-0.04395 0.0633 -0.1431" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.001 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part164">
+      <origin xyz="-0.0462 0.06465 -0.14535" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0025 0.0011"/></geometry>
+    </collision>
+    <collision name="fine/part165">
+      <origin xyz="-0.0487 0.06595 -0.1519" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0015 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part166">
+      <origin xyz="-0.038 0.0621 -0.17225" rpy="0 0 0"/>
+      <geometry><box size="0.0062 0.0008 0.0065"/></geometry>
+    </collision>
+    <collision name="fine/part167">
+      <origin xyz="-0.0509 0.0675 -0.1511" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.002 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part168">
+      <origin xyz="-0.03865 0.05585 -0.1784" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0105 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part169">
+      <origin xyz="-0.03165 0.1589 -0.16255" rpy="0 0 0"/>
+      <geometry><box size="0.0061 0.0596 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part170">
+      <origin xyz="-0.0509 0.1543 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0646 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part171">
+      <origin xyz="-0.039 0.0623 -0.15305" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part172">
+      <origin xyz="-0.0462 0.06455 -0.14675" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0025 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part173">
+      <origin xyz="-0.02475 0.06085 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0009 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part174">
+      <origin xyz="-0.04925 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part175">
+      <origin xyz="-0.046 0.1232 -0.15525" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.1208 0.0015"/></geometry>
+    </collision>
+    <collision name="fine/part176">
+      <origin xyz="-0.00585 0.0619 -0.09585" rpy="0 0 0"/>
+      <geometry><box size="0.0063 0.001 0.0083"/></geometry>
+    </collision>
+    <collision name="fine/part177">
+      <origin xyz="-0.0281 0.06105 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0005 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part178">
+      <origin xyz="-0.0468 0.05035 -0.1796" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0009 0.0026"/></geometry>
+    </collision>
+    <collision name="fine/part179">
+      <origin xyz="-0.05525 0.07025 -0.15215" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0023 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part180">
+      <origin xyz="-0.03145 0.1588 -0.17045" rpy="0 0 0"/>
+      <geometry><box size="0.0057 0.0606 0.0101"/></geometry>
+    </collision>
+    <collision name="fine/part181">
+      <origin xyz="-0.05525 0.07045 -0.1508" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0025 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part182">
+      <origin xyz="-0.0477 0.05035 -0.1797" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0009 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part183">
+      <origin xyz="-0.04365 0.0629 -0.15205" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0006 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part184">
+      <origin xyz="-0.04395 0.1528 -0.1456" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.052 0.009"/></geometry>
+    </collision>
+    <collision name="fine/part185">
+      <origin xyz="-0.0293 0.12315 -0.1539" rpy="0 0 0"/>
+      <geometry><box size="0.0084 0.1239 0.0078"/></geometry>
+    </collision>
+    <collision name="fine/part186">
+      <origin xyz="-0.0491 0.0669 -0.14175" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0024 0.0089"/></geometry>
+    </collision>
+    <collision name="fine/part187">
+      <origin xyz="-0.0363 0.06205 -0.1633" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0003 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part188">
+      <origin xyz="-0.0531 0.06835 -0.15715" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0015 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part189">
+      <origin xyz="-0.0462 0.06445 -0.14885" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0025 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part190">
+      <origin xyz="-0.0468 0.05585 -0.17855" rpy="0 0 0"/>
+      <geometry><box size="0.0012 0.0105 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part191">
+      <origin xyz="-0.0027 0.06265 -0.10155" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0013 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part192">
+      <origin xyz="-0.0487 0.06565 -0.15775" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0015 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part193">
+      <origin xyz="-0.02315 0.06065 -0.09255" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0007 0.0215"/></geometry>
+    </collision>
+    <collision name="fine/part194">
+      <origin xyz="-0.0483 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part195">
+      <origin xyz="-0.0226 0.0608 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0014 0.0216"/></geometry>
+    </collision>
+    <collision name="fine/part196">
+      <origin xyz="-0.04205 0.06255 -0.15935" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0003 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part197">
+      <origin xyz="-0.04205 0.06245 -0.17465" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0005 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part198">
+      <origin xyz="-0.03425 0.1241 -0.1548" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.125 0.0096"/></geometry>
+    </collision>
+    <collision name="fine/part199">
+      <origin xyz="-0.019 0.06045 -0.09055" rpy="0 0 0"/>
+      <geometry><box size="0.0072 0.0009 0.0175"/></geometry>
+    </collision>
+    <collision name="fine/part200">
+      <origin xyz="-0.0363 0.06205 -0.1546" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0005 0.0092"/></geometry>
+    </collision>
+    <collision name="fine/part201">
+      <origin xyz="-0.046 0.0642 -0.15165" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part202">
+      <origin xyz="-0.0491 0.15065 -0.1437" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0563 0.0128"/></geometry>
+    </collision>
+    <collision name="fine/part203">
+      <origin xyz="-0.0491 0.0664 -0.14805" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0018 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part204">
+      <origin xyz="-0.05525 0.06995 -0.15535" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0025 0.0053"/></geometry>
+    </collision>
+    <collision name="fine/part205">
+      <origin xyz="-0.0358 0.05135 -0.1884" rpy="0 0 0"/>
+      <geometry><box size="0.017 0.0029 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part206">
+      <origin xyz="-0.0452 0.05585 -0.1781" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0105 0.0006"/></geometry>
+    </collision>
+    <collision name="fine/part207">
+      <origin xyz="-0.0509 0.06735 -0.1532" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0019 0.0022"/></geometry>
+    </collision>
+    <collision name="fine/part208">
+      <origin xyz="-0.0487 0.0658 -0.1549" rpy="0 0 0"/>
+      <geometry><box size="0.002 0.0014 0.0024"/></geometry>
+    </collision>
+    <collision name="fine/part209">
+      <origin xyz="-0.03785 0.06215 -0.1341" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0005 0.0126"/></geometry>
+    </collision>
+    <collision name="fine/part210">
+      <origin xyz="-0.0474 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part211">
+      <origin xyz="-0.0346 0.05725 -0.1801" rpy="0 0 0"/>
+      <geometry><box size="0.0024 0.0077 0.0016"/></geometry>
+    </collision>
+    <collision name="fine/part212">
+      <origin xyz="-0.0462 0.11395 -0.12825" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0995 0.0073"/></geometry>
+    </collision>
+    <collision name="fine/part213">
+      <origin xyz="-0.03475 0.0517 -0.18005" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0036 0.0017"/></geometry>
+    </collision>
+    <collision name="fine/part214">
+      <origin xyz="-0.03785 0.06215 -0.1452" rpy="0 0 0"/>
+      <geometry><box size="0.0025 0.0005 0.0098"/></geometry>
+    </collision>
+    <collision name="fine/part215">
+      <origin xyz="-0.019 0.0605 -0.10125" rpy="0 0 0"/>
+      <geometry><box size="0.0072 0.0008 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part216">
+      <origin xyz="-0.046 0.1574 -0.16565" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0638 0.0197"/></geometry>
+    </collision>
+    <collision name="fine/part217">
+      <origin xyz="-0.0339 0.06185 -0.16105" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0003 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part218">
+      <origin xyz="-0.04245 0.05585 -0.17795" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0105 0.0005"/></geometry>
+    </collision>
     <collision name="fine/part219">
-      <origin xyz="-0.0411 0.12575 -0.16035" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.1267 0.0207"/></geometry>
+      <origin xyz="-0.04655 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part220">
-      <origin xyz="-0.0424 0.0593 -0.1866" rpy="0 0 0"/>
-      <geometry><box size="0.0278 0.0036 0.0012"/></geometry>
+      <origin xyz="-0.0363 0.06205 -0.1608" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0003 0.0024"/></geometry>
     </collision>
     <collision name="fine/part221">
-      <origin xyz="-0.0283 0.05135 -0.18875" rpy="0 0 0"/>
-      <geometry><box size="0.002 0.0029 0.0033"/></geometry>
+      <origin xyz="-0.05555 0.07105 -0.14585" rpy="0 0 0"/>
+      <geometry><box size="0.0023 0.0023 0.0021"/></geometry>
     </collision>
     <collision name="fine/part222">
-      <origin xyz="0.00495 0.09455 -0.14095" rpy="0 0 0"/>
-      <geometry><box size="0.0015 0.0255 0.0035"/></geometry>
+      <origin xyz="-0.02265 0.0853 -0.114" rpy="0 0 0"/>
+      <geometry><box size="0.0765 0.0032 0.0216"/></geometry>
     </collision>
     <collision name="fine/part223">
-      <origin xyz="-0.03365 0.13 -0.1351" rpy="0 0 0"/>
-      <geometry><box size="0.0053 0.0014 0.021"/></geometry>
+      <origin xyz="-0.04065 0.06245 -0.1542" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0003 0.0084"/></geometry>
     </collision>
     <collision name="fine/part224">
-      <origin xyz="-0.04235 0.05 -0.18875" rpy="0 0 0"/>
-      <geometry><box size="0.0265 0.0002 0.0033"/></geometry>
+      <origin xyz="-0.0363 0.062 -0.16655" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0041"/></geometry>
     </collision>
     <collision name="fine/part225">
-      <origin xyz="-0.04055 0.12565 -0.16035" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.1267 0.0207"/></geometry>
+      <origin xyz="-0.0462 0.0651 -0.13935" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0009"/></geometry>
     </collision>
     <collision name="fine/part226">
-      <origin xyz="-0.03835 0.0622 -0.15715" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0006 0.0143"/></geometry>
+      <origin xyz="-0.03635 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0051 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part227">
-      <origin xyz="-0.0493 0.05115 -0.1866" rpy="0 0 0"/>
-      <geometry><box size="0.014 0.0025 0.0012"/></geometry>
+      <origin xyz="-0.0088 0.06145 -0.09925" rpy="0 0 0"/>
+      <geometry><box size="0.0014 0.0003 0.0051"/></geometry>
     </collision>
     <collision name="fine/part228">
-      <origin xyz="-0.02535 0.13035 -0.139" rpy="0 0 0"/>
-      <geometry><box size="0.0115 0.0021 0.0132"/></geometry>
+      <origin xyz="-0.0612 0.1218 -0.1675" rpy="0 0 0"/>
+      <geometry><box size="0.005 0.1016 0.016"/></geometry>
     </collision>
     <collision name="fine/part229">
-      <origin xyz="-0.01505 0.0607 -0.07245" rpy="0 0 0"/>
-      <geometry><box size="0.0239 0.0016 0.0189"/></geometry>
+      <origin xyz="-0.04575 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part230">
-      <origin xyz="-0.0565 0.0744 -0.14055" rpy="0 0 0"/>
-      <geometry><box size="0.0032 0.0038 0.0191"/></geometry>
+      <origin xyz="-0.045 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part231">
-      <origin xyz="-0.0151 0.10105 -0.0789" rpy="0 0 0"/>
-      <geometry><box size="0.0788 0.0639 0.006"/></geometry>
+      <origin xyz="-0.0462 0.065 -0.14145" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0028 0.0035"/></geometry>
     </collision>
     <collision name="fine/part232">
-      <origin xyz="0.0027 0.1113 -0.14855" rpy="0 0 0"/>
-      <geometry><box size="0.0018 0.0048 0.0065"/></geometry>
+      <origin xyz="-0.05115 0.06775 -0.14805" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0015 0.0041"/></geometry>
     </collision>
     <collision name="fine/part233">
-      <origin xyz="-0.0489 0.066 -0.154" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0014 0.008"/></geometry>
+      <origin xyz="-0.05785 0.12645 -0.1667" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.1141 0.0176"/></geometry>
     </collision>
     <collision name="fine/part234">
-      <origin xyz="-0.04265 0.06265 -0.1461" rpy="0 0 0"/>
-      <geometry><box size="0.0009 0.0003 0.008"/></geometry>
+      <origin xyz="-0.0443 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part235">
-      <origin xyz="0.0058 0.0855 -0.1393" rpy="0 0 0"/>
-      <geometry><box size="0.0004 0.0088 0.0042"/></geometry>
+      <origin xyz="-0.0509 0.0672 -0.15505" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0018 0.0019"/></geometry>
     </collision>
     <collision name="fine/part236">
-      <origin xyz="0.00305 0.11205 -0.14415" rpy="0 0 0"/>
-      <geometry><box size="0.0025 0.0063 0.0027"/></geometry>
+      <origin xyz="-0.0348 0.1254 -0.17195" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.1274 0.0071"/></geometry>
     </collision>
     <collision name="fine/part237">
-      <origin xyz="-0.05525 0.07015 -0.1548" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0031 0.0096"/></geometry>
+      <origin xyz="-0.046 0.06405 -0.15395" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0025 0.0015"/></geometry>
     </collision>
     <collision name="fine/part238">
-      <origin xyz="-0.0437 0.0631 -0.15485" rpy="0 0 0"/>
-      <geometry><box size="0.0034 0.0012 0.0033"/></geometry>
+      <origin xyz="-0.00245 0.0623 -0.08585" rpy="0 0 0"/>
+      <geometry><box size="0.0081 0.0018 0.0081"/></geometry>
     </collision>
     <collision name="fine/part239">
-      <origin xyz="-0.05585 0.07115 -0.14475" rpy="0 0 0"/>
-      <geometry><box size="0.0029 0.0029 0.0107"/></geometry>
+      <origin xyz="-0.0462 0.11675 -0.1354" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.1059 0.0072"/></geometry>
     </collision>
     <collision name="fine/part240">
-      <origin xyz="-0.05125 0.123 -0.1445" rpy="0 0 0"/>
-      <geometry><box size="0.0017 0.1116 0.0112"/></geometry>
+      <origin xyz="-0.04365 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part241">
-      <origin xyz="-0.0263 0.0608 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0004 0.0216"/></geometry>
+      <origin xyz="-0.04395 0.0631 -0.14755" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.001 0.0051"/></geometry>
     </collision>
     <collision name="fine/part242">
-      <origin xyz="0.00375 0.1131 -0.13935" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0084 0.0043"/></geometry>
+      <origin xyz="-0.04125 0.0625 -0.149" rpy="0 0 0"/>
+      <geometry><box size="0.0011 0.0002 0.0022"/></geometry>
     </collision>
     <collision name="fine/part243">
-      <origin xyz="-0.046 0.0641 -0.1552" rpy="0 0 0"/>
-      <geometry><box size="0.0016 0.0012 0.0026"/></geometry>
+      <origin xyz="-0.0462 0.0648 -0.14395" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0026 0.0019"/></geometry>
     </collision>
     <collision name="fine/part244">
-      <origin xyz="-0.0156 0.12915 -0.1474" rpy="0 0 0"/>
-      <geometry><box size="0.0082 0.0025 0.032"/></geometry>
+      <origin xyz="-0.0341 0.1202 -0.14685" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.1172 0.0065"/></geometry>
     </collision>
     <collision name="fine/part245">
-      <origin xyz="-0.0209 0.0609 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.009 0.0016 0.0216"/></geometry>
+      <origin xyz="-0.047 0.05 -0.1884" rpy="0 0 0"/>
+      <geometry><box size="0.0058 0.0002 0.004"/></geometry>
     </collision>
     <collision name="fine/part246">
-      <origin xyz="0.0032 0.11235 -0.14215" rpy="0 0 0"/>
-      <geometry><box size="0.0028 0.0069 0.0015"/></geometry>
+      <origin xyz="-0.03445 0.1254 -0.17045" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.1274 0.0101"/></geometry>
     </collision>
     <collision name="fine/part247">
-      <origin xyz="-0.03835 0.0622 -0.1674" rpy="0 0 0"/>
-      <geometry><box size="0.0039 0.0006 0.0066"/></geometry>
+      <origin xyz="-0.04305 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0041"/></geometry>
     </collision>
     <collision name="fine/part248">
-      <origin xyz="-0.05645 0.05135 -0.18875" rpy="0 0 0"/>
-      <geometry><box size="0.0019 0.0029 0.0033"/></geometry>
+      <origin xyz="-0.0533 0.1483 -0.1447" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0574 0.0108"/></geometry>
     </collision>
     <collision name="fine/part249">
-      <origin xyz="-0.04555 0.05035 -0.1795" rpy="0 0 0"/>
-      <geometry><box size="0.0005 0.0009 0.0028"/></geometry>
+      <origin xyz="-0.0249 0.11725 -0.14015" rpy="0 0 0"/>
+      <geometry><box size="0.0106 0.1129 0.0073"/></geometry>
     </collision>
     <collision name="fine/part250">
-      <origin xyz="-0.02565 0.0607 -0.114" rpy="0 0 0"/>
-      <geometry><box size="0.0007 0.0004 0.0216"/></geometry>
+      <origin xyz="-0.0426 0.0627 -0.1458" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0004 0.0026"/></geometry>
     </collision>
     <collision name="fine/part251">
-      <origin xyz="0.00455 0.09455 -0.14425" rpy="0 0 0"/>
-      <geometry><box size="0.0023 0.0255 0.0035"/></geometry>
+      <origin xyz="-0.0577 0.1466 -0.1549" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0616 0.0038"/></geometry>
     </collision>
     <collision name="fine/part252">
-      <origin xyz="-0.04515 0.05035 -0.1795" rpy="0 0 0"/>
-      <geometry><box size="0.0005 0.0009 0.0028"/></geometry>
+      <origin xyz="-0.0533 0.0694 -0.1447" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0024 0.0108"/></geometry>
     </collision>
     <collision name="fine/part253">
-      <origin xyz="-0.0448 0.05035 -0.1795" rpy="0 0 0"/>
-      <geometry><box size="0.0004 0.0009 0.0028"/></geometry>
+      <origin xyz="-0.0348 0.0619 -0.16815" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0007"/></geometry>
     </collision>
     <collision name="fine/part254">
-      <origin xyz="-0.0443 0.05035 -0.17945" rpy="0 0 0"/>
-      <geometry><box size="0.0008 0.0009 0.0029"/></geometry>
+      <origin xyz="-0.03175 0.06165 -0.16255" rpy="0 0 0"/>
+      <geometry><box size="0.0029 0.0005 0.0061"/></geometry>
     </collision>
     <collision name="fine/part255">
-      <origin xyz="-0.04175 0.05035 -0.1793" rpy="0 0 0"/>
-      <geometry><box size="0.0047 0.0009 0.0032"/></geometry>
+      <origin xyz="-0.04245 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part256">
+      <origin xyz="-0.0426 0.06265 -0.1485" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0003 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part257">
+      <origin xyz="-0.0293 0.124 -0.15865" rpy="0 0 0"/>
+      <geometry><box size="0.0084 0.1252 0.0019"/></geometry>
+    </collision>
+    <collision name="fine/part258">
+      <origin xyz="-0.04205 0.0626 -0.15305" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0004 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part259">
+      <origin xyz="-0.0554 0.1273 -0.16015" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1178 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part260">
+      <origin xyz="-0.0531 0.0686 -0.1542" rpy="0 0 0"/>
+      <geometry><box size="0.0018 0.0012 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part261">
+      <origin xyz="-0.0348 0.0619 -0.1661" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part262">
+      <origin xyz="-0.04195 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0007 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part263">
+      <origin xyz="-0.0414 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part264">
+      <origin xyz="-0.0363 0.06205 -0.1594" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0003 0.0008"/></geometry>
+    </collision>
+    <collision name="fine/part265">
+      <origin xyz="-0.00685 0.06185 -0.10155" rpy="0 0 0"/>
+      <geometry><box size="0.0063 0.0009 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part266">
+      <origin xyz="-0.0509 0.067 -0.1577" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.002 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part267">
+      <origin xyz="-0.0363 0.062 -0.16875" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0007"/></geometry>
+    </collision>
+    <collision name="fine/part268">
+      <origin xyz="-0.04365 0.0627 -0.1667" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0002 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part269">
+      <origin xyz="-0.0577 0.12475 -0.15735" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.1087 0.0013"/></geometry>
+    </collision>
+    <collision name="fine/part270">
+      <origin xyz="-0.0339 0.06185 -0.16405" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0003 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part271">
+      <origin xyz="-0.041 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part272">
+      <origin xyz="-0.0577 0.0725 -0.1549" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.004 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part273">
+      <origin xyz="-0.05575 0.07095 -0.14845" rpy="0 0 0"/>
+      <geometry><box size="0.0027 0.0025 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part274">
+      <origin xyz="-0.0405 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part275">
+      <origin xyz="-0.046 0.06395 -0.15775" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0025 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part276">
+      <origin xyz="-0.04155 0.05035 -0.1793" rpy="0 0 0"/>
+      <geometry><box size="0.0049 0.0009 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part277">
+      <origin xyz="-0.0401 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part278">
+      <origin xyz="-0.04365 0.0628 -0.15595" rpy="0 0 0"/>
+      <geometry><box size="0.0013 0.0004 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part279">
+      <origin xyz="-0.04065 0.0624 -0.1637" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0002 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part280">
+      <origin xyz="-0.0397 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part281">
+      <origin xyz="-0.039 0.0623 -0.15885" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part282">
+      <origin xyz="-0.039 0.0623 -0.16535" rpy="0 0 0"/>
+      <geometry><box size="0.0028 0.0004 0.0075"/></geometry>
+    </collision>
+    <collision name="fine/part283">
+      <origin xyz="-0.046 0.0634 -0.17235" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0014 0.0063"/></geometry>
+    </collision>
+    <collision name="fine/part284">
+      <origin xyz="-0.0554 0.12695 -0.1689" rpy="0 0 0"/>
+      <geometry><box size="0.0032 0.1189 0.0132"/></geometry>
+    </collision>
+    <collision name="fine/part285">
+      <origin xyz="-0.03935 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part286">
+      <origin xyz="-0.046 0.06375 -0.16595" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0021 0.0069"/></geometry>
+    </collision>
+    <collision name="fine/part287">
+      <origin xyz="-0.039 0.05 -0.18275" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0002 0.0041"/></geometry>
+    </collision>
+    <collision name="fine/part288">
+      <origin xyz="-0.046 0.06385 -0.16115" rpy="0 0 0"/>
+      <geometry><box size="0.0036 0.0023 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part289">
+      <origin xyz="-0.04205 0.06255 -0.16825" rpy="0 0 0"/>
+      <geometry><box size="0.0021 0.0003 0.0113"/></geometry>
+    </collision>
+    <collision name="fine/part290">
+      <origin xyz="-0.0458 0.05035 -0.17955" rpy="0 0 0"/>
+      <geometry><box size="0.001 0.0009 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part291">
+      <origin xyz="-0.04495 0.05035 -0.1795" rpy="0 0 0"/>
+      <geometry><box size="0.0009 0.0009 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part292">
+      <origin xyz="-0.0332 0.06185 -0.1748" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0003 0.0014"/></geometry>
+    </collision>
+    <collision name="fine/part293">
+      <origin xyz="-0.04445 0.05035 -0.17945" rpy="0 0 0"/>
+      <geometry><box size="0.0005 0.0009 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part294">
+      <origin xyz="-0.0441 0.05035 -0.17945" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.0009 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part295">
+      <origin xyz="-0.0332 0.06175 -0.17255" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0003 0.0033"/></geometry>
+    </collision>
+    <collision name="fine/part296">
+      <origin xyz="-0.0332 0.06175 -0.16975" rpy="0 0 0"/>
+      <geometry><box size="0.0022 0.0003 0.0025"/></geometry>
+    </collision>
+    <collision name="fine/part297">
+      <origin xyz="-0.06175 0.11605 -0.1413" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0759 0.0176"/></geometry>
+    </collision>
+    <collision name="fine/part298">
+      <origin xyz="-0.06175 0.09505 -0.12865" rpy="0 0 0"/>
+      <geometry><box size="0.0017 0.0267 0.0081"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT2_Link">

@@ -288,3 +288,103 @@ fn time_parameterization_matches_the_analytic_profiles_and_checks_its_input() {
     };
     assert!(err(&[home], &bad).contains("sample_period"));
 }
+
+/// A goal whose pre-grasp configuration sits inside the transit margin (a sphere placed 3 mm
+/// beside the hand there; free in the exact model): the transit ends at an exit state and the
+/// rest is checked with the approach's margin, instead of "the pre-grasp configuration is within
+/// 5 mm of an obstacle". The answer is checked at 1 mm on the exact scene.
+#[test]
+fn a_pre_grasp_inside_the_transit_margin_is_reached_through_an_exit() {
+    let (sc, robot) = setup();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let opts = GraspOptions::default();
+    let hand = robot.model().link_id("LARM_JOINT5_Link").unwrap();
+    let mut exercised = 0;
+    for seed in 300..340u64 {
+        let scene = random_scene(&sc, &robot, "2", seed).unwrap();
+        let env = scene.environment(&sc).unwrap();
+        let plan = plan_scene(&sc, &robot, &scene, &home, &opts, seed).unwrap();
+        let Some((g, p)) = plan
+            .grasps
+            .iter()
+            .find_map(|g| g.attempt.result.as_ref().ok().map(|p| (g, p)))
+        else {
+            continue;
+        };
+        // A 2 cm sphere on the hand's +y side at the pre-grasp, its surface 3 mm away.
+        let centre = robot.fk(&p.pregrasp).unwrap()[hand].translation.vector;
+        let with = |y: f64| {
+            let mut e = env.clone();
+            e.obstacles.push(robot::Obstacle {
+                name: "sphere".into(),
+                shape: robot::SolidPrimitive {
+                    kind: robot::SolidPrimitiveType::Sphere,
+                    dimensions: vec![0.02],
+                },
+                pose: robot::Pose::from_iso(&Iso::from_parts(
+                    Translation3::new(centre.x, y, centre.z),
+                    UnitQuaternion::identity(),
+                )),
+            });
+            e
+        };
+        let gap = |y: f64| {
+            let w = CollisionWorld::new(robot.clone(), &with(y)).unwrap();
+            if w.is_valid(&p.pregrasp).unwrap() {
+                w.obstacle_distance(&p.pregrasp).unwrap().distance
+            } else {
+                -1.0
+            }
+        };
+        let (mut lo, mut hi) = (centre.y, centre.y + 0.3);
+        for _ in 0..50 {
+            let mid = 0.5 * (lo + hi);
+            if gap(mid) < 0.003 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let env2 = with(hi);
+        let exact = CollisionWorld::new(robot.clone(), &env2).unwrap();
+        // The sphere must leave the stored approach itself free (else this is another case).
+        let approach_free = p.path[p.pregrasp_index..]
+            .windows(2)
+            .all(|w| exact.check_motion_with(&w[0], &w[1], 0.001).unwrap().valid);
+        if (gap(hi) - 0.003).abs() > 3e-4 || !approach_free {
+            continue;
+        }
+        let planner = GraspPlanner::new(robot.clone(), &env2, &home, opts.clone()).unwrap();
+        assert!(
+            !planner.transit_world().is_valid(&p.pregrasp).unwrap(),
+            "the pre-grasp is inside the margin"
+        );
+        let a = planner.plan(&g.candidate.pose, seed).unwrap();
+        let Ok(q) = &a.result else {
+            println!("scene {seed}: {:?}", a.result.err());
+            continue;
+        };
+        exercised += 1;
+        let what = format!("scene {seed} with the sphere");
+        assert!(a.stats.margin_exit, "{what}: {:?}", a.stats);
+        assert_trajectory_ok(&robot, &exact, &q.trajectory, &what);
+        // The exit precedes the pre-grasp configuration, which is still 5 cm back on the line.
+        let exit = &q.path[q.pregrasp_index - 1];
+        assert!(planner.transit_world().is_valid(exit).unwrap(), "{what}");
+        let pre = robot.grasp_pose(&q.pregrasp).unwrap();
+        let off = (g.candidate.pose.inverse() * pre).translation.vector;
+        assert!(
+            (off - Vector3::new(0.0, 0.0, -sc.grasp.pregrasp_distance)).norm() <= 1e-4,
+            "{what}: pre-grasp at {off:?}"
+        );
+        assert_eq!(q.path[q.pregrasp_index], q.pregrasp, "{what}");
+        if exercised == 3 {
+            break;
+        }
+    }
+    println!("{exercised} goals reached through an exit");
+    assert!(
+        exercised >= 3,
+        "only {exercised} goals reached through an exit"
+    );
+}

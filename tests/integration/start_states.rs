@@ -231,6 +231,92 @@ fn starts_a_hair_out_of_limits_inside_the_margin_or_slightly_in_an_obstacle_are_
     });
 }
 
+/// A start our primitives put slightly into the robot itself (the model's slack: a measured state
+/// is never really inside itself) is escaped like a shallow obstacle contact — no pair deeper on
+/// the way, free at the end; a deeper self-contact is refused with the pair and depth named.
+#[test]
+fn a_shallow_self_contact_at_the_start_is_escaped_and_a_deep_one_refused() {
+    use rand::SeedableRng;
+    let robot = Arc::new(Robot::hiro(&aad_tests::assets()).unwrap());
+    let env = robot::Environment::default();
+    let alone = CollisionWorld::new(robot.clone(), &env).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(14_500);
+    // The first random configurations whose only contacts are the robot's own, at most 1.5 mm
+    // and more than 3 mm deep.
+    let (mut shallow, mut deep) = (None, None);
+    for _ in 0..100_000 {
+        if shallow.is_some() && deep.is_some() {
+            break;
+        }
+        let q = robot.random_configuration(&mut rng);
+        let pairs = alone.penetrations(&q).unwrap();
+        let Some(d) = pairs.first().map(|p| p.depth) else {
+            continue;
+        };
+        if (2e-4..1.5e-3).contains(&d) && shallow.is_none() {
+            shallow = Some(q);
+        } else if (3e-3..1e-2).contains(&d) && deep.is_none() {
+            deep = Some(q);
+        }
+    }
+    let (shallow, deep) = (shallow.unwrap(), deep.unwrap());
+    let fix = |q: &[f64]| {
+        planner::fix_start(
+            &robot,
+            &env,
+            q,
+            0.005,
+            0.0005,
+            &planner::EscapeOptions::default(),
+            std::time::Instant::now() + std::time::Duration::from_secs(30),
+        )
+        .unwrap()
+    };
+    let planner::StartFix::Escaped(e) = fix(&shallow) else {
+        panic!("a shallow self-contact is escaped");
+    };
+    println!(
+        "self-contact {:.2} mm deep: escaped by {:.3} rad ({} candidates)",
+        e.penetration * 1e3,
+        e.length,
+        e.tried
+    );
+    assert!(e.penetration > 0.0 && e.penetration < 1.5e-3);
+    assert_eq!(e.path[0], shallow);
+    assert!(alone.is_valid(&e.path[1]).unwrap(), "free at the end");
+    let mut least = e.penetration;
+    for i in 1..=200 {
+        let t = f64::from(i) / 200.0;
+        let q: Vec<f64> = e.path[0]
+            .iter()
+            .zip(&e.path[1])
+            .map(|(a, b)| a + t * (b - a))
+            .collect();
+        let pairs = alone.penetrations(&q).unwrap();
+        let d = pairs.first().map_or(0.0, |p| p.depth);
+        assert!(
+            d <= least + 3e-4,
+            "deeper on the way out: {d} after {least}"
+        );
+        least = least.min(d);
+    }
+    match fix(&deep) {
+        planner::StartFix::Refused { reason, pairs } => {
+            println!("deeper self-contact: {reason}");
+            assert!(
+                reason.contains("self-collision") && reason.contains("mm deep"),
+                "{reason}"
+            );
+            assert!(
+                pairs
+                    .iter()
+                    .any(|p| !p.contact.environment && p.depth > 3e-3)
+            );
+        }
+        other => panic!("a 3 mm self-contact is refused, got {other:?}"),
+    }
+}
+
 /// The reference HIRO as a collision model: HiroNX.urdf with its meshes (as convex parts, which
 /// enclose them) and, as the allowed-collision matrix, the pairs its own MoveIt configuration
 /// (`hironx_moveit_config/config/HiroNX.srdf`) disables — the reference's choices, not ours.
@@ -346,7 +432,18 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
             .unwrap();
             match fix {
                 planner::StartFix::Free => free += 1,
-                planner::StartFix::Escaped(_) => escaped += 1,
+                planner::StartFix::Escaped(e) => {
+                    escaped += 1;
+                    // The escape motion, executed on the reference meshes at 1 mm.
+                    // (and the raw meshes of the pairs the SRDF never checks, at its end).
+                    let m = reference_world
+                        .check_motion_with(&e.path[0], &e.path[1], 0.001)
+                        .unwrap();
+                    assert!(
+                        m.valid && meshes.touching(&reference, &e.path[1], &never).is_none(),
+                        "scene {seed}: the escape from {q:?} touches the reference meshes"
+                    );
+                }
                 planner::StartFix::Refused { pairs, .. } => refused.push((seed, q, pairs)),
             }
         }
@@ -393,12 +490,11 @@ fn starts_the_reference_meshes_call_free_by_a_centimetre_are_accepted() {
         );
     }
     assert_eq!(kept, 1000);
-    // Issue 14 asks for at most 1 % refused; our primitives do not get there yet (72 of 1,000
-    // refused when this was written, mostly on the upper arm against the chest; see
-    // docs/EVALUATION.md). This bound catches a regression from that figure, not the target.
+    // Issue 14: at least 99 % accepted (free, or escaped out of the margin or out of a shallow
+    // contact of our primitives).
     assert!(
-        refused.len() <= 144,
-        "{} of {kept} refused (more than twice the 72 measured)",
+        refused.len() <= 10,
+        "{} of {kept} refused (at most 1 % may be)",
         refused.len()
     );
 }

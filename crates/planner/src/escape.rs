@@ -7,15 +7,18 @@
 //!   against the obstacles grown by `g = min(approach margin, c / 2)` at resolution `2 g`, so
 //!   every intermediate state is free of the exact obstacles (the planner's own rule), and for
 //!   self-collision at [`crate::SELF_RESOLUTION`].
-//! - **In slight penetration** (every penetrating pair an obstacle, deepest at most
-//!   [`EscapeOptions::max_penetration`]; self-collision and static links are never escaped), or
-//!   touching (clearance under 0.1 mm): the escape is sampled every [`ESCAPE_RESOLUTION`]; no
-//!   pair (link, obstacle) that did not penetrate at the start, or has come free since, may
+//! - **In slight penetration** (every penetrating pair, an obstacle's or the robot's own, at
+//!   most [`EscapeOptions::max_penetration`] deep; static links are never escaped), or touching
+//!   (clearance under 0.1 mm): the escape is sampled every [`ESCAPE_RESOLUTION`]; no pair (link
+//!   and obstacle, or two links) that did not penetrate at the start, or has come free since, may
 //!   penetrate, none may go deeper than its least depth so far, and the last sample is free —
 //!   the motion only ever leaves what it starts in. Between two samples a point moves at most the
 //!   resolution, so an unsampled state may be up to half of it (0.25 mm) into an obstacle: the
 //!   bound this rule gives, weaker than the planner's (a start already inside an obstacle has no
-//!   grown-world guarantee to keep). It ends free of the margin; self-collision as above.
+//!   grown-world guarantee to keep). It ends free of the margin; without a self-contact at the
+//!   start, self-collision as above. A robot's measured state is never really inside itself, so
+//!   a shallow self-contact is the collision model's slack (the chest and upper-arm primitives
+//!   meet where the meshes are a few millimetres apart): escaped, not refused.
 //!
 //! Candidates are drawn around the start in growing joint-space boxes (seeded, reproducible) and
 //! the nearest acceptable one is taken. The caller plans from the escape's end and prepends the
@@ -106,27 +109,34 @@ pub fn fix_start(
     let exact = CollisionWorld::new(robot.clone(), env)?;
     let alone = CollisionWorld::new(robot.clone(), &Environment::default())?;
     let pairs = exact.penetrations(start)?;
-    if let Some(p) = pairs.iter().find(|p| !p.contact.environment) {
-        return Ok(StartFix::Refused {
-            reason: format!(
-                "the start is in self-collision ({} with {}): not escaped",
-                p.contact.a, p.contact.b
-            ),
-            pairs,
-        });
-    }
+    // `pairs` is deepest first.
     let deepest = pairs.first().map_or(0.0, |p| p.depth);
     if deepest > opts.max_penetration {
+        let p = &pairs[0];
         return Ok(StartFix::Refused {
-            reason: format!(
-                "the start penetrates {} by {:.1} mm (escaped up to {:.1} mm)",
-                pairs[0].contact.b,
-                deepest * 1e3,
-                opts.max_penetration * 1e3
-            ),
+            reason: if p.contact.environment {
+                format!(
+                    "the start penetrates {} by {:.1} mm (escaped up to {:.1} mm)",
+                    p.contact.b,
+                    deepest * 1e3,
+                    opts.max_penetration * 1e3
+                )
+            } else {
+                format!(
+                    "the start is in self-collision ({} with {}, {:.1} mm deep; escaped up to \
+                     {:.1} mm)",
+                    p.contact.a,
+                    p.contact.b,
+                    deepest * 1e3,
+                    opts.max_penetration * 1e3
+                )
+            },
             pairs,
         });
     }
+    // A robot's measured state is never really inside itself: a shallow self-contact is the
+    // model's slack and is escaped like an obstacle's (the sampled rule below covers the pair).
+    let self_contact = pairs.iter().any(|p| !p.contact.environment);
     // (The robot's own pairs are not grown by any margin: only the obstacles count here.)
     let clearance = if pairs.is_empty() {
         exact.obstacle_distance(start)?.distance
@@ -146,24 +156,7 @@ pub fn fix_start(
     let mut tried = 0;
     let mut frames = Vec::new();
     for &r in &opts.radii {
-        let mut candidates: Vec<(f64, Vec<f64>)> = (0..opts.samples)
-            .map(|_| {
-                let q: Vec<f64> = start
-                    .iter()
-                    .zip(limits)
-                    .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
-                    .collect();
-                let d = q
-                    .iter()
-                    .zip(start)
-                    .map(|(a, b)| (a - b).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                (d, q)
-            })
-            .collect();
-        candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (length, q) in candidates {
+        for (length, q) in candidates(start, limits, r, opts.samples, &mut rng) {
             if Instant::now() >= deadline {
                 return Ok(StartFix::Refused {
                     reason: "no escape found before the deadline".into(),
@@ -178,10 +171,13 @@ pub fn fix_start(
                 Some((world, resolution)) => world.check_motion_with(start, &q, *resolution)?.valid,
                 None => leaves_monotonically(robot, &exact, start, &q, &pairs, &mut frames)?,
             };
+            // With a self-contact at the start, the sampled rule has already followed the
+            // robot's own pairs (finer than the self-collision re-check).
             if out_of_it
-                && alone
-                    .check_motion_with(start, &q, crate::SELF_RESOLUTION)?
-                    .valid
+                && (self_contact
+                    || alone
+                        .check_motion_with(start, &q, crate::SELF_RESOLUTION)?
+                        .valid)
             {
                 return Ok(StartFix::Escaped(Escape {
                     path: vec![start.to_vec(), q],
@@ -197,6 +193,73 @@ pub fn fix_start(
         reason: format!("no escape found among {tried} nearby states"),
         pairs,
     })
+}
+
+/// `samples` states drawn uniformly in the joint-space box of half-width `r` about `q` (clamped
+/// to `limits`), nearest first, each with its distance from `q` (radians).
+fn candidates(
+    q: &[f64],
+    limits: &[robot::model::JointLimits],
+    r: f64,
+    samples: usize,
+    rng: &mut ChaCha8Rng,
+) -> Vec<(f64, Vec<f64>)> {
+    let mut out: Vec<(f64, Vec<f64>)> = (0..samples)
+        .map(|_| {
+            let c: Vec<f64> = q
+                .iter()
+                .zip(limits)
+                .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
+                .collect();
+            let d = c
+                .iter()
+                .zip(q)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            (d, c)
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+/// A way out of the transit margin for a configuration the approach world accepts (the end of
+/// an approach that stops near the goal object, where a grasp always is): the nearest candidate,
+/// drawn as [`fix_start`] draws them (`opts.radii`, `opts.samples`, `opts.seed`), that is free in
+/// `transit` and reached from `q` by a straight joint motion free in `approach` at
+/// `resolution` — the approach's own rule, so the planner's margins hold on the whole path: the
+/// transit ends at the returned state, the exit and the approach follow with the approach's
+/// margin. Returns the state and the candidates tried; `None` when none qualifies or at
+/// `deadline`. Self-collision is left to the caller's re-check of the whole path.
+pub fn exit_margin(
+    transit: &CollisionWorld,
+    approach: &CollisionWorld,
+    q: &[f64],
+    resolution: f64,
+    opts: &EscapeOptions,
+    deadline: Instant,
+) -> (Option<Vec<f64>>, usize) {
+    let limits = &transit.robot().group().limits;
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let (mut ts, mut as_) = (transit.scratch(), approach.scratch());
+    let mut tried = 0;
+    for &r in &opts.radii {
+        for (_, c) in candidates(q, limits, r, opts.samples, &mut rng) {
+            if Instant::now() >= deadline {
+                return (None, tried);
+            }
+            tried += 1;
+            if transit.is_valid_unchecked(&c, &mut ts)
+                && approach
+                    .check_motion_unchecked(q, &c, resolution, &mut as_)
+                    .valid
+            {
+                return (Some(c), tried);
+            }
+        }
+    }
+    (None, tried)
 }
 
 /// Smallest clearance (metres) escaped in a grown world; below, the sampled rule applies.

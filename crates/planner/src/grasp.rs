@@ -189,6 +189,9 @@ pub struct GraspStats {
     pub length_before: f64,
     /// Joint-space length after shortcutting.
     pub length_after: f64,
+    /// An approach tried ended inside the transit margin and got a straight exit out of it
+    /// ([`crate::escape::exit_margin`]).
+    pub margin_exit: bool,
 }
 
 /// A planned grasp.
@@ -199,9 +202,11 @@ pub struct GraspPlan {
     /// Length of the approach into it (metres): the desired distance, or less when that was
     /// blocked (never below the minimum).
     pub approach_distance: f64,
-    /// The pre-grasp configuration (where the trajectory stops before the approach).
+    /// The pre-grasp configuration (where the straight approach starts). When it is inside the
+    /// transit margin (near the object), the transit ends at an exit state just before it and the
+    /// motion from there is checked with the approach's margin ([`GraspStats::margin_exit`]).
     pub pregrasp: Vec<f64>,
-    /// Waypoints: start, transit, pre-grasp, approach, grasp.
+    /// Waypoints: start, transit, (exit,) pre-grasp, approach, grasp.
     pub path: Vec<Vec<f64>>,
     /// Index in `path` of the pre-grasp configuration.
     pub pregrasp_index: usize,
@@ -559,21 +564,24 @@ impl GraspPlanner {
             let approach =
                 self.approach_path(&reached, &sol.joints, approach_spec, t0 + timeout, stats);
             stats.approach_time += ta.elapsed();
-            let (approach, approach_distance) = match approach {
+            let (approach, approach_distance, exited) = match approach {
                 Ok(a) => a,
                 Err(reason) => {
                     last_failure = GraspFailure::Approach(reason);
                     continue;
                 }
             };
-            let pregrasp = approach[0].clone();
+            // The transit ends at the approach's first configuration (the exit out of the margin
+            // when there is one; the pre-grasp configuration follows it).
+            let transit_end = approach[0].clone();
+            let pregrasp = approach[usize::from(exited)].clone();
             let tr = Instant::now();
             let plan_opts = PlanOptions {
                 seed: seed.wrapping_add(k as u64 - 1),
                 timeout: timeout.saturating_sub(t0.elapsed()),
                 ..opts.plan.clone()
             };
-            let planned = rrt_connect(&self.transit, &self.start, &pregrasp, &plan_opts);
+            let planned = rrt_connect(&self.transit, &self.start, &transit_end, &plan_opts);
             stats.rrt_time += tr.elapsed();
             let planned = match planned {
                 Ok(p) => p,
@@ -607,7 +615,7 @@ impl GraspPlanner {
             let approach_len = length(&approach);
             stats.length_before = length(&planned.path) + approach_len;
             stats.length_after = length(&short.path) + approach_len;
-            let pregrasp_index = short.path.len() - 1;
+            let pregrasp_index = short.path.len() - 1 + usize::from(exited);
             let mut path = short.path;
             path.extend(approach.into_iter().skip(1));
             let (free, checks) = self.self_collision_free(&path);
@@ -678,7 +686,7 @@ impl GraspPlanner {
             .next()
             .ok_or(GraspFailure::NoIk)?;
         let mut stats = GraspStats::default();
-        let (path, distance) = self
+        let (path, distance, _) = self
             .approach_path(target, &sol.joints, &approach, deadline, &mut stats)
             .map_err(GraspFailure::Approach)?;
         let (free, checks) = self.self_collision_free(&path);
@@ -740,7 +748,8 @@ impl GraspPlanner {
     /// The approach from the pre-grasp configuration to `grasp` (both included), checked, and its
     /// length: the hand moves along `approach.direction` (grasp frame) into `target`, by the
     /// desired distance or, when that is blocked, by the longest whole number of approach steps
-    /// down to the minimum that is free.
+    /// down to the minimum that is free; `true` when an exit out of the transit margin precedes
+    /// the pre-grasp configuration (see [`crate::escape::exit_margin`]).
     fn approach_path(
         &self,
         target: &Iso,
@@ -748,7 +757,7 @@ impl GraspPlanner {
         approach: &Approach,
         deadline: Instant,
         stats: &mut GraspStats,
-    ) -> Result<(Vec<Vec<f64>>, f64), String> {
+    ) -> Result<(Vec<Vec<f64>>, f64, bool), String> {
         let robot = &*self.robot;
         let opts = &self.opts;
         let d = approach.desired_distance;
@@ -828,8 +837,8 @@ impl GraspPlanner {
             if Instant::now() >= deadline {
                 return Err("the deadline passed while shortening the approach".into());
             }
-            match self.approach_prefix(&chain[..=n], &along(n), target, stats) {
-                Ok(path) => return Ok((path, d * n as f64 / steps as f64)),
+            match self.approach_prefix(&chain[..=n], &along(n), target, deadline, stats) {
+                Ok((path, exited)) => return Ok((path, d * n as f64 / steps as f64, exited)),
                 Err(e) => failure = e,
             }
         }
@@ -838,14 +847,16 @@ impl GraspPlanner {
 
     /// The approach along `chain` (grasp first, one configuration per approach step, the last
     /// at `pre`): as few of its configurations as the line tolerance allows, pre-grasp first,
-    /// every segment checked, the pre-grasp configuration checked in the transit world.
+    /// every segment checked, the pre-grasp configuration checked in the transit world — inside
+    /// its margin, an exit state out of it goes first (`true` with the path).
     fn approach_prefix(
         &self,
         chain: &[Vec<f64>],
         pre: &Iso,
         target: &Iso,
+        deadline: Instant,
         stats: &mut GraspStats,
-    ) -> Result<Vec<Vec<f64>>, String> {
+    ) -> Result<(Vec<Vec<f64>>, bool), String> {
         let opts = &self.opts;
         let chain: Vec<&Vec<f64>> = chain.iter().rev().collect(); // pre-grasp first
         let steps = chain.len() - 1;
@@ -889,16 +900,34 @@ impl GraspPlanner {
             }
             path = every;
         }
-        let mut s = self.approach.scratch();
-        // The pre-grasp configuration also starts the transit, checked with the larger margin.
+        let mut s = self.transit.scratch();
+        // The pre-grasp configuration also starts the transit, checked with the larger margin;
+        // inside it (near the object, as a short approach is), a straight exit out of the margin
+        // checked like the approach goes first, and the transit ends there.
         stats.collision_checks += 1;
         if !self.transit.is_valid_unchecked(&path[0], &mut s) {
-            return Err(format!(
-                "the pre-grasp configuration is within {} m of an obstacle",
-                opts.plan.resolution / 2.0
-            ));
+            let (exit, tried) = crate::escape::exit_margin(
+                &self.transit,
+                &self.approach,
+                &path[0],
+                opts.approach_resolution,
+                &crate::EscapeOptions::default(),
+                deadline,
+            );
+            stats.collision_checks += tried;
+            stats.approach_checks += tried;
+            let Some(exit) = exit else {
+                return Err(format!(
+                    "the pre-grasp configuration is within {} m of an obstacle and no straight \
+                     exit out of that margin is free",
+                    opts.plan.resolution / 2.0
+                ));
+            };
+            stats.margin_exit = true;
+            path.insert(0, exit);
+            return Ok((path, true));
         }
-        Ok(path)
+        Ok((path, false))
     }
 
     /// Whether joint interpolation from `a` to `b` keeps the hand on the line `p0`–`p1` (within

@@ -337,6 +337,17 @@ pub struct PlanDiagnostics {
     /// of the goal and the wider one ran (absent when it did not).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub ik_retried: bool,
+    /// `verified`, planning from scratch: an approach ended inside the transit margin (near the
+    /// goal object) and got a straight exit out of it, checked with the approach's margin
+    /// (absent when not).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub approach_exit: bool,
+    /// `verified`, planning from scratch: IK solutions tried and RRT-Connect samples drawn.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub solutions_tried: usize,
+    /// See `solutions_tried`.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rrt_iterations: usize,
     /// Time parameterization of the answer.
     #[serde(serialize_with = "crate::seconds")]
     pub timing_time: Duration,
@@ -346,6 +357,10 @@ pub struct PlanDiagnostics {
     /// Everything.
     #[serde(serialize_with = "crate::seconds")]
     pub total_time: Duration,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// An escape motion that moved the start out of the margin before planning.
@@ -756,6 +771,9 @@ impl Engine {
         };
         d.collision_checks += attempt.stats.collision_checks;
         d.ik_retried = attempt.stats.ik_retried;
+        d.approach_exit = attempt.stats.margin_exit;
+        d.solutions_tried = attempt.stats.solutions_tried;
+        d.rrt_iterations = attempt.stats.rrt_iterations;
         // The planner timed the trajectory itself.
         d.timing_time = attempt.stats.timing_time;
         match attempt.result {

@@ -1,8 +1,9 @@
 //! Development aid: which primitives of two links touch where the reference meshes (`../shared`)
 //! do not, over meshstats' 2,000 random configurations (seed 1), ignoring the allowed-collision
 //! matrix: per primitive pair, in how many configurations, and the largest mesh gap among them.
-//! Run: `cargo run --release -p robot --example pairdiag -- LINK_A LINK_B` (`AAD_ASSETS_DIR`
-//! names another copy of `assets/`).
+//! Run: `cargo run --release -p robot --example pairdiag -- LINK_A LINK_B [--refined]`
+//! (`--refined`: the refined level's primitives; `AAD_ASSETS_DIR` names another copy of
+//! `assets/`).
 
 #![allow(clippy::unwrap_used)]
 
@@ -23,6 +24,7 @@ fn main() {
         eprintln!("usage: pairdiag LINK_A LINK_B");
         std::process::exit(2);
     };
+    let refined = args.iter().any(|a| a == "--refined");
     let urdf = reference::urdf();
     if !urdf.exists() {
         eprintln!("pairdiag: {} is absent; nothing to compare", urdf.display());
@@ -37,7 +39,7 @@ fn main() {
         reference::trimesh(&reference, &bn).unwrap(),
     );
     let prims = |link: &str| -> Vec<(String, robot::math::Iso32, SharedShape)> {
-        reference::primitives(model, link)
+        reference::level_primitives(model, link, refined)
             .into_iter()
             .map(|(n, pose, s)| (n, robot::math::to_parry(&pose), s))
             .collect()

@@ -43,23 +43,36 @@ pub fn primitives(
     model: &RobotModel,
     link: &str,
 ) -> Vec<(String, robot::math::Iso, parry3d::shape::SharedShape)> {
+    level_primitives(model, link, false)
+}
+
+/// [`primitives`] of the first level, or of the refined level (`refined`).
+pub fn level_primitives(
+    model: &RobotModel,
+    link: &str,
+    refined: bool,
+) -> Vec<(String, robot::math::Iso, parry3d::shape::SharedShape)> {
     let Ok(l) = model.link_id(link) else {
         return Vec::new();
     };
-    model.links()[l]
-        .collision
-        .iter()
-        .enumerate()
-        .filter_map(|(i, g)| match g {
-            robot::model::Geometry::Primitive {
-                name,
-                origin,
-                shape,
-            } => {
-                let (s, local) = robot::math::parry_shape(shape);
-                Some((name.clone().unwrap_or(format!("#{i}")), origin * local, s))
-            }
-            robot::model::Geometry::Mesh { .. } => None,
-        })
-        .collect()
+    let link = &model.links()[l];
+    if refined {
+        &link.refined
+    } else {
+        &link.collision
+    }
+    .iter()
+    .enumerate()
+    .filter_map(|(i, g)| match g {
+        robot::model::Geometry::Primitive {
+            name,
+            origin,
+            shape,
+        } => {
+            let (s, local) = robot::math::parry_shape(shape);
+            Some((name.clone().unwrap_or(format!("#{i}")), origin * local, s))
+        }
+        robot::model::Geometry::Mesh { .. } => None,
+    })
+    .collect()
 }
