@@ -578,18 +578,28 @@ fn a_live_index_finds_a_new_entry_while_queries_keep_running() {
     let map = scene.map(&sc, false).unwrap();
     let goal = goal_of(&first.trajectories[0]);
     let stop = std::sync::atomic::AtomicBool::new(false);
+    let (started_tx, started_rx) = std::sync::mpsc::channel();
     let (queries, slowest) = std::thread::scope(|s| {
         let reader = s.spawn(|| {
             let (mut n, mut slowest) = (0usize, std::time::Duration::ZERO);
-            while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+            loop {
                 let t = std::time::Instant::now();
                 let (a, _) = live.read().query(&map, &goal, &paper()).unwrap();
                 assert_eq!(a.unwrap().entry, first.id);
                 slowest = slowest.max(t.elapsed());
                 n += 1;
+                if n == 1 {
+                    started_tx.send(()).unwrap();
+                }
+                if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    break;
+                }
             }
             (n, slowest)
         });
+        // The writer starts once the reader has answered (a loaded machine may schedule the
+        // reader late; the test is about queries running while the follower catches up).
+        started_rx.recv().unwrap();
         // Another writer (the ingest service) stores five more entries.
         generate_into(&mut st, &sc, &robot, "2", 5, 900);
         let committed = std::time::Instant::now();
@@ -617,5 +627,6 @@ fn a_live_index_finds_a_new_entry_while_queries_keep_running() {
     let status = live.status();
     println!("{queries} queries during the catch-up, the slowest {slowest:?}; {status:?}");
     assert_eq!((status.entries, status.error), (15, None));
-    assert!(queries > 0 && status.refreshes >= 1);
+    assert!(queries > 0, "the reader answered no query");
+    assert!(status.refreshes >= 1, "the follower never caught up");
 }

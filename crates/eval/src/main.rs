@@ -375,7 +375,8 @@ fn run() -> Result<()> {
                 };
                 let t = std::time::Instant::now();
                 // Cases in seed order; with the reference meshes, those whose reference solution
-                // brings an SRDF "Never" pair within the clearance are left out (and counted).
+                // or start brings an SRDF "Never" pair within the clearance are left out (and
+                // counted).
                 let mut drawn = Vec::with_capacity(cases);
                 let mut seed = first_seed;
                 let mut left_out = BTreeMap::new();
@@ -384,9 +385,16 @@ fn run() -> Result<()> {
                     for c in eval::goalgen::draw(&sc, &reference, set, seed, n, min_clearance)? {
                         match &never {
                             Some(never) => {
+                                // The goal's reference solution, then the start (a random
+                                // start is drawn clear of the pairs the SRDF checks only).
                                 let (d, pair) = never.closest(&reference, &c.reference_solution)?;
+                                let (ds, pair_s) = never.closest(&reference, &c.start)?;
                                 if d < min_clearance {
                                     *left_out.entry(pair).or_insert(0usize) += 1;
+                                } else if ds < min_clearance {
+                                    *left_out
+                                        .entry(format!("{pair_s} (start)"))
+                                        .or_insert(0usize) += 1;
                                 } else {
                                     drawn.push(c);
                                 }

@@ -335,8 +335,9 @@ pub fn markdown(
         let n: usize = pairs.values().sum();
         let by: Vec<String> = pairs.iter().map(|(p, k)| format!("{p} {k}")).collect();
         s.push_str(&format!(
-            "{set}: {n} drawn goals left out, their reference solution bringing the meshes of a \
-             pair the SRDF disables as \"Never\" closer than the clearance ({}).\n\n",
+            "{set}: {n} drawn cases left out, their reference solution (or, marked, their start) \
+             bringing the meshes of a pair the SRDF disables as \"Never\" closer than the \
+             clearance ({}).\n\n",
             if by.is_empty() {
                 "none".to_string()
             } else {

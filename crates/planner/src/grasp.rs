@@ -39,7 +39,7 @@ use robot::ik::{IkOptions, solve};
 use robot::{CollisionWorld, Environment, Iso, Robot, RobotError, Trajectory};
 
 use crate::goal::{Approach, GoalTolerance, GraspGoal};
-use crate::rrt::{PlanError, PlanOptions, rrt_connect};
+use crate::rrt::{PlanError, PlanOptions, Planned, rrt_connect, rrt_connect_any};
 use crate::shortcut::{length, shortcut};
 use crate::timing::{TimingOptions, time_parameterize};
 
@@ -106,8 +106,26 @@ impl Default for GraspOptions {
     }
 }
 
+/// Height (m) the hand is lifted above a pre-grasp configuration for the goal tree's branch
+/// ([`GraspPlanner::lift`]), in steps of [`LIFT_STEP`].
+const LIFT_HEIGHT: f64 = 0.15;
+/// See [`LIFT_HEIGHT`].
+const LIFT_STEP: f64 = 0.01;
+
 /// Iterations of each step's IK along an approach (seeded with the previous step).
 const APPROACH_IK_ITERATIONS: usize = 200;
+
+/// An IK solution with a checked approach, waiting for its transit.
+struct Ready {
+    /// The grasp pose reached.
+    reached: Iso,
+    /// Transit end (the exit, when `exited`), pre-grasp, …, grasp.
+    approach: Vec<Vec<f64>>,
+    /// The approach's length (metres).
+    distance: f64,
+    /// An exit out of the transit margin precedes the pre-grasp configuration.
+    exited: bool,
+}
 
 /// Why a grasp target got no trajectory.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -189,9 +207,13 @@ pub struct GraspStats {
     pub length_before: f64,
     /// Joint-space length after shortcutting.
     pub length_after: f64,
-    /// An approach tried ended inside the transit margin and got a straight exit out of it
-    /// ([`crate::escape::exit_margin`]).
+    /// An approach tried ended inside the transit margin and got a straight exit out of it (the
+    /// hand moved on, else [`crate::escape::exit_margin`]'s sampled one).
     pub margin_exit: bool,
+    /// Transit searches run (each towards one goal or several at once).
+    pub searches: usize,
+    /// The last transit search ran out of samples or time.
+    pub rrt_exhausted: bool,
 }
 
 /// A planned grasp.
@@ -520,127 +542,256 @@ impl GraspPlanner {
             return Err(GraspFailure::NoIk);
         }
         let mut last_failure = GraspFailure::NoIk;
+        let mut ready: Vec<Ready> = Vec::new();
         let mut k = 0;
-        loop {
-            if k == solutions.len() {
-                if expanded || opts.ik.max_solutions <= 1 {
-                    break;
-                }
-                // The first solution failed: the other distinct ones, nearest to the start first.
-                expanded = true;
-                let ti = Instant::now();
-                let mut more = solve(robot, target, &ik, Some(&self.approach))
-                    .map_err(|e| GraspFailure::Internal(e.to_string()))?;
-                more.retain(|m| {
-                    solutions.iter().all(|s| {
-                        m.joints
-                            .iter()
-                            .zip(&s.joints)
-                            .any(|(a, b)| (a - b).abs() > opts.ik.distinct_threshold)
-                    })
-                });
-                more.sort_by(|a, b| dist(&a.joints).total_cmp(&dist(&b.joints)));
-                more.truncate(opts.ik.max_solutions - solutions.len());
-                stats.ik_time += ti.elapsed();
-                stats.ik_solutions += more.len();
-                if more.is_empty() {
-                    break;
-                }
-                solutions.extend(more);
-            }
-            let sol = solutions[k].clone();
+        // The first solution with a free approach, and a transit search towards it bounded to a
+        // quarter of the iterations while other solutions may follow.
+        while k < solutions.len() && ready.is_empty() {
             k += 1;
-            if t0.elapsed() >= timeout {
-                return Err(GraspFailure::Deadline(timeout));
-            }
             stats.solutions_tried = k;
-            let ta = Instant::now();
-            // With bounds, IK ends anywhere within them: the approach goes into the pose reached.
-            let reached = if bounds.is_some() {
-                robot.grasp_pose_unchecked(&sol.joints)
-            } else {
-                *target
-            };
-            let approach =
-                self.approach_path(&reached, &sol.joints, approach_spec, t0 + timeout, stats);
-            stats.approach_time += ta.elapsed();
-            let (approach, approach_distance, exited) = match approach {
-                Ok(a) => a,
-                Err(reason) => {
-                    last_failure = GraspFailure::Approach(reason);
-                    continue;
-                }
-            };
-            // The transit ends at the approach's first configuration (the exit out of the margin
-            // when there is one; the pre-grasp configuration follows it).
-            let transit_end = approach[0].clone();
-            let pregrasp = approach[usize::from(exited)].clone();
-            let tr = Instant::now();
-            let plan_opts = PlanOptions {
-                seed: seed.wrapping_add(k as u64 - 1),
-                timeout: timeout.saturating_sub(t0.elapsed()),
-                ..opts.plan.clone()
-            };
-            let planned = rrt_connect(&self.transit, &self.start, &transit_end, &plan_opts);
-            stats.rrt_time += tr.elapsed();
-            let planned = match planned {
-                Ok(p) => p,
-                Err(e) => {
-                    if let PlanError::NoPath { iterations, .. } = &e {
-                        stats.rrt_iterations += iterations;
-                    }
-                    last_failure = GraspFailure::NoPath(e.to_string());
-                    continue;
-                }
-            };
-            stats.rrt_iterations += planned.stats.iterations;
-            stats.collision_checks += planned.stats.collision_checks;
-            stats.rrt_checks += planned.stats.collision_checks;
-            let ts = Instant::now();
-            let short = shortcut(
-                &self.transit,
-                &planned.path,
-                opts.shortcut_iterations,
-                opts.plan.resolution,
-                seed.wrapping_add(k as u64 - 1),
-            );
-            stats.shortcut_time = ts.elapsed();
-            let Some(short) = short else {
-                // Cannot happen for a valid input path; never return an unchecked path.
-                last_failure = GraspFailure::NoPath("shortcut re-validation failed".into());
-                continue;
-            };
-            stats.collision_checks += short.collision_checks;
-            stats.shortcut_checks += short.collision_checks;
-            let approach_len = length(&approach);
-            stats.length_before = length(&planned.path) + approach_len;
-            stats.length_after = length(&short.path) + approach_len;
-            let pregrasp_index = short.path.len() - 1 + usize::from(exited);
-            let mut path = short.path;
-            path.extend(approach.into_iter().skip(1));
-            let (free, checks) = self.self_collision_free(&path);
-            stats.collision_checks += checks;
-            if !free {
-                last_failure = GraspFailure::NoPath(format!(
-                    "the path grazes the robot itself between checked states (re-check at {} mm)",
-                    SELF_RESOLUTION * 1e3
-                ));
-                continue;
+            match self.ready(
+                &solutions[k - 1].joints,
+                bounds,
+                target,
+                approach_spec,
+                t0,
+                timeout,
+                stats,
+            )? {
+                Ok(r) => ready.push(r),
+                Err(f) => last_failure = f,
             }
-            let tt = Instant::now();
-            let trajectory = time_parameterize(robot, &path, &opts.timing)
+        }
+        let more = k < solutions.len() || (!expanded && opts.ik.max_solutions > 1);
+        let mut searched = false;
+        if !ready.is_empty() {
+            let budget = if more {
+                (opts.plan.max_iterations / 4).max(1)
+            } else {
+                opts.plan.max_iterations
+            };
+            match self.search(&mut ready, budget, seed, t0, timeout, stats)? {
+                Ok(plan) => return Ok(plan),
+                Err(f) => last_failure = f,
+            }
+            searched = !more;
+        }
+        if !more {
+            // Nothing else to try (a goal whose joined path failed its re-check was dropped).
+            if searched || ready.is_empty() {
+                return Err(last_failure);
+            }
+        }
+        if !expanded && opts.ik.max_solutions > 1 {
+            // The other distinct solutions, nearest to the start first.
+            let ti = Instant::now();
+            let mut more = solve(robot, target, &ik, Some(&self.approach))
                 .map_err(|e| GraspFailure::Internal(e.to_string()))?;
-            stats.timing_time = tt.elapsed();
-            return Ok(GraspPlan {
-                target: reached,
-                approach_distance,
-                pregrasp,
-                path,
-                pregrasp_index,
-                trajectory,
+            more.retain(|m| {
+                solutions.iter().all(|s| {
+                    m.joints
+                        .iter()
+                        .zip(&s.joints)
+                        .any(|(a, b)| (a - b).abs() > opts.ik.distinct_threshold)
+                })
             });
+            more.sort_by(|a, b| dist(&a.joints).total_cmp(&dist(&b.joints)));
+            more.truncate(opts.ik.max_solutions - solutions.len());
+            stats.ik_time += ti.elapsed();
+            stats.ik_solutions += more.len();
+            solutions.extend(more);
+        }
+        // Every other solution's approach; then one search grows towards all of them at once
+        // (the first one's too), so that a pre-grasp in a narrow passage does not hold the
+        // others back.
+        let before = ready.len();
+        while k < solutions.len() {
+            k += 1;
+            stats.solutions_tried = k;
+            match self.ready(
+                &solutions[k - 1].joints,
+                bounds,
+                target,
+                approach_spec,
+                t0,
+                timeout,
+                stats,
+            )? {
+                Ok(r) => ready.push(r),
+                Err(f) => last_failure = f,
+            }
+        }
+        if searched && ready.len() == before {
+            return Err(last_failure);
+        }
+        while !ready.is_empty() {
+            match self.search(
+                &mut ready,
+                opts.plan.max_iterations,
+                seed,
+                t0,
+                timeout,
+                stats,
+            )? {
+                Ok(plan) => return Ok(plan),
+                Err(f @ GraspFailure::NoPath(_)) if stats.rrt_exhausted => {
+                    return Err(f);
+                }
+                Err(f) => last_failure = f,
+            }
         }
         Err(last_failure)
+    }
+
+    /// IK solution `joints`' approach into the grasp pose (the pose it reaches, with `bounds`),
+    /// ready for its transit; or why not (the outer error is a bug or the deadline).
+    #[allow(clippy::too_many_arguments)]
+    fn ready(
+        &self,
+        joints: &[f64],
+        bounds: Option<robot::ik::IkBounds>,
+        target: &Iso,
+        approach_spec: &Approach,
+        t0: Instant,
+        timeout: Duration,
+        stats: &mut GraspStats,
+    ) -> Result<Result<Ready, GraspFailure>, GraspFailure> {
+        if t0.elapsed() >= timeout {
+            return Err(GraspFailure::Deadline(timeout));
+        }
+        let ta = Instant::now();
+        // With bounds, IK ends anywhere within them: the approach goes into the pose reached.
+        let reached = if bounds.is_some() {
+            self.robot.grasp_pose_unchecked(joints)
+        } else {
+            *target
+        };
+        let approach = self.approach_path(&reached, joints, approach_spec, t0 + timeout, stats);
+        stats.approach_time += ta.elapsed();
+        Ok(match approach {
+            Ok((approach, distance, exited)) => Ok(Ready {
+                reached,
+                approach,
+                distance,
+                exited,
+            }),
+            Err(reason) => Err(GraspFailure::Approach(reason)),
+        })
+    }
+
+    /// One transit search from the start towards every goal in `ready` at once (at most
+    /// `max_iterations` samples, until the deadline); the goal it reaches is taken out of
+    /// `ready` and finished. `stats.rrt_exhausted` tells whether a failed search ran out of
+    /// samples or time (rather than finding a path that failed its re-check).
+    #[allow(clippy::too_many_arguments)]
+    fn search(
+        &self,
+        ready: &mut Vec<Ready>,
+        max_iterations: usize,
+        seed: u64,
+        t0: Instant,
+        timeout: Duration,
+        stats: &mut GraspStats,
+    ) -> Result<Result<GraspPlan, GraspFailure>, GraspFailure> {
+        if t0.elapsed() >= timeout {
+            return Err(GraspFailure::Deadline(timeout));
+        }
+        // The transit ends at each approach's first configuration (the exit out of the margin
+        // when there is one; the pre-grasp configuration follows it).
+        let ends: Vec<Vec<f64>> = ready.iter().map(|r| r.approach[0].clone()).collect();
+        // Each with a lift of the hand above it, a branch of the goal tree out of the clutter.
+        let chains: Vec<Vec<Vec<f64>>> = ends.iter().map(|e| self.lift(e, stats)).collect();
+        let searches = stats.searches as u64;
+        stats.searches += 1;
+        let plan_opts = PlanOptions {
+            seed: seed.wrapping_add(searches),
+            timeout: timeout.saturating_sub(t0.elapsed()),
+            max_iterations,
+            ..self.opts.plan.clone()
+        };
+        let tr = Instant::now();
+        let planned = rrt_connect_any(&self.transit, &self.start, &chains, &plan_opts);
+        stats.rrt_time += tr.elapsed();
+        let planned = match planned {
+            Ok(p) => p,
+            Err(e) => {
+                if let PlanError::NoPath { iterations, .. } = &e {
+                    stats.rrt_iterations += iterations;
+                }
+                stats.rrt_exhausted = true;
+                return Ok(Err(GraspFailure::NoPath(e.to_string())));
+            }
+        };
+        stats.rrt_exhausted = false;
+        stats.rrt_iterations += planned.stats.iterations;
+        stats.collision_checks += planned.stats.collision_checks;
+        stats.rrt_checks += planned.stats.collision_checks;
+        // The goal the path reached.
+        let end = planned.path.last().cloned().unwrap_or_default();
+        let Some(i) = ends.iter().position(|e| *e == end) else {
+            return Err(GraspFailure::Internal(
+                "the transit search ended at no goal".into(),
+            ));
+        };
+        let r = ready.remove(i);
+        self.finish_transit(planned, r, seed.wrapping_add(searches), stats)
+    }
+
+    /// A transit path found to `r`'s first configuration, shortcut, joined with `r`'s approach,
+    /// re-checked for self-collision and timed: the plan, or why this goal failed (the outer
+    /// error is a bug).
+    fn finish_transit(
+        &self,
+        planned: Planned,
+        r: Ready,
+        seed: u64,
+        stats: &mut GraspStats,
+    ) -> Result<Result<GraspPlan, GraspFailure>, GraspFailure> {
+        let opts = &self.opts;
+        let ts = Instant::now();
+        let short = shortcut(
+            &self.transit,
+            &planned.path,
+            opts.shortcut_iterations,
+            opts.plan.resolution,
+            seed,
+        );
+        stats.shortcut_time = ts.elapsed();
+        let Some(short) = short else {
+            // Cannot happen for a valid input path; never return an unchecked path.
+            return Ok(Err(GraspFailure::NoPath(
+                "shortcut re-validation failed".into(),
+            )));
+        };
+        stats.collision_checks += short.collision_checks;
+        stats.shortcut_checks += short.collision_checks;
+        let approach_len = length(&r.approach);
+        stats.length_before = length(&planned.path) + approach_len;
+        stats.length_after = length(&short.path) + approach_len;
+        let pregrasp_index = short.path.len() - 1 + usize::from(r.exited);
+        let pregrasp = r.approach[usize::from(r.exited)].clone();
+        let mut path = short.path;
+        path.extend(r.approach.into_iter().skip(1));
+        let (free, checks) = self.self_collision_free(&path);
+        stats.collision_checks += checks;
+        if !free {
+            return Ok(Err(GraspFailure::NoPath(format!(
+                "the path grazes the robot itself between checked states (re-check at {} mm)",
+                SELF_RESOLUTION * 1e3
+            ))));
+        }
+        let tt = Instant::now();
+        let trajectory = time_parameterize(&self.robot, &path, &opts.timing)
+            .map_err(|e| GraspFailure::Internal(e.to_string()))?;
+        stats.timing_time = tt.elapsed();
+        Ok(Ok(GraspPlan {
+            target: r.reached,
+            approach_distance: r.distance,
+            pregrasp,
+            path,
+            pregrasp_index,
+            trajectory,
+        }))
     }
 
     /// The start configuration.
@@ -906,16 +1057,20 @@ impl GraspPlanner {
         // checked like the approach goes first, and the transit ends there.
         stats.collision_checks += 1;
         if !self.transit.is_valid_unchecked(&path[0], &mut s) {
-            let (exit, tried) = crate::escape::exit_margin(
-                &self.transit,
-                &self.approach,
-                &path[0],
-                opts.approach_resolution,
-                &crate::EscapeOptions::default(),
-                deadline,
-            );
-            stats.collision_checks += tried;
-            stats.approach_checks += tried;
+            let mut exit = self.directed_exit(&path[0], pre, target, deadline, stats);
+            if exit.is_none() {
+                let (random, tried) = crate::escape::exit_margin(
+                    &self.transit,
+                    &self.approach,
+                    &path[0],
+                    opts.approach_resolution,
+                    &crate::EscapeOptions::default(),
+                    deadline,
+                );
+                stats.collision_checks += tried;
+                stats.approach_checks += tried;
+                exit = random;
+            }
             let Some(exit) = exit else {
                 return Err(format!(
                     "the pre-grasp configuration is within {} m of an obstacle and no straight \
@@ -928,6 +1083,111 @@ impl GraspPlanner {
             return Ok((path, true));
         }
         Ok((path, false))
+    }
+
+    /// `[q, l1, l2, …]`: the hand lifted from `q` straight up (the root frame's +z, orientation
+    /// kept; IK seeded with the previous state) in steps of [`LIFT_STEP`] up to [`LIFT_HEIGHT`],
+    /// as far as each motion is free in the transit world at its resolution — a retreat out of
+    /// the table's clutter the transit search can meet (a goal tree's branch,
+    /// [`rrt_connect_any`]).
+    fn lift(&self, q: &[f64], stats: &mut GraspStats) -> Vec<Vec<f64>> {
+        let opts = &self.opts;
+        let mut chain = vec![q.to_vec()];
+        let base = self.robot.grasp_pose_unchecked(q);
+        let mut s = self.transit.scratch();
+        let steps = (LIFT_HEIGHT / LIFT_STEP).round() as usize;
+        for k in 1..=steps {
+            let prev = chain[k - 1].clone();
+            let goal = Translation3::new(0.0, 0.0, LIFT_STEP * k as f64) * base;
+            let ik = IkOptions {
+                max_solutions: 1,
+                attempts: 1,
+                iterations: opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
+                initial: Some(prev.clone()),
+                position_tolerance: 1e-3,
+                orientation_tolerance: 1f64.to_radians(),
+                ..opts.ik.clone()
+            };
+            let Some(c) = solve(&self.robot, &goal, &ik, None)
+                .ok()
+                .and_then(|v| v.into_iter().next())
+                .map(|s| s.joints)
+            else {
+                break;
+            };
+            let m = self
+                .transit
+                .check_motion_unchecked(&prev, &c, opts.plan.resolution, &mut s);
+            stats.collision_checks += m.states_checked;
+            stats.rrt_checks += m.states_checked;
+            if !m.valid {
+                break;
+            }
+            chain.push(c);
+        }
+        chain
+    }
+
+    /// An exit out of the transit margin for the pre-grasp configuration `q` (hand at `pre`,
+    /// approaching `target`) by moving the hand on: farther back along the approach line, up
+    /// (the root frame's +z: a table's clutter is below), or back and up, by 5 to 50 mm with the
+    /// grasp orientation (IK seeded at `q`); the first candidate free in the transit world whose
+    /// straight joint motion from `q` is free in the approach world at the approach's resolution.
+    /// `None` when none is (the caller then samples around `q`).
+    fn directed_exit(
+        &self,
+        q: &[f64],
+        pre: &Iso,
+        target: &Iso,
+        deadline: Instant,
+        stats: &mut GraspStats,
+    ) -> Option<Vec<f64>> {
+        let opts = &self.opts;
+        let back = pre.translation.vector - target.translation.vector;
+        let back = if back.norm() > 1e-9 {
+            back.normalize()
+        } else {
+            // No approach walked: back is against the grasp frame's +z.
+            -(target.rotation * Vector3::z())
+        };
+        let up = Vector3::z();
+        let dirs = [back, up, (back + up).normalize()];
+        let (mut ts, mut as_) = (self.transit.scratch(), self.approach.scratch());
+        for d in [0.005, 0.01, 0.02, 0.03, 0.05] {
+            for dir in &dirs {
+                if Instant::now() >= deadline || !dir.iter().all(|v| v.is_finite()) {
+                    return None;
+                }
+                let goal = Translation3::from(dir * d) * pre;
+                let ik = IkOptions {
+                    max_solutions: 1,
+                    attempts: 1,
+                    iterations: opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
+                    initial: Some(q.to_vec()),
+                    ..opts.ik.clone()
+                };
+                let Ok(sols) = solve(&self.robot, &goal, &ik, None) else {
+                    continue;
+                };
+                let Some(c) = sols.into_iter().next().map(|s| s.joints) else {
+                    continue;
+                };
+                stats.collision_checks += 1;
+                stats.approach_checks += 1;
+                if !self.transit.is_valid_unchecked(&c, &mut ts) {
+                    continue;
+                }
+                let m =
+                    self.approach
+                        .check_motion_unchecked(q, &c, opts.approach_resolution, &mut as_);
+                stats.collision_checks += m.states_checked;
+                stats.approach_checks += m.states_checked;
+                if m.valid {
+                    return Some(c);
+                }
+            }
+        }
+        None
     }
 
     /// Whether joint interpolation from `a` to `b` keeps the hand on the line `p0`–`p1` (within

@@ -22,6 +22,6 @@ pub use grasp::{
     GraspAttempt, GraspFailure, GraspOptions, GraspPlan, GraspPlanner, GraspPlannerError,
     GraspStats, SELF_RESOLUTION,
 };
-pub use rrt::{PlanError, PlanOptions, PlanStats, Planned, rrt_connect};
+pub use rrt::{PlanError, PlanOptions, PlanStats, Planned, rrt_connect, rrt_connect_any};
 pub use shortcut::{Shortened, shortcut};
 pub use timing::{TimingError, TimingOptions, time_parameterize};

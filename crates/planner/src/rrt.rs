@@ -129,32 +129,74 @@ pub fn rrt_connect(
     goal: &[f64],
     opts: &PlanOptions,
 ) -> Result<Planned, PlanError> {
+    rrt_connect_any(world, start, &[vec![goal.to_vec()]], opts)
+}
+
+/// Plans a collision-free joint-space path from `start` to any of several goals (a goal region
+/// given by several configurations, such as the pre-grasp configurations of several IK
+/// solutions): the goal tree grows from all of them at once, so that one goal in a narrow
+/// passage does not hold the search. Each goal comes as a chain `[goal, q1, q2, …]` whose
+/// consecutive configurations the caller has checked to be connected by motions free in `world`
+/// (a retreat from the goal, say): the chain starts the goal tree as a branch, and a path that
+/// meets it follows it down to its goal. The path ends at one of the goals (exactly); the
+/// straight line to each goal is tried first, in order.
+pub fn rrt_connect_any(
+    world: &CollisionWorld,
+    start: &[f64],
+    chains: &[Vec<Vec<f64>>],
+    opts: &PlanOptions,
+) -> Result<Planned, PlanError> {
+    let goals: Vec<Vec<f64>> = chains.iter().filter_map(|c| c.first().cloned()).collect();
     let robot = world.robot();
     robot.validate("start", start)?;
-    robot.validate("goal", goal)?;
+    if goals.is_empty() {
+        return Err(PlanError::GoalInCollision);
+    }
+    for g in &goals {
+        robot.validate("goal", g)?;
+    }
     let t0 = Instant::now();
     let mut scratch = world.scratch();
     let mut stats = PlanStats::default();
     if !world.is_valid_unchecked(start, &mut scratch) {
         return Err(PlanError::StartInCollision);
     }
-    if !world.is_valid_unchecked(goal, &mut scratch) {
-        return Err(PlanError::GoalInCollision);
+    for g in &goals {
+        stats.collision_checks += 1;
+        if !world.is_valid_unchecked(g, &mut scratch) {
+            return Err(PlanError::GoalInCollision);
+        }
     }
-    stats.collision_checks += 2;
+    stats.collision_checks += 1;
     // Straight line first: tabletop problems are often that easy.
-    let direct = world.check_motion_unchecked(start, goal, opts.resolution, &mut scratch);
-    stats.collision_checks += direct.states_checked;
-    if direct.valid {
-        stats.elapsed = t0.elapsed();
-        return Ok(Planned {
-            path: vec![start.to_vec(), goal.to_vec()],
-            stats,
-        });
+    for goal in &goals {
+        let direct = world.check_motion_unchecked(start, goal, opts.resolution, &mut scratch);
+        stats.collision_checks += direct.states_checked;
+        if direct.valid {
+            stats.elapsed = t0.elapsed();
+            return Ok(Planned {
+                path: vec![start.to_vec(), goal.clone()],
+                stats,
+            });
+        }
     }
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut a = Tree::new(start.to_vec());
-    let mut b = Tree::new(goal.to_vec());
+    let mut b = Tree {
+        nodes: Vec::new(),
+        parent: Vec::new(),
+    };
+    for chain in chains.iter().filter(|c| !c.is_empty()) {
+        for (i, q) in chain.iter().enumerate() {
+            robot.validate("goal chain", q)?;
+            b.parent.push(if i == 0 {
+                usize::MAX
+            } else {
+                b.nodes.len() - 1
+            });
+            b.nodes.push(q.clone());
+        }
+    }
     let mut a_is_start = true;
     let extend = |tree: &mut Tree,
                   target: &[f64],
