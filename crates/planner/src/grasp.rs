@@ -543,21 +543,16 @@ impl GraspPlanner {
         }
         let mut last_failure = GraspFailure::NoIk;
         let mut ready: Vec<Ready> = Vec::new();
+        let ready_of = |q: &[f64], stats: &mut GraspStats| {
+            self.ready(q, bounds, target, approach_spec, t0, timeout, stats)
+        };
         let mut k = 0;
         // The first solution with a free approach, and a transit search towards it bounded to a
         // quarter of the iterations while other solutions may follow.
         while k < solutions.len() && ready.is_empty() {
             k += 1;
             stats.solutions_tried = k;
-            match self.ready(
-                &solutions[k - 1].joints,
-                bounds,
-                target,
-                approach_spec,
-                t0,
-                timeout,
-                stats,
-            )? {
+            match ready_of(&solutions[k - 1].joints, stats)? {
                 Ok(r) => ready.push(r),
                 Err(f) => last_failure = f,
             }
@@ -608,15 +603,7 @@ impl GraspPlanner {
         while k < solutions.len() {
             k += 1;
             stats.solutions_tried = k;
-            match self.ready(
-                &solutions[k - 1].joints,
-                bounds,
-                target,
-                approach_spec,
-                t0,
-                timeout,
-                stats,
-            )? {
+            match ready_of(&solutions[k - 1].joints, stats)? {
                 Ok(r) => ready.push(r),
                 Err(f) => last_failure = f,
             }
