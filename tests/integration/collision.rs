@@ -594,3 +594,99 @@ fn a_refined_level_of_many_primitives_is_checked_part_by_part() {
     }
     assert!(hits > 50 && clear > 50, "{hits} on tiles, {clear} in gaps");
 }
+
+#[test]
+fn a_close_margin_lets_a_hand_near_the_grasped_object_and_checks_its_motions_finer() {
+    let robot = hiro();
+    let init = robot.named_pose("init").unwrap().to_vec();
+    let hand = robot.grasp_pose(&init).unwrap().translation.vector;
+    // A post beside the hand, its surface 0.3 mm from the robot at init.
+    let post = |name: &str, x: f64| cuboid(name, [0.02, 0.02, 0.1], [x, hand.y, hand.z]);
+    let gap = |x: f64| {
+        let w = CollisionWorld::new(robot.clone(), &env(vec![table(-0.1), post("p", x)])).unwrap();
+        if w.is_valid(&init).unwrap() {
+            w.obstacle_distance(&init).unwrap().distance
+        } else {
+            -1.0
+        }
+    };
+    let (mut lo, mut hi) = (hand.x, hand.x + 0.3);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if gap(mid) < 0.0003 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    assert!((gap(hi) - 0.0003).abs() < 2e-5, "{}", gap(hi));
+    let goal = |name: &str| name.starts_with("goal/");
+    for (name, close_ok) in [("goal/post", true), ("post", false)] {
+        let e = env(vec![table(-0.1), post(name, hi)]);
+        let grown = CollisionWorld::with_margin(robot.clone(), &e, 0.0005, |_| true).unwrap();
+        let close =
+            CollisionWorld::with_close_margin(robot.clone(), &e, 0.0005, goal, 0.0001).unwrap();
+        assert!(!grown.is_valid(&init).unwrap(), "{name}: 0.5 mm margin");
+        assert_eq!(
+            close.is_valid(&init).unwrap(),
+            close_ok,
+            "{name}: close margin"
+        );
+    }
+    // Motions in a world with a close object are also checked against it alone: far from it,
+    // once more at the same states (grown by the world's margin, which proves them free); near
+    // it, each interval next to a state within that margin at twice the close margin.
+    let far = env(vec![table(-0.1), post("goal/post", hi + 0.05)]);
+    let close =
+        CollisionWorld::with_close_margin(robot.clone(), &far, 0.0005, goal, 0.0001).unwrap();
+    let mut b = init.clone();
+    b[1] += 0.02;
+    let m = close.check_motion_with(&init, &b, 0.001).unwrap();
+    let coarse = close.motion_steps(&init, &b, 0.001);
+    assert!(m.valid, "{m:?}");
+    assert_eq!(m.states_checked, 2 * (coarse + 1), "{m:?}");
+    let plain = CollisionWorld::with_margin(robot.clone(), &far, 0.0005, |_| true).unwrap();
+    assert_eq!(
+        plain
+            .check_motion_with(&init, &b, 0.001)
+            .unwrap()
+            .states_checked,
+        coarse + 1
+    );
+    let e = env(vec![table(-0.1), post("goal/post", hi)]);
+    let close = CollisionWorld::with_close_margin(robot.clone(), &e, 0.0005, goal, 0.0001).unwrap();
+    let exact = CollisionWorld::new(robot.clone(), &e).unwrap();
+    let mut fine_passes = 0;
+    for (joint, delta) in [
+        (0, 0.02),
+        (0, -0.02),
+        (1, 0.02),
+        (1, -0.02),
+        (2, 0.02),
+        (2, -0.02),
+    ] {
+        let mut b = init.clone();
+        b[joint] += delta;
+        let m = close.check_motion_with(&init, &b, 0.001).unwrap();
+        let n = close.motion_steps(&init, &b, 0.001);
+        if m.valid {
+            // Sound: free at every state of a dense check of the exact post.
+            let dense = exact.check_motion_with(&init, &b, 0.00002).unwrap();
+            assert!(dense.valid, "joint {joint} by {delta}: {dense:?}");
+            assert!(
+                m.states_checked > 2 * (n + 1),
+                "joint {joint} by {delta}: {m:?}"
+            );
+            fine_passes += 1;
+        }
+    }
+    assert!(
+        fine_passes >= 2,
+        "{fine_passes} motions near the post were free"
+    );
+    // Bad margins name the field.
+    let err = CollisionWorld::with_close_margin(robot.clone(), &e, 0.0005, goal, 0.001)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("close_margin"), "{err}");
+}

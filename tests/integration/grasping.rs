@@ -388,3 +388,103 @@ fn a_pre_grasp_inside_the_transit_margin_is_reached_through_an_exit() {
         "only {exercised} goals reached through an exit"
     );
 }
+
+#[test]
+fn fingers_a_fraction_of_a_millimetre_from_the_grasped_object_are_planned_with_its_close_margin() {
+    let (sc, robot) = setup();
+    let home = robot.named_pose("home").unwrap().to_vec();
+    let opts = GraspOptions::default();
+    let close = GraspOptions {
+        grasped_prefixes: vec![scene::GOAL_PREFIX.to_string()],
+        ..opts.clone()
+    };
+    let hand = robot.model().link_id("LARM_JOINT5_Link").unwrap();
+    let mut exercised = 0;
+    for seed in 400..440u64 {
+        let scene = random_scene(&sc, &robot, "2", seed).unwrap();
+        let env = scene.environment(&sc).unwrap();
+        let plan = plan_scene(&sc, &robot, &scene, &home, &opts, seed).unwrap();
+        let Some((g, p)) = plan
+            .grasps
+            .iter()
+            .find_map(|g| g.attempt.result.as_ref().ok().map(|p| (g, p)))
+        else {
+            continue;
+        };
+        let grasp = p.path.last().unwrap().clone();
+        // A 2 cm sphere, part of the goal object, on the hand's +y side at the grasp, its
+        // surface 0.3 mm from the robot.
+        let centre = robot.fk(&grasp).unwrap()[hand].translation.vector;
+        let with = |y: f64| {
+            let mut e = env.clone();
+            e.obstacles.push(robot::Obstacle {
+                name: format!("{}probe", scene::GOAL_PREFIX),
+                shape: robot::SolidPrimitive {
+                    kind: robot::SolidPrimitiveType::Sphere,
+                    dimensions: vec![0.02],
+                },
+                pose: robot::Pose::from_iso(&Iso::from_parts(
+                    Translation3::new(centre.x, y, centre.z),
+                    UnitQuaternion::identity(),
+                )),
+            });
+            e
+        };
+        let gap = |y: f64| {
+            let w = CollisionWorld::new(robot.clone(), &with(y)).unwrap();
+            if w.is_valid(&grasp).unwrap() {
+                w.obstacle_distance(&grasp).unwrap().distance
+            } else {
+                -1.0
+            }
+        };
+        let (mut lo, mut hi) = (centre.y, centre.y + 0.3);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if gap(mid) < 0.0003 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        if (gap(hi) - 0.0003).abs() > 3e-5 {
+            continue;
+        }
+        let e = with(hi);
+        let exact = CollisionWorld::new(robot.clone(), &e).unwrap();
+        // Without the close margin the grasp configuration is inside the grown probe, and the
+        // goal is not planned (no other IK solution, or none with a free approach).
+        let grown = GraspPlanner::new(robot.clone(), &e, &home, opts.clone()).unwrap();
+        assert!(!grown.approach_world().is_valid(&grasp).unwrap());
+        let a = grown.plan(&g.candidate.pose, seed).unwrap();
+        assert!(
+            matches!(
+                a.result,
+                Err(GraspFailure::NoIk | GraspFailure::Approach(_))
+            ),
+            "scene {seed}: {:?}",
+            a.result.as_ref().err()
+        );
+        let planner = GraspPlanner::new(robot.clone(), &e, &home, close.clone()).unwrap();
+        assert!(planner.approach_world().is_valid(&grasp).unwrap());
+        let a = planner.plan(&g.candidate.pose, seed).unwrap();
+        let Ok(q) = &a.result else {
+            println!("scene {seed}: {:?}", a.result.err());
+            continue;
+        };
+        exercised += 1;
+        assert_trajectory_ok(&robot, &exact, &q.trajectory, &format!("scene {seed}"));
+        // Every approach segment is free of the probe's exact shape at a tenth of a millimetre.
+        for w in q.path[q.pregrasp_index..].windows(2) {
+            assert!(
+                exact.check_motion_with(&w[0], &w[1], 0.0001).unwrap().valid,
+                "scene {seed}"
+            );
+        }
+        if exercised == 2 {
+            break;
+        }
+    }
+    println!("{exercised} goals planned with the fingers 0.3 mm from the object");
+    assert!(exercised >= 2, "only {exercised} goals exercised");
+}

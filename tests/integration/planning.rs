@@ -99,9 +99,14 @@ fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
         assert_eq!(p.path.first().unwrap(), &home);
         assert_eq!(p.path.last().unwrap(), &goal.joints);
         assert_dense_free(&exact, &p.path);
-        // Same seed, same path.
+        // Same seed, same path (the deadline only cuts a search short: the rerun gets one a
+        // loaded machine cannot reach, so that it does the same iterations).
+        let again = PlanOptions {
+            timeout: std::time::Duration::from_secs(600),
+            ..opts.clone()
+        };
         assert_eq!(
-            rrt_connect(&world, &home, &goal.joints, &opts)
+            rrt_connect(&world, &home, &goal.joints, &again)
                 .unwrap()
                 .path,
             p.path

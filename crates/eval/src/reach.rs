@@ -146,7 +146,7 @@ pub fn inputs(
     };
     env.obstacles
         .extend(case.goal_object.iter().map(|o| robot::Obstacle {
-            name: format!("goal/{}", o.name),
+            name: format!("{}{}", scene::GOAL_PREFIX, o.name),
             ..o.clone()
         }));
     Ok((map, env))

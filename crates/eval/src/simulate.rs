@@ -16,8 +16,7 @@ use crate::EvalError;
 /// Cartesian resolution of the execution check (metres).
 pub const RESOLUTION: f64 = 0.001;
 
-/// The name prefix of the goal object's parts in a scene's environment (`scene::Scene`).
-const GOAL_PREFIX: &str = "goal/";
+use scene::GOAL_PREFIX;
 
 /// How a run ended (the paper's Fig. 7 classes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]

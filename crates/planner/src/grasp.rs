@@ -67,6 +67,15 @@ pub struct GraspOptions {
     pub approach_angle_tolerance: f64,
     /// Cartesian resolution of the approach checks (metres); obstacles are grown by half of it.
     pub approach_resolution: f64,
+    /// Obstacles whose name starts with one of these are the object being grasped: in the
+    /// approach and at the grasp they are grown by [`GraspOptions::grasped_margin`] only, and
+    /// every approach motion is also checked against them alone at twice that resolution, so
+    /// that the fingers may close in to a fraction of a millimetre with every intermediate state
+    /// still free of the exact shape (`robot::CollisionWorld::with_close_margin`). The transit
+    /// keeps its margin. Empty: the object is grown like any obstacle.
+    pub grasped_prefixes: Vec<String>,
+    /// See [`GraspOptions::grasped_prefixes`] (metres; in (0, `approach_resolution / 2`]).
+    pub grasped_margin: f64,
     /// The transit RRT (its `resolution` also sets the transit margin; `timeout` bounds the whole
     /// target, IK included).
     pub plan: PlanOptions,
@@ -99,6 +108,8 @@ impl Default for GraspOptions {
             approach_tolerance: 0.001,
             approach_angle_tolerance: 1f64.to_radians(),
             approach_resolution: 0.001,
+            grasped_prefixes: Vec::new(),
+            grasped_margin: 0.0001,
             plan: PlanOptions::default(),
             shortcut_iterations: 100,
             timing: TimingOptions::default(),
@@ -298,6 +309,7 @@ impl GraspPlanner {
             ("approach_tolerance", opts.approach_tolerance),
             ("approach_angle_tolerance", opts.approach_angle_tolerance),
             ("approach_resolution", opts.approach_resolution),
+            ("grasped_margin", opts.grasped_margin),
             ("plan.resolution", opts.plan.resolution),
             ("plan.step", opts.plan.step),
         ] {
@@ -311,8 +323,28 @@ impl GraspPlanner {
         let all = |_: &str| true;
         let transit =
             CollisionWorld::with_margin(robot.clone(), env, opts.plan.resolution / 2.0, all)?;
-        let approach =
-            CollisionWorld::with_margin(robot.clone(), env, opts.approach_resolution / 2.0, all)?;
+        let margin = opts.approach_resolution / 2.0;
+        let approach = if opts.grasped_prefixes.is_empty() {
+            CollisionWorld::with_margin(robot.clone(), env, margin, all)?
+        } else {
+            if opts.grasped_margin > margin {
+                return Err(GraspPlannerError::Options {
+                    field: "grasped_margin".into(),
+                    message: format!(
+                        "must be at most approach_resolution / 2 = {margin}, got {}",
+                        opts.grasped_margin
+                    ),
+                });
+            }
+            let grasped = |name: &str| opts.grasped_prefixes.iter().any(|p| name.starts_with(p));
+            CollisionWorld::with_close_margin(
+                robot.clone(),
+                env,
+                margin,
+                grasped,
+                opts.grasped_margin,
+            )?
+        };
         if !transit.is_valid(start)? {
             return Err(GraspPlannerError::StartInCollision {
                 margin: opts.plan.resolution / 2.0,

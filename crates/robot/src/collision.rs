@@ -915,6 +915,21 @@ pub struct CollisionWorld {
     refined: Option<Box<CollisionWorld>>,
     /// A root-frame link is in an obstacle on both levels: nothing is free.
     static_blocked: bool,
+    /// The obstacles given a smaller margin ([`CollisionWorld::with_close_margin`]) alone.
+    close: Option<Box<Close>>,
+}
+
+/// The close obstacles of [`CollisionWorld::with_close_margin`], alone.
+#[derive(Clone, Debug)]
+struct Close {
+    /// Grown by the world's margin: a motion interval whose ends are free here is free of them.
+    coarse: CollisionWorld,
+    /// Grown by the close margin, checked at `resolution` where the coarse one is not free.
+    fine: CollisionWorld,
+    /// The world's margin.
+    margin: f64,
+    /// Twice the close margin.
+    resolution: f64,
 }
 
 enum Visit {
@@ -950,20 +965,66 @@ impl CollisionWorld {
         margin: f64,
         grow: impl Fn(&str) -> bool,
     ) -> Result<Self> {
-        Self::build(robot, env, margin, &grow)
+        crate::environment::check_margin("margin", margin)?;
+        Self::build(robot, env, &|name| if grow(name) { margin } else { 0.0 })
+    }
+
+    /// Like [`CollisionWorld::with_margin`] with every obstacle grown by `margin`, except those
+    /// for which `close(name)` holds, grown by the smaller `close_margin`: the object a hand
+    /// closes around, whose surface the fingers come within a fraction of a millimetre of.
+    ///
+    /// The proof of [`CollisionWorld::with_margin`] is kept for both: a motion checked at
+    /// resolution `r` (`r / 2` = `margin`) is also checked against the close obstacles alone
+    /// (environment only) at resolution `2 · close_margin`, so that every intermediate state is
+    /// free of their exact shapes too. That pass costs a forward kinematics and a few sphere
+    /// tests per state.
+    pub fn with_close_margin(
+        robot: Arc<Robot>,
+        env: &Environment,
+        margin: f64,
+        close: impl Fn(&str) -> bool,
+        close_margin: f64,
+    ) -> Result<Self> {
+        crate::environment::check_margin("margin", margin)?;
+        crate::environment::check_margin("close_margin", close_margin)?;
+        if close_margin <= 0.0 || close_margin > margin {
+            return Err(RobotError::InvalidValue {
+                field: "close_margin".into(),
+                message: format!("must be in (0, margin = {margin}], got {close_margin}"),
+            });
+        }
+        let mut world = Self::build(robot.clone(), env, &|name| {
+            if close(name) { close_margin } else { margin }
+        })?;
+        let only = Environment {
+            obstacles: env
+                .obstacles
+                .iter()
+                .filter(|o| close(&o.name))
+                .cloned()
+                .collect(),
+        };
+        if !only.obstacles.is_empty() {
+            world.close = Some(Box::new(Close {
+                coarse: Self::build(robot.clone(), &only, &|_| margin)?,
+                fine: Self::build(robot, &only, &|_| close_margin)?,
+                margin,
+                resolution: 2.0 * close_margin,
+            }));
+        }
+        Ok(world)
     }
 
     fn build(
         robot: Arc<Robot>,
         env: &Environment,
-        margin: f64,
-        grow: &dyn Fn(&str) -> bool,
+        margin_of: &dyn Fn(&str) -> f64,
     ) -> Result<Self> {
         let refined = match robot.refined() {
-            Some(r) => Some(Box::new(Self::build(r.clone(), env, margin, grow)?)),
+            Some(r) => Some(Box::new(Self::build(r.clone(), env, margin_of)?)),
             None => None,
         };
-        let obstacles = env.prepare_with_margin(margin, grow)?;
+        let obstacles = env.prepare_with_margins(margin_of)?;
         let cm = robot.collision_model();
         let mut static_contacts = Vec::new();
         for &c in &cm.fixed {
@@ -1019,6 +1080,7 @@ impl CollisionWorld {
             scene_max,
             refined,
             static_blocked,
+            close: None,
         })
     }
 
@@ -1799,7 +1861,81 @@ impl CollisionWorld {
         }
         s.q = q;
         result.valid = ok;
+        if let Some(close) = &self.close
+            && ok
+            && close.resolution < resolution
+        {
+            close.check(qa, qb, n, resolution, s, &mut result);
+        }
         result
+    }
+}
+
+impl Close {
+    /// The close obstacles' pass of a motion whose `n` steps at `resolution` were free of the
+    /// world: each interval between two of those states whose ends are both free of the close
+    /// obstacles grown by the world's margin is free of their exact shapes when `resolution` is
+    /// at most twice that margin (the world's own proof); every other interval is checked at
+    /// [`Close::resolution`] against them grown by the close margin. Adds to `result`.
+    fn check(
+        &self,
+        qa: &[f64],
+        qb: &[f64],
+        n: usize,
+        resolution: f64,
+        s: &mut Scratch,
+        result: &mut MotionCheck,
+    ) {
+        let fine_steps = motion_steps(
+            &self.fine.robot,
+            qa,
+            qb,
+            self.resolution,
+            &mut s.motion_frames,
+        );
+        let mut q = std::mem::take(&mut s.q);
+        q.resize(qa.len(), 0.0);
+        let at = |t: f64, q: &mut Vec<f64>| {
+            for k in 0..qa.len() {
+                q[k] = qa[k] + t * (qb[k] - qa[k]);
+            }
+        };
+        let proven = resolution <= 2.0 * self.margin;
+        let mut ends: Vec<bool> = Vec::with_capacity(n + 1);
+        if proven {
+            for i in 0..=n {
+                at(i as f64 / n as f64, &mut q);
+                if i == n {
+                    q.copy_from_slice(qb);
+                }
+                result.states_checked += 1;
+                ends.push(self.coarse.is_free_unchecked(&q, s, false));
+            }
+        }
+        // Sub-steps per interval: `n · m` uniform steps are at least `fine_steps`.
+        let m = fine_steps.div_ceil(n).max(1);
+        'intervals: for i in 0..n {
+            if proven && ends[i] && ends[i + 1] {
+                continue;
+            }
+            for k in 0..=m {
+                if k == 0 && i > 0 {
+                    continue; // the previous interval's last state
+                }
+                let t = (i * m + k) as f64 / (n * m) as f64;
+                at(t, &mut q);
+                if i + 1 == n && k == m {
+                    q.copy_from_slice(qb);
+                }
+                result.states_checked += 1;
+                if !self.fine.is_free_unchecked(&q, s, false) {
+                    result.valid = false;
+                    result.invalid_at = Some(t);
+                    break 'intervals;
+                }
+            }
+        }
+        s.q = q;
     }
 }
 

@@ -173,12 +173,16 @@ impl Environment {
         margin: f64,
         grow: &dyn Fn(&str) -> bool,
     ) -> Result<Vec<PreparedObstacle>> {
-        if !(margin.is_finite() && margin >= 0.0) {
-            return Err(RobotError::NonFinite {
-                field: "margin".into(),
-                value: margin,
-            });
-        }
+        check_margin("margin", margin)?;
+        self.prepare_with_margins(&|name| if grow(name) { margin } else { 0.0 })
+    }
+
+    /// Like [`Environment::prepare_with_margin`], each obstacle grown by `margin_of(name)` metres
+    /// (finite and ≥ 0, else an error naming the obstacle).
+    pub fn prepare_with_margins(
+        &self,
+        margin_of: &dyn Fn(&str) -> f64,
+    ) -> Result<Vec<PreparedObstacle>> {
         self.obstacles
             .iter()
             .enumerate()
@@ -187,7 +191,8 @@ impl Environment {
                 let primitive = o.shape.to_primitive(&format!("{field}.shape"))?;
                 let pose = o.pose.to_iso(&format!("{field}.pose"))?;
                 let (shape, correction) = parry_shape(&primitive);
-                let margin = if grow(&o.name) { margin } else { 0.0 };
+                let margin = margin_of(&o.name);
+                check_margin(&format!("{field}.margin"), margin)?;
                 let check_shape =
                     crate::math::grown_shape(&primitive, margin).unwrap_or_else(|| shape.clone());
                 let pose = pose * correction;
@@ -204,5 +209,17 @@ impl Environment {
                 })
             })
             .collect()
+    }
+}
+
+/// A margin must be finite and not negative.
+pub(crate) fn check_margin(field: &str, margin: f64) -> Result<()> {
+    if margin.is_finite() && margin >= 0.0 {
+        Ok(())
+    } else {
+        Err(RobotError::NonFinite {
+            field: field.into(),
+            value: margin,
+        })
     }
 }

@@ -30,7 +30,7 @@ pub use grid::{GridSpec, VoxelMap};
 pub use hand::Hand;
 pub use rasterize::{Solid, rasterize};
 pub use scenario::Scenario;
-pub use scene::{GraspCandidate, Placed, Scene, random_scene};
+pub use scene::{GOAL_PREFIX, GraspCandidate, Placed, Scene, random_scene};
 pub use smooth::{Kernel, MapArena, SmoothedMap, SparseMap, similarity, smooth};
 pub use swept::swept_map;
 pub use tiles::{TileId, Tiling};

@@ -16,6 +16,10 @@ use crate::grid::VoxelMap;
 use crate::rasterize::{Solid, rasterize};
 use crate::scenario::Scenario;
 
+/// The prefix of the goal object's obstacle names (`goal/mug/0`): the object to be grasped, as
+/// the grasp planner's `grasped_prefixes` and the simulator's goal checks know it.
+pub const GOAL_PREFIX: &str = "goal/";
+
 /// One object standing on the table top.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Placed {
@@ -147,7 +151,7 @@ impl Scene {
                     SceneError::Scenario("capsules are not scene primitives".into())
                 })?;
                 let name = if n == 0 {
-                    format!("goal/{}/{k}", p.object)
+                    format!("{GOAL_PREFIX}{}/{k}", p.object)
                 } else {
                     format!("{}/{k}", p.object)
                 };
@@ -187,7 +191,7 @@ impl Scene {
             let shape = SolidPrimitive::from_primitive(&primitive)
                 .ok_or_else(|| SceneError::Scenario("capsules are not scene primitives".into()))?;
             others.push(Obstacle {
-                name: format!("goal/{}/{k}", g.object),
+                name: format!("{GOAL_PREFIX}{}/{k}", g.object),
                 shape,
                 pose: Pose::from_iso(&(goal_pose * Iso::translation(at[0], at[1], at[2]))),
             });

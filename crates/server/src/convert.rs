@@ -273,7 +273,11 @@ fn objects(
             };
             Ok((
                 Obstacle {
-                    name: if goal { format!("goal/{name}") } else { name },
+                    name: if goal {
+                        format!("{}{name}", scene::GOAL_PREFIX)
+                    } else {
+                        name
+                    },
                     shape,
                     pose: Pose::from_iso(&iso),
                 },
@@ -889,7 +893,7 @@ pub fn plan_request(
             pose: rest_pose(&o.pose),
             name: o.name.clone(),
         };
-        if o.name.starts_with("goal/") {
+        if o.name.starts_with(scene::GOAL_PREFIX) {
             goal_object.push(obj);
         } else {
             objects.push(obj);
