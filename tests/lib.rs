@@ -216,3 +216,17 @@ impl ReferenceMeshes {
         })
     }
 }
+
+/// Bisection on `[lo, hi]`: the smallest `x` found (within `(hi - lo) / 2^60`) for which
+/// `below(x)` is false, given `below(lo)` and not `below(hi)`.
+pub fn bisect(mut lo: f64, mut hi: f64, below: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if below(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}

@@ -610,15 +610,7 @@ fn a_close_margin_lets_a_hand_near_the_grasped_object_and_checks_its_motions_fin
             -1.0
         }
     };
-    let (mut lo, mut hi) = (hand.x, hand.x + 0.3);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if gap(mid) < 0.0003 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let hi = aad_tests::bisect(hand.x, hand.x + 0.3, |x| gap(x) < 0.0003);
     assert!((gap(hi) - 0.0003).abs() < 2e-5, "{}", gap(hi));
     let goal = |name: &str| name.starts_with("goal/");
     for (name, close_ok) in [("goal/post", true), ("post", false)] {

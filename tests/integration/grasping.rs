@@ -301,57 +301,19 @@ fn a_pre_grasp_inside_the_transit_margin_is_reached_through_an_exit() {
     let hand = robot.model().link_id("LARM_JOINT5_Link").unwrap();
     let mut exercised = 0;
     for seed in 300..340u64 {
-        let scene = random_scene(&sc, &robot, "2", seed).unwrap();
-        let env = scene.environment(&sc).unwrap();
-        let plan = plan_scene(&sc, &robot, &scene, &home, &opts, seed).unwrap();
-        let Some((g, p)) = plan
-            .grasps
-            .iter()
-            .find_map(|g| g.attempt.result.as_ref().ok().map(|p| (g, p)))
-        else {
+        let Some((env, target, p)) = first_planned(&sc, &robot, &home, &opts, seed) else {
             continue;
         };
         // A 2 cm sphere on the hand's +y side at the pre-grasp, its surface 3 mm away.
-        let centre = robot.fk(&p.pregrasp).unwrap()[hand].translation.vector;
-        let with = |y: f64| {
-            let mut e = env.clone();
-            e.obstacles.push(robot::Obstacle {
-                name: "sphere".into(),
-                shape: robot::SolidPrimitive {
-                    kind: robot::SolidPrimitiveType::Sphere,
-                    dimensions: vec![0.02],
-                },
-                pose: robot::Pose::from_iso(&Iso::from_parts(
-                    Translation3::new(centre.x, y, centre.z),
-                    UnitQuaternion::identity(),
-                )),
-            });
-            e
+        let Some(env2) = sphere_beside(&robot, &env, &p.pregrasp, hand, "sphere", 0.003) else {
+            continue;
         };
-        let gap = |y: f64| {
-            let w = CollisionWorld::new(robot.clone(), &with(y)).unwrap();
-            if w.is_valid(&p.pregrasp).unwrap() {
-                w.obstacle_distance(&p.pregrasp).unwrap().distance
-            } else {
-                -1.0
-            }
-        };
-        let (mut lo, mut hi) = (centre.y, centre.y + 0.3);
-        for _ in 0..50 {
-            let mid = 0.5 * (lo + hi);
-            if gap(mid) < 0.003 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        let env2 = with(hi);
         let exact = CollisionWorld::new(robot.clone(), &env2).unwrap();
         // The sphere must leave the stored approach itself free (else this is another case).
         let approach_free = p.path[p.pregrasp_index..]
             .windows(2)
             .all(|w| exact.check_motion_with(&w[0], &w[1], 0.001).unwrap().valid);
-        if (gap(hi) - 0.003).abs() > 3e-4 || !approach_free {
+        if !approach_free {
             continue;
         }
         let planner = GraspPlanner::new(robot.clone(), &env2, &home, opts.clone()).unwrap();
@@ -359,7 +321,7 @@ fn a_pre_grasp_inside_the_transit_margin_is_reached_through_an_exit() {
             !planner.transit_world().is_valid(&p.pregrasp).unwrap(),
             "the pre-grasp is inside the margin"
         );
-        let a = planner.plan(&g.candidate.pose, seed).unwrap();
+        let a = planner.plan(&target, seed).unwrap();
         let Ok(q) = &a.result else {
             println!("scene {seed}: {:?}", a.result.err());
             continue;
@@ -372,7 +334,7 @@ fn a_pre_grasp_inside_the_transit_margin_is_reached_through_an_exit() {
         let exit = &q.path[q.pregrasp_index - 1];
         assert!(planner.transit_world().is_valid(exit).unwrap(), "{what}");
         let pre = robot.grasp_pose(&q.pregrasp).unwrap();
-        let off = (g.candidate.pose.inverse() * pre).translation.vector;
+        let off = (target.inverse() * pre).translation.vector;
         assert!(
             (off - Vector3::new(0.0, 0.0, -sc.grasp.pregrasp_distance)).norm() <= 1e-4,
             "{what}: pre-grasp at {off:?}"
@@ -401,62 +363,22 @@ fn fingers_a_fraction_of_a_millimetre_from_the_grasped_object_are_planned_with_i
     let hand = robot.model().link_id("LARM_JOINT5_Link").unwrap();
     let mut exercised = 0;
     for seed in 400..440u64 {
-        let scene = random_scene(&sc, &robot, "2", seed).unwrap();
-        let env = scene.environment(&sc).unwrap();
-        let plan = plan_scene(&sc, &robot, &scene, &home, &opts, seed).unwrap();
-        let Some((g, p)) = plan
-            .grasps
-            .iter()
-            .find_map(|g| g.attempt.result.as_ref().ok().map(|p| (g, p)))
-        else {
+        let Some((env, target, p)) = first_planned(&sc, &robot, &home, &opts, seed) else {
             continue;
         };
         let grasp = p.path.last().unwrap().clone();
         // A 2 cm sphere, part of the goal object, on the hand's +y side at the grasp, its
         // surface 0.3 mm from the robot.
-        let centre = robot.fk(&grasp).unwrap()[hand].translation.vector;
-        let with = |y: f64| {
-            let mut e = env.clone();
-            e.obstacles.push(robot::Obstacle {
-                name: format!("{}probe", scene::GOAL_PREFIX),
-                shape: robot::SolidPrimitive {
-                    kind: robot::SolidPrimitiveType::Sphere,
-                    dimensions: vec![0.02],
-                },
-                pose: robot::Pose::from_iso(&Iso::from_parts(
-                    Translation3::new(centre.x, y, centre.z),
-                    UnitQuaternion::identity(),
-                )),
-            });
-            e
-        };
-        let gap = |y: f64| {
-            let w = CollisionWorld::new(robot.clone(), &with(y)).unwrap();
-            if w.is_valid(&grasp).unwrap() {
-                w.obstacle_distance(&grasp).unwrap().distance
-            } else {
-                -1.0
-            }
-        };
-        let (mut lo, mut hi) = (centre.y, centre.y + 0.3);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if gap(mid) < 0.0003 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        if (gap(hi) - 0.0003).abs() > 3e-5 {
+        let name = format!("{}probe", scene::GOAL_PREFIX);
+        let Some(e) = sphere_beside(&robot, &env, &grasp, hand, &name, 0.0003) else {
             continue;
-        }
-        let e = with(hi);
+        };
         let exact = CollisionWorld::new(robot.clone(), &e).unwrap();
         // Without the close margin the grasp configuration is inside the grown probe, and the
         // goal is not planned (no other IK solution, or none with a free approach).
         let grown = GraspPlanner::new(robot.clone(), &e, &home, opts.clone()).unwrap();
         assert!(!grown.approach_world().is_valid(&grasp).unwrap());
-        let a = grown.plan(&g.candidate.pose, seed).unwrap();
+        let a = grown.plan(&target, seed).unwrap();
         assert!(
             matches!(
                 a.result,
@@ -467,7 +389,7 @@ fn fingers_a_fraction_of_a_millimetre_from_the_grasped_object_are_planned_with_i
         );
         let planner = GraspPlanner::new(robot.clone(), &e, &home, close.clone()).unwrap();
         assert!(planner.approach_world().is_valid(&grasp).unwrap());
-        let a = planner.plan(&g.candidate.pose, seed).unwrap();
+        let a = planner.plan(&target, seed).unwrap();
         let Ok(q) = &a.result else {
             println!("scene {seed}: {:?}", a.result.err());
             continue;
@@ -487,4 +409,64 @@ fn fingers_a_fraction_of_a_millimetre_from_the_grasped_object_are_planned_with_i
     }
     println!("{exercised} goals planned with the fingers 0.3 mm from the object");
     assert!(exercised >= 2, "only {exercised} goals exercised");
+}
+
+/// `env` with a 2 cm sphere named `name` on the +y side of link `link` at `q`, its surface `gap`
+/// from the robot there (to a tenth of it; `None` when no placement gets that close).
+fn sphere_beside(
+    robot: &Arc<Robot>,
+    env: &robot::Environment,
+    q: &[f64],
+    link: usize,
+    name: &str,
+    gap: f64,
+) -> Option<robot::Environment> {
+    let centre = robot.fk(q).unwrap()[link].translation.vector;
+    let with = |y: f64| {
+        let mut e = env.clone();
+        e.obstacles.push(robot::Obstacle {
+            name: name.into(),
+            shape: robot::SolidPrimitive {
+                kind: robot::SolidPrimitiveType::Sphere,
+                dimensions: vec![0.02],
+            },
+            pose: robot::Pose::from_iso(&Iso::from_parts(
+                Translation3::new(centre.x, y, centre.z),
+                UnitQuaternion::identity(),
+            )),
+        });
+        e
+    };
+    let distance = |y: f64| {
+        let w = CollisionWorld::new(robot.clone(), &with(y)).unwrap();
+        if w.is_valid(q).unwrap() {
+            w.obstacle_distance(q).unwrap().distance
+        } else {
+            -1.0
+        }
+    };
+    let y = aad_tests::bisect(centre.y, centre.y + 0.3, |y| distance(y) < gap);
+    ((distance(y) - gap).abs() <= 0.1 * gap).then(|| with(y))
+}
+
+/// The scene of `seed` (condition 2), the first of its grasp targets `plan_scene` plans from
+/// `start`, and that plan.
+fn first_planned(
+    sc: &Scenario,
+    robot: &Arc<Robot>,
+    start: &[f64],
+    opts: &GraspOptions,
+    seed: u64,
+) -> Option<(robot::Environment, Iso, planner::GraspPlan)> {
+    let scene = random_scene(sc, robot, "2", seed).unwrap();
+    let env = scene.environment(sc).unwrap();
+    let plan = plan_scene(sc, robot, &scene, start, opts, seed).unwrap();
+    let (target, p) = plan.grasps.iter().find_map(|g| {
+        g.attempt
+            .result
+            .as_ref()
+            .ok()
+            .map(|p| (g.candidate.pose, p.clone()))
+    })?;
+    Some((env, target, p))
 }

@@ -859,7 +859,9 @@ pub struct MotionCheck {
     pub valid: bool,
     /// How many states were checked.
     pub states_checked: usize,
-    /// Number of interpolation steps the resolution requires (states = steps + 1 when valid).
+    /// Number of interpolation steps the resolution requires (states = steps + 1 when valid,
+    /// plus the close obstacles' pass in a world made by
+    /// [`CollisionWorld::with_close_margin`]).
     pub steps: usize,
     /// The interpolation parameter in `[0, 1]` of the first invalid state found, if any.
     pub invalid_at: Option<f64>,
