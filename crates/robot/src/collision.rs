@@ -1831,13 +1831,7 @@ impl CollisionWorld {
         };
         let mut test = |i: usize, s: &mut Scratch| -> bool {
             let t = i as f64 / n as f64;
-            if i == n {
-                q.copy_from_slice(qb);
-            } else {
-                for k in 0..qa.len() {
-                    q[k] = qa[k] + t * (qb[k] - qa[k]);
-                }
-            }
+            state_at(qa, qb, i, n, &mut q);
             result.states_checked += 1;
             let free = self.is_free_unchecked(&q, s, self_pairs);
             if !free {
@@ -1897,22 +1891,15 @@ impl Close {
         );
         let mut q = std::mem::take(&mut s.q);
         q.resize(qa.len(), 0.0);
-        let at = |t: f64, q: &mut Vec<f64>| {
-            for k in 0..qa.len() {
-                q[k] = qa[k] + t * (qb[k] - qa[k]);
-            }
-        };
         let proven = resolution <= 2.0 * self.margin;
-        let mut ends: Vec<bool> = Vec::with_capacity(n + 1);
+        let mut coarse_free = |i: usize, s: &mut Scratch, q: &mut [f64]| {
+            state_at(qa, qb, i, n, q);
+            result.states_checked += 1;
+            self.coarse.is_free_unchecked(q, s, false)
+        };
+        let mut ends = Vec::new();
         if proven {
-            for i in 0..=n {
-                at(i as f64 / n as f64, &mut q);
-                if i == n {
-                    q.copy_from_slice(qb);
-                }
-                result.states_checked += 1;
-                ends.push(self.coarse.is_free_unchecked(&q, s, false));
-            }
+            ends = (0..=n).map(|i| coarse_free(i, s, &mut q)).collect();
         }
         // Sub-steps per interval: `n · m` uniform steps are at least `fine_steps`.
         let m = fine_steps.div_ceil(n).max(1);
@@ -1920,24 +1907,30 @@ impl Close {
             if proven && ends[i] && ends[i + 1] {
                 continue;
             }
-            for k in 0..=m {
-                if k == 0 && i > 0 {
-                    continue; // the previous interval's last state
-                }
-                let t = (i * m + k) as f64 / (n * m) as f64;
-                at(t, &mut q);
-                if i + 1 == n && k == m {
-                    q.copy_from_slice(qb);
-                }
+            // State `i · m` is the previous interval's last (or proven free by the margin).
+            for k in usize::from(i > 0)..=m {
+                state_at(qa, qb, i * m + k, n * m, &mut q);
                 result.states_checked += 1;
                 if !self.fine.is_free_unchecked(&q, s, false) {
                     result.valid = false;
-                    result.invalid_at = Some(t);
+                    result.invalid_at = Some((i * m + k) as f64 / (n * m) as f64);
                     break 'intervals;
                 }
             }
         }
         s.q = q;
+    }
+}
+
+/// State `i` of `n` uniform steps from `qa` to `qb` into `q` (`qb` exactly at `i == n`).
+fn state_at(qa: &[f64], qb: &[f64], i: usize, n: usize, q: &mut [f64]) {
+    if i == n {
+        q.copy_from_slice(qb);
+    } else {
+        let t = i as f64 / n as f64;
+        for k in 0..qa.len() {
+            q[k] = qa[k] + t * (qb[k] - qa[k]);
+        }
     }
 }
 
