@@ -203,6 +203,24 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
         assert_eq!(overlap(swept.entry, swept.ordinal), best);
         assert_eq!(d.swept_free, Some(free), "scene {seed}");
         assert_eq!(paper.swept_overlap, None);
+        // A bound on the overlap: at the fewest, the same answer; below it, no sample (stage
+        // `swept`); paper mode does not look.
+        let bounded = |b: usize, mode: Mode| {
+            let o = QueryOptions {
+                mode,
+                max_swept_overlap: Some(b),
+                ..opts
+            };
+            index.query(&current, &goal, &o).unwrap().0
+        };
+        let at = bounded(best, Mode::Swept).unwrap();
+        assert_eq!((at.entry, at.ordinal), (swept.entry, swept.ordinal));
+        if best > 0 {
+            let below = bounded(best - 1, Mode::Swept).unwrap_err();
+            assert_eq!(below.stage, Stage::Swept, "scene {seed}");
+            let p = bounded(best - 1, Mode::Paper).unwrap();
+            assert_eq!((p.entry, p.ordinal), (paper.entry, paper.ordinal));
+        }
         queries += 1;
         paper_hits += usize::from(overlap(paper.entry, paper.ordinal) > 0);
         swept_hits += usize::from(best > 0);

@@ -1146,3 +1146,78 @@ fn plan_requests_beyond_the_concurrency_limit_get_unavailable() {
         s.stop().await;
     });
 }
+
+/// `--max-swept-overlap`: a box put into the hand's approach path makes the stored trajectory's
+/// swept volume meet the map; mode `swept` reports how many voxels (REST and gRPC), a server
+/// bounded just below that answers NO_USABLE_SAMPLE, one bounded at it answers the same entry.
+#[test]
+fn a_bound_on_the_swept_overlap_refuses_stored_trajectories_that_meet_the_map() {
+    let dir = fresh_dir("swept-bound");
+    let mut v = serde_json::to_value(example_request()).unwrap();
+    v["mode"] = serde_json::json!("swept");
+    // 3 cm back from the grasp along its approach axis (+z of the grasp frame), a 2 cm cube.
+    let g = &v["goal"];
+    let f = |p: &serde_json::Value, k: &str| p[k].as_f64().unwrap();
+    let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        f(&g["orientation"], "w"),
+        f(&g["orientation"], "x"),
+        f(&g["orientation"], "y"),
+        f(&g["orientation"], "z"),
+    ));
+    let at = nalgebra::Vector3::new(
+        f(&g["position"], "x"),
+        f(&g["position"], "y"),
+        f(&g["position"], "z"),
+    ) - 0.03 * (q * nalgebra::Vector3::z());
+    v["scene"]["objects"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({
+            "name": "in_the_approach",
+            "shape": {"type": "box", "dimensions": [0.02, 0.02, 0.02]},
+            "pose": {
+                "position": {"x": at.x, "y": at.y, "z": at.z},
+                "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+            }
+        }));
+    let req: PlanRequest = serde_json::from_value(v).unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let seeded = server::Config {
+            seed_entries: 1,
+            ..server::Config::default()
+        };
+        let s = start(&dir, seeded.clone()).await;
+        let free = Client::http(&s.http).plan(&req).await.unwrap();
+        assert_eq!(free.outcome.name, "SUCCESS", "{free:?}");
+        let n = free.swept_overlap.expect("mode swept reports the overlap");
+        assert!(
+            n > 0,
+            "the box in the approach meets no swept voxel: {free:?}"
+        );
+        let over_grpc = Client::grpc(&s.grpc).unwrap().plan(&req).await.unwrap();
+        assert_eq!(over_grpc.swept_overlap, Some(n));
+        s.stop().await;
+        for (bound, ok) in [(n - 1, false), (n, true)] {
+            let config = server::Config {
+                max_swept_overlap: Some(bound as usize),
+                ..seeded.clone()
+            };
+            let s = start(&dir, config).await;
+            for r in [
+                Client::http(&s.http).plan(&req).await.unwrap(),
+                Client::grpc(&s.grpc).unwrap().plan(&req).await.unwrap(),
+            ] {
+                if ok {
+                    assert_eq!(r.outcome.name, "SUCCESS", "{r:?}");
+                    assert_eq!((r.entry, r.swept_overlap), (free.entry, Some(n)));
+                } else {
+                    assert_eq!(r.outcome.name, "NO_USABLE_SAMPLE", "{r:?}");
+                    assert!(r.outcome.message.contains("Swept"), "{r:?}");
+                    assert_eq!(r.trajectory, None);
+                }
+            }
+            s.stop().await;
+        }
+    });
+}

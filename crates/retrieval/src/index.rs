@@ -147,6 +147,12 @@ pub struct QueryOptions {
     pub tolerance: planner::GoalTolerance,
     /// `swept` mode: dilate the current map by this many voxels before meeting swept volumes.
     pub swept_margin: usize,
+    /// `swept` mode: answer "no usable sample" ([`Stage::Swept`]) rather than a trajectory
+    /// whose swept voxels meet more than this many of the map's occupied voxels. `None` (the
+    /// default): the candidate with the fewest, however many (a trajectory is always returned
+    /// when one passed the pose filter). Measured trade-off: `docs/EVALUATION.md`, "The held-out
+    /// test of `paper` and `swept`".
+    pub max_swept_overlap: Option<usize>,
 }
 
 impl Default for QueryOptions {
@@ -157,6 +163,7 @@ impl Default for QueryOptions {
             pose: PoseFilter::default(),
             tolerance: planner::GoalTolerance::default(),
             swept_margin: 0,
+            max_swept_overlap: None,
         }
     }
 }
@@ -171,6 +178,8 @@ pub enum Stage {
     Knn,
     /// The pose filter.
     PoseFilter,
+    /// `swept` mode's bound on the swept overlap ([`QueryOptions::max_swept_overlap`]).
+    Swept,
 }
 
 /// Per-stage candidate counts and times of one query.
@@ -584,9 +593,16 @@ impl Index {
         };
         let mut best: Vec<(usize, f64, u32, u16)> = Vec::with_capacity(candidates.len());
         let mut free = 0;
+        let bound = match opts.mode {
+            Mode::Swept => opts.max_swept_overlap,
+            Mode::Paper | Mode::Verified => None,
+        };
         for (e, k) in candidates {
             let overlap = occupied.map_or(0, |w| self.swept_overlap(e, k, w));
             free += usize::from(overlap == 0);
+            if bound.is_some_and(|b| overlap > b) {
+                continue;
+            }
             let s = self
                 .arena
                 .similarity(&smoothed, self.entries[e as usize].map);
@@ -600,6 +616,14 @@ impl Index {
         best.sort_unstable_by(rank);
         d.score_time = t2.elapsed();
         d.swept_free = occupied.map(|_| free);
+        if best.is_empty() {
+            return Ok((
+                Err(NoUsableSample {
+                    stage: Stage::Swept,
+                }),
+                d,
+            ));
+        }
         let answers = best
             .into_iter()
             .map(|(overlap, s, e, k)| {

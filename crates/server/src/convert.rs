@@ -658,6 +658,9 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
             approach_distance: p.approach_distance,
             grasp_index: None,
             grasp_id: None,
+            swept_overlap: p
+                .swept_overlap
+                .map(|o| u32::try_from(o).unwrap_or(u32::MAX)),
             diagnostics,
         },
         Err(f) => {
@@ -684,6 +687,7 @@ pub fn response(result: Result<Plan, Failure>, d: &PlanDiagnostics) -> PlanRespo
                 approach_distance: None,
                 grasp_index: None,
                 grasp_id: None,
+                swept_overlap: None,
                 diagnostics,
             }
         }

@@ -55,6 +55,10 @@ pub struct Config {
     pub deadline: Duration,
     /// How often the index looks for new entries in the store.
     pub poll: Duration,
+    /// `swept` mode answers "no usable sample" rather than a stored trajectory whose swept
+    /// voxels meet more than this many occupied voxels of the request's map
+    /// ([`retrieval::QueryOptions::max_swept_overlap`]; `None`: the fewest, however many).
+    pub max_swept_overlap: Option<usize>,
     /// Bearer tokens and their roles (none: every caller may do everything; loopback only).
     pub tokens: auth::Tokens,
     /// Connection limits and timeouts, and the shutdown grace period.
@@ -74,6 +78,7 @@ impl Default for Config {
             max_in_flight: 64,
             deadline: Duration::from_secs(2),
             poll: Duration::from_millis(200),
+            max_swept_overlap: None,
             tokens: auth::Tokens::default(),
             timeouts: serve::Timeouts::default(),
         }

@@ -46,6 +46,11 @@ struct Cli {
     /// Plan requests served at once (more get 503 / UNAVAILABLE).
     #[arg(long, env = "AAD_MAX_IN_FLIGHT", default_value_t = 64)]
     max_in_flight: usize,
+    /// `swept` mode refuses ("no usable sample") a stored trajectory whose swept voxels meet
+    /// more than this many occupied voxels of the request's map (default: no bound, the fewest
+    /// is returned; docs/EVALUATION.md measures 7).
+    #[arg(long, env = "AAD_MAX_SWEPT_OVERLAP")]
+    max_swept_overlap: Option<usize>,
     /// Bearer tokens: a TOML file `robot = ["..."]`, `fleet = [...]`, `operator = [...]`.
     /// Without it the server only binds loopback addresses.
     #[arg(long, env = "AAD_TOKENS_FILE")]
@@ -209,6 +214,7 @@ async fn serve() -> Result<()> {
         max_body_bytes: cli.max_body_bytes,
         max_in_flight: cli.max_in_flight,
         deadline: Duration::from_millis(cli.deadline_ms),
+        max_swept_overlap: cli.max_swept_overlap,
         tokens,
         timeouts: server::serve::Timeouts {
             header: ms(cli.header_timeout_ms),

@@ -151,6 +151,7 @@ pub fn plan_blocking(
     let p = crate::convert::prepare(&st.scenario, &st.robot, req)?;
     let opts = QueryOptions {
         mode: p.mode,
+        max_swept_overlap: st.config.max_swept_overlap,
         ..QueryOptions::default()
     };
     let defaults = VerifyOptions::default();

@@ -365,6 +365,7 @@ impl From<rest::PlanResponse> for pb::PlanResponse {
             approach_distance: r.approach_distance,
             grasp_index: r.grasp_index,
             grasp_id: r.grasp_id.unwrap_or_default(),
+            swept_overlap: r.swept_overlap,
         }
     }
 }
@@ -395,6 +396,7 @@ impl From<pb::PlanResponse> for rest::PlanResponse {
             approach_distance: r.approach_distance,
             grasp_index: r.grasp_index,
             grasp_id: (!r.grasp_id.is_empty()).then_some(r.grasp_id),
+            swept_overlap: r.swept_overlap,
             diagnostics: serde_json::from_str(&r.diagnostics_json)
                 .unwrap_or(serde_json::Value::Null),
         }

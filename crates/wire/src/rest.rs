@@ -382,6 +382,10 @@ pub struct PlanResponse {
     /// Its `id`, if it had one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grasp_id: Option<String>,
+    /// Modes `swept` and `verified`, a stored trajectory: how many of its swept voxels meet the
+    /// request's occupied voxels (0: its swept volume is clear of the map).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub swept_overlap: Option<u32>,
     /// The retrieval engine's diagnostics: mode, candidate counts per stage, per-stage times
     /// (seconds), rejected candidates.
     pub diagnostics: serde_json::Value,
