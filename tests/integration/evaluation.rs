@@ -191,6 +191,7 @@ fn the_reach_benchmark_asks_independent_goals_and_checks_every_answer() {
                 mode,
                 std::time::Duration::from_secs(2),
                 (set == eval::goalgen::ReachSet::Anywhere).then_some(0.01),
+                None,
             )
             .unwrap();
             let row = eval::reach::row(set, mode, 12, &runs);
@@ -202,4 +203,68 @@ fn the_reach_benchmark_asks_independent_goals_and_checks_every_answer() {
             }
         }
     }
+}
+
+/// The held-out test of `paper` and `swept`: the generator's scenes with a goal from the
+/// scenario's grasp list, chosen by the generator's qualification rule. The goal is one of the
+/// scene's grasp candidates, the case's reference solution reaches it clear of the obstacles by
+/// the clearance, the rest of the case is the drawn one, and the choice is reproducible.
+#[test]
+fn held_out_cases_take_a_qualified_goal_of_the_grasp_list() {
+    let sc = Scenario::from_assets(&aad_tests::assets()).unwrap();
+    let robot = robot();
+    let cases = eval::goalgen::draw(
+        &sc,
+        &robot,
+        eval::goalgen::ReachSet::Condition2,
+        21_000,
+        6,
+        0.005,
+    )
+    .unwrap();
+    let mut converted = 0;
+    for c in &cases {
+        let Some(h) = eval::reach::grasp_list_case(&sc, &robot, &robot, c, 0.005).unwrap() else {
+            continue;
+        };
+        converted += 1;
+        let [x, y, yaw] = c.goal_placement;
+        let scene = scene::Scene {
+            condition: None,
+            seed: None,
+            goal: scene::Placed {
+                object: sc.goal_object().to_string(),
+                x,
+                y,
+                yaw,
+            },
+            obstacles: Vec::new(),
+        };
+        let candidates = scene.grasp_candidates(&sc, &robot).unwrap();
+        assert!(
+            candidates.iter().any(|g| g.pose == h.goal),
+            "seed {}",
+            c.seed
+        );
+        assert_eq!(
+            (&h.obstacles, &h.goal_object, h.start.as_slice(), h.seed),
+            (&c.obstacles, &c.goal_object, c.start.as_slice(), c.seed)
+        );
+        let reached = robot.grasp_pose(&h.reference_solution).unwrap();
+        let err = planner::goal::PoseError::between(&h.goal, &reached);
+        let turn = nalgebra::Vector3::from(err.orientation).norm();
+        assert!(err.position < 1e-4 && turn < 1e-3, "{err:?}");
+        let mut obstacles = h.obstacles.clone();
+        obstacles.extend_from_slice(&h.goal_object[1..]);
+        let world = CollisionWorld::new(robot.clone(), &robot::Environment { obstacles }).unwrap();
+        assert!(world.is_clear_by(&h.reference_solution, 0.005).unwrap());
+        assert!(h.clearance >= 0.005);
+        let again = eval::reach::grasp_list_case(&sc, &robot, &robot, c, 0.005).unwrap();
+        assert_eq!(again.as_ref(), Some(&h));
+    }
+    println!(
+        "{converted} of {} drawn cases have a qualified grasp-list goal",
+        cases.len()
+    );
+    assert!(converted > 0);
 }

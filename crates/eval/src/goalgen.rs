@@ -213,6 +213,66 @@ fn mix(mut x: u64) -> u64 {
     x ^ (x >> 31)
 }
 
+/// The first IK solution of `goal` that qualifies (step 4 of the module documentation): free of
+/// `handles` (obstacles and the goal object's other parts) by `min_clearance`, self included,
+/// and free of `full` (with the body). Its distance in `handles`.
+fn first_qualifying(
+    robot: &Robot,
+    goal: &Iso,
+    seed: u64,
+    handles: &CollisionWorld,
+    full: &CollisionWorld,
+    min_clearance: f64,
+) -> Result<Option<(Vec<f64>, f64)>, EvalError> {
+    for chunk in 0..IK_RESTARTS.div_ceil(IK_CHUNK) {
+        let attempts = IK_CHUNK.min(IK_RESTARTS - chunk * IK_CHUNK);
+        let opts = IkOptions {
+            max_solutions: attempts,
+            attempts,
+            position_tolerance: IK_POSITION_TOLERANCE,
+            orientation_tolerance: IK_ORIENTATION_TOLERANCE,
+            seed: mix(seed ^ chunk as u64),
+            ..IkOptions::default()
+        };
+        for sol in solve(robot, goal, &opts, Some(handles))? {
+            let q = sol.joints;
+            if handles.is_clear_by(&q, min_clearance)? && full.is_valid(&q)? {
+                let d = handles.distance(&q)?.distance;
+                return Ok(Some((q, d)));
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Qualifies another goal in `case`'s scene by the rule its own goal passed (step 4 of the module
+/// documentation, IK seeded from `seed`): the qualifying solution on `reference` and its
+/// clearance, `None` when `goal` has none. For test sets whose goals come from elsewhere (the
+/// scenario's grasp list) but whose scenes and qualification come from here.
+pub fn qualify(
+    reference: &Arc<Robot>,
+    case: &ReachCase,
+    goal: &Iso,
+    seed: u64,
+    min_clearance: f64,
+) -> Result<Option<(Vec<f64>, f64)>, EvalError> {
+    let world = |extra: &[Obstacle]| {
+        let mut obstacles = case.obstacles.clone();
+        obstacles.extend_from_slice(extra);
+        CollisionWorld::new(Arc::clone(reference), &Environment { obstacles })
+    };
+    let handles = world(case.goal_object.get(1..).unwrap_or_default())?;
+    let full = world(&case.goal_object)?;
+    first_qualifying(
+        reference,
+        goal,
+        mix(seed ^ SALT),
+        &handles,
+        &full,
+        min_clearance,
+    )
+}
+
 /// A catalog object: its name and parts (object frame).
 #[derive(Clone, Debug)]
 struct Object {
@@ -520,38 +580,6 @@ impl<'a> Setup<'a> {
         )
     }
 
-    /// The first IK solution of `goal` that qualifies: free of `handles` (obstacles and the goal
-    /// object's other parts) by `min_clearance`, self included, and free of `full` (with the
-    /// body). Its distance in `handles`.
-    fn qualify(
-        &self,
-        goal: &Iso,
-        seed: u64,
-        handles: &CollisionWorld,
-        full: &CollisionWorld,
-        min_clearance: f64,
-    ) -> Result<Option<(Vec<f64>, f64)>, EvalError> {
-        for chunk in 0..IK_RESTARTS.div_ceil(IK_CHUNK) {
-            let attempts = IK_CHUNK.min(IK_RESTARTS - chunk * IK_CHUNK);
-            let opts = IkOptions {
-                max_solutions: attempts,
-                attempts,
-                position_tolerance: IK_POSITION_TOLERANCE,
-                orientation_tolerance: IK_ORIENTATION_TOLERANCE,
-                seed: mix(seed ^ chunk as u64),
-                ..IkOptions::default()
-            };
-            for sol in solve(self.robot, goal, &opts, Some(handles))? {
-                let q = sol.joints;
-                if handles.is_clear_by(&q, min_clearance)? && full.is_valid(&q)? {
-                    let d = handles.distance(&q)?.distance;
-                    return Ok(Some((q, d)));
-                }
-            }
-        }
-        Ok(None)
-    }
-
     /// The start of a case in a scene, `None` when none was found (the caller redraws).
     fn start(
         &self,
@@ -594,7 +622,7 @@ impl<'a> Setup<'a> {
                 let goal = self.goal_pose(&mut rng, &layout.body_pose);
                 let ik_seed = rng.random::<u64>();
                 if let Some((q, clearance)) =
-                    self.qualify(&goal, ik_seed, &handles, &full, min_clearance)?
+                    first_qualifying(self.robot, &goal, ik_seed, &handles, &full, min_clearance)?
                 {
                     return Ok(ReachCase {
                         set: self.set,

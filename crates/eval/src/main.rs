@@ -129,6 +129,10 @@ enum Command {
         /// Databases smaller than this skip the k-NN step (the paper's rule: 50,000).
         #[arg(long, default_value_t = 50_000)]
         knn_from: u64,
+        /// `swept` mode answers "no usable sample" rather than a trajectory whose swept voxels
+        /// meet more than this many occupied voxels of the scene's map (default: no bound).
+        #[arg(long)]
+        max_swept_overlap: Option<usize>,
         /// Deadline of one request in mode `verified` (milliseconds).
         #[arg(long, default_value_t = 1000)]
         verify_deadline_ms: u64,
@@ -185,6 +189,14 @@ enum Command {
         /// `pre_grasp_approach.min_distance`; without, the fixed approach of the stored paths.
         #[arg(long)]
         approach_min: Option<f64>,
+        /// Where the goals come from: `random` (the generator's grasp-frame poses) or
+        /// `grasp-list` (the scenario's grasp candidates at the generator's scenes, one the
+        /// reference qualifies: the held-out test of `paper` and `swept`).
+        #[arg(long, default_value = "random")]
+        goals: eval::reach::Goals,
+        /// `swept` mode's bound on the swept overlap (as `sweep --max-swept-overlap`).
+        #[arg(long)]
+        max_swept_overlap: Option<usize>,
         /// Where the report goes (`reach.md`, `reach.json`).
         #[arg(long, default_value = "docs/evaluation")]
         out: PathBuf,
@@ -271,6 +283,7 @@ fn run() -> Result<()> {
             grasp_filter,
             k,
             knn_from,
+            max_swept_overlap,
             verify_deadline_ms,
             birrt_deadline_ms,
             threads,
@@ -296,6 +309,7 @@ fn run() -> Result<()> {
             cfg.grasp_filter = grasp_filter;
             cfg.k = k;
             cfg.knn_from = knn_from;
+            cfg.max_swept_overlap = max_swept_overlap;
             cfg.verify_deadline = Duration::from_millis(verify_deadline_ms);
             cfg.birrt_deadline = Duration::from_millis(birrt_deadline_ms);
             let meta = meta();
@@ -335,6 +349,8 @@ fn run() -> Result<()> {
             modes,
             deadline_ms,
             approach_min,
+            goals,
+            max_swept_overlap,
             out,
         } => {
             use eval::goalgen::ReachSet;
@@ -382,7 +398,32 @@ fn run() -> Result<()> {
                 let mut left_out = BTreeMap::new();
                 while drawn.len() < cases {
                     let n = cases - drawn.len();
-                    for c in eval::goalgen::draw(&sc, &reference, set, seed, n, min_clearance)? {
+                    let batch = eval::goalgen::draw(&sc, &reference, set, seed, n, min_clearance)?;
+                    let batch: Vec<Option<eval::goalgen::ReachCase>> = match goals {
+                        eval::reach::Goals::Random => batch.into_iter().map(Some).collect(),
+                        eval::reach::Goals::GraspList => {
+                            use rayon::prelude::*;
+                            batch
+                                .par_iter()
+                                .map(|c| {
+                                    eval::reach::grasp_list_case(
+                                        &sc,
+                                        &robot,
+                                        &reference,
+                                        c,
+                                        min_clearance,
+                                    )
+                                })
+                                .collect::<Result<_, _>>()?
+                        }
+                    };
+                    for c in batch {
+                        let Some(c) = c else {
+                            *left_out
+                                .entry("no grasp-list candidate qualifies".to_string())
+                                .or_insert(0usize) += 1;
+                            continue;
+                        };
                         match &never {
                             Some(never) => {
                                 // The goal's reference solution, then the start (a random
@@ -422,6 +463,7 @@ fn run() -> Result<()> {
                         mode,
                         Duration::from_millis(deadline_ms),
                         approach_min,
+                        max_swept_overlap,
                     )?;
                     let row = eval::reach::row(set, mode, entries, &runs);
                     eprintln!(
@@ -444,7 +486,7 @@ fn run() -> Result<()> {
             std::fs::create_dir_all(&out)?;
             let md = eval::reach::markdown(&rows, &which, &excluded);
             std::fs::write(out.join("reach.md"), &md)?;
-            let report = json!({"meta": meta, "checked_on": which, "min_clearance": min_clearance, "approach_min": approach_min, "left_out": excluded, "rows": rows, "runs": all_runs});
+            let report = json!({"meta": meta, "checked_on": which, "goals": goals, "max_swept_overlap": max_swept_overlap, "min_clearance": min_clearance, "approach_min": approach_min, "left_out": excluded, "rows": rows, "runs": all_runs});
             std::fs::write(
                 out.join("reach.json"),
                 serde_json::to_string_pretty(&report)?,

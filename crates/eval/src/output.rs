@@ -3,7 +3,7 @@
 //! In the output directory, for a prefix `p` (`condition-1` by default):
 //! - `p.csv` — one row per size and mode: the four outcome counts, the provenance of `verified`
 //!   answers, answer and retrieval times, BiRRT's times and the speed-up;
-//! - `p-runs.csv` — every run (size, mode, seed, outcome, detail, contacts, times, end error);
+//! - `p-runs.csv` — every run (size, mode, seed, outcome, detail, entry, similarity, swept overlap, times, end error, contacts);
 //! - `p-birrt.csv` — BiRRT from scratch on every test scene;
 //! - `p.json` — the settings, seeds, machine, database and BiRRT summary, and the rows;
 //! - `p.md` — the tables for `docs/EVALUATION.md`;
@@ -116,12 +116,12 @@ pub fn write_all(
     written.push(p);
     // Runs.
     let mut s = String::from(
-        "size,mode,seed,outcome,detail,entry,similarity,answer_ms,retrieval_ms,end_error_mm,end_error_deg,contacts\n",
+        "size,mode,seed,outcome,detail,entry,similarity,swept_overlap,answer_ms,retrieval_ms,end_error_mm,end_error_deg,contacts\n",
     );
     for r in &result.runs {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{:.4},{:.4},{},{},{}",
+            "{},{},{},{},{},{},{},{},{:.4},{:.4},{},{},{}",
             r.size,
             r.mode.name(),
             r.seed,
@@ -129,6 +129,7 @@ pub fn write_all(
             field(&r.detail),
             r.entry.map_or(String::new(), |e| e.to_string()),
             opt(r.similarity),
+            r.swept_overlap.map_or(String::new(), |o| o.to_string()),
             r.answer_ms,
             r.retrieval_ms,
             opt(r.end_error_mm),

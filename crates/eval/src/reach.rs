@@ -46,6 +46,13 @@ pub struct ReachRun {
     pub free_ours: Option<bool>,
     /// Executed on the reference at 1 mm: free.
     pub free_reference: Option<bool>,
+    /// The contacts at the first colliding state on our model (`link|object`, `;`-separated),
+    /// when the answer collides there.
+    pub contacts_ours: Option<String>,
+    /// The same on the reference.
+    pub contacts_reference: Option<String>,
+    /// The answer's swept voxels that meet the request's map (`swept`, `verified`).
+    pub swept_overlap: Option<usize>,
     /// The engine's time (ms).
     pub answer_ms: f64,
     /// When no trajectory came back: what our exact model (no margin) says of the reference's
@@ -72,6 +79,12 @@ pub struct ReachRow {
     pub collided_ours: usize,
     /// Of those, touching on the reference.
     pub collided_reference: usize,
+    /// The collided answers by what they touch first ([`hit_kind`]; our model's contacts, the
+    /// reference's where ours has none).
+    pub collided_by: BTreeMap<String, usize>,
+    /// The collided answers whose swept voxels met the request's map (the engine knew that no
+    /// candidate was clear of the mapped obstacles).
+    pub collided_overlapping: usize,
     /// No trajectory, by the engine's failure code.
     pub failures: BTreeMap<String, usize>,
     /// Median engine time (ms).
@@ -152,6 +165,79 @@ pub fn inputs(
     Ok((map, env))
 }
 
+/// Where a case's goals come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Goals {
+    /// The generator's random grasp-frame poses ([`crate::goalgen`]).
+    #[default]
+    Random,
+    /// The scenario's grasp list at the generator's scene ([`grasp_list_case`]): the goals the
+    /// stored trajectories end at, so that `paper` and `swept` can match them; the held-out test
+    /// of those modes.
+    GraspList,
+}
+
+impl std::str::FromStr for Goals {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "random" => Ok(Goals::Random),
+            "grasp-list" => Ok(Goals::GraspList),
+            _ => Err(format!("`{s}`: want random or grasp-list")),
+        }
+    }
+}
+
+/// `case` with its goal replaced by one of the scenario's grasp candidates for the goal object
+/// where the generator put it ([`scene::Scene::grasp_candidates`] of `robot`'s hand: the list the
+/// database's trajectories were planned to), or `None` when no candidate qualifies. The
+/// candidates are tried in an order shuffled by the case's seed, and the first that the
+/// generator's rule qualifies on `reference` ([`crate::goalgen::qualify`]: an IK solution clear
+/// of the obstacles, the goal object's other parts and itself by `min_clearance`, not touching
+/// the body) is the goal, with that solution as the case's reference solution. So the scene and
+/// the choice among the candidates are the generator's and the reference's, not the planner's or
+/// the grasp filter's of our own sweep.
+pub fn grasp_list_case(
+    sc: &Scenario,
+    robot: &Robot,
+    reference: &Arc<Robot>,
+    case: &ReachCase,
+    min_clearance: f64,
+) -> Result<Option<ReachCase>, EvalError> {
+    use rand::SeedableRng;
+    use rand::seq::SliceRandom;
+    let [x, y, yaw] = case.goal_placement;
+    let scene = scene::Scene {
+        condition: None,
+        seed: Some(case.seed),
+        goal: scene::Placed {
+            object: sc.goal_object().to_string(),
+            x,
+            y,
+            yaw,
+        },
+        obstacles: Vec::new(),
+    };
+    let mut candidates = scene.grasp_candidates(sc, robot)?;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(case.seed ^ 0x6772_6173_702d_6c73);
+    candidates.shuffle(&mut rng);
+    for (k, g) in candidates.iter().enumerate() {
+        let seed = case.seed.wrapping_mul(31).wrapping_add(k as u64);
+        if let Some((q, clearance)) =
+            crate::goalgen::qualify(reference, case, &g.pose, seed, min_clearance)?
+        {
+            return Ok(Some(ReachCase {
+                goal: g.pose,
+                reference_solution: q,
+                clearance,
+                ..case.clone()
+            }));
+        }
+    }
+    Ok(None)
+}
+
 /// The goal object's grasped part (its first), alone.
 fn case_body(c: &ReachCase) -> Vec<robot::Obstacle> {
     c.goal_object.iter().take(1).cloned().collect()
@@ -160,7 +246,8 @@ fn case_body(c: &ReachCase) -> Vec<robot::Obstacle> {
 /// Asks every case in `mode` and executes every answer on `ours` and `reference`. With
 /// `approach_min`, each request carries a `pre_grasp_approach` of the scenario's 5 cm along the
 /// grasp frame's +z that may be shortened down to that many metres (MoveIt's `min_distance`);
-/// without, the fixed approach of every stored trajectory.
+/// without, the fixed approach of every stored trajectory. `max_swept_overlap` bounds `swept`
+/// mode's overlap ([`QueryOptions::max_swept_overlap`]).
 #[allow(clippy::too_many_arguments)]
 pub fn ask(
     sc: &Scenario,
@@ -171,9 +258,11 @@ pub fn ask(
     mode: Mode,
     deadline: Duration,
     approach_min: Option<f64>,
+    max_swept_overlap: Option<usize>,
 ) -> Result<Vec<ReachRun>, EvalError> {
     let opts = QueryOptions {
         mode,
+        max_swept_overlap,
         ..QueryOptions::default()
     };
     let mut out = Vec::with_capacity(cases.len());
@@ -208,10 +297,10 @@ pub fn ask(
             Ok(p) => {
                 let ours = CollisionWorld::new(engine.robot().clone(), &env)?;
                 let theirs = CollisionWorld::new(reference.clone(), &env)?;
-                let free_ours =
-                    execute_trajectory(&ours, &p.trajectory)?.outcome == Outcome::Success;
-                let free_reference =
-                    execute_trajectory(&theirs, &p.trajectory)?.outcome == Outcome::Success;
+                let on_ours = execute_trajectory(&ours, &p.trajectory)?;
+                let on_reference = execute_trajectory(&theirs, &p.trajectory)?;
+                let free_ours = on_ours.outcome == Outcome::Success;
+                let free_reference = on_reference.outcome == Outcome::Success;
                 ReachRun {
                     seed: c.seed,
                     clearance: c.clearance,
@@ -229,6 +318,9 @@ pub fn ask(
                         .and_then(|v| v.as_str().map(str::to_string)),
                     free_ours: Some(free_ours),
                     free_reference: Some(free_reference),
+                    contacts_ours: (!free_ours).then_some(on_ours.contacts),
+                    contacts_reference: (!free_reference).then_some(on_reference.contacts),
+                    swept_overlap: p.swept_overlap,
                     answer_ms,
                     ours_at_reference: None,
                 }
@@ -266,12 +358,39 @@ pub fn ask(
                 provenance: None,
                 free_ours: None,
                 free_reference: None,
+                contacts_ours: None,
+                contacts_reference: None,
+                swept_overlap: None,
                 answer_ms,
             },
         };
         out.push(run);
     }
     Ok(out)
+}
+
+/// What a collided run touches first: `goal object` (only the goal object's parts), `table`,
+/// `obstacle` (an obstacle, with or without anything else) or `self` (only the robot itself),
+/// from an [`crate::simulate::Execution`]'s contacts.
+pub fn hit_kind(contacts: &str) -> &'static str {
+    let others: Vec<&str> = contacts
+        .split(';')
+        .filter_map(|c| c.split_once('|').map(|(_, b)| b))
+        .collect();
+    if others.is_empty() {
+        "unknown"
+    } else if others.iter().all(|b| b.starts_with(scene::GOAL_PREFIX)) {
+        "goal object"
+    } else if others.iter().all(|b| b.starts_with("self:")) {
+        "self"
+    } else if others
+        .iter()
+        .any(|b| !b.starts_with("self:") && !b.starts_with(scene::GOAL_PREFIX) && *b != "table")
+    {
+        "obstacle"
+    } else {
+        "table"
+    }
 }
 
 /// The row of `runs`.
@@ -283,6 +402,15 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
     let mut ms: Vec<f64> = runs.iter().map(|r| r.answer_ms).collect();
     ms.sort_by(f64::total_cmp);
     let low: Vec<&ReachRun> = runs.iter().filter(|r| r.clearance < 0.005).collect();
+    let mut collided_by = BTreeMap::new();
+    for r in runs.iter().filter(|r| r.outcome == "collided") {
+        let c = r
+            .contacts_ours
+            .as_deref()
+            .or(r.contacts_reference.as_deref())
+            .unwrap_or("");
+        *collided_by.entry(hit_kind(c).to_string()).or_default() += 1;
+    }
     let mut refusing_pairs = BTreeMap::new();
     let mut ours_refuses_reference = 0;
     for r in runs {
@@ -304,6 +432,11 @@ pub fn row(set: ReachSet, mode: Mode, entries: usize, runs: &[ReachRun]) -> Reac
         collided_reference: runs
             .iter()
             .filter(|r| r.free_reference == Some(false))
+            .count(),
+        collided_by,
+        collided_overlapping: runs
+            .iter()
+            .filter(|r| r.outcome == "collided" && r.swept_overlap.is_some_and(|o| o > 0))
             .count(),
         failures,
         median_ms: ms.get(ms.len() / 2).copied().unwrap_or(f64::NAN),
@@ -335,9 +468,10 @@ pub fn markdown(
         let n: usize = pairs.values().sum();
         let by: Vec<String> = pairs.iter().map(|(p, k)| format!("{p} {k}")).collect();
         s.push_str(&format!(
-            "{set}: {n} drawn cases left out, their reference solution (or, marked, their start) \
-             bringing the meshes of a pair the SRDF disables as \"Never\" closer than the \
-             clearance ({}).\n\n",
+            "{set}: {n} drawn cases left out: the pairs named, a pair the SRDF disables as \
+             \"Never\" whose meshes the reference solution (or, marked, the start) brings closer \
+             than the clearance; with grasp-list goals, also the cases where no candidate \
+             qualifies ({}).\n\n",
             if by.is_empty() {
                 "none".to_string()
             } else {
@@ -347,14 +481,19 @@ pub fn markdown(
     }
     s.push_str(
         "| set | mode | entries | cases | \
-         solved | collided (ours / reference) | no trajectory, by code | median ms | hand ≥ 2 mm \
-         from the body: solved / cases |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- \
-         |\n",
+         solved | collided (ours / reference) | collided: first touching, answers with swept \
+         overlap | no trajectory, by code | median ms | hand ≥ 2 mm from the body: solved / cases \
+         |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
     );
     for r in rows {
         let fails: Vec<String> = r.failures.iter().map(|(k, v)| format!("{k} {v}")).collect();
+        let by: Vec<String> = r
+            .collided_by
+            .iter()
+            .map(|(k, v)| format!("{k} {v}"))
+            .collect();
         s.push_str(&format!(
-            "| {:?} | {} | {} | {} | **{}** ({:.1} %) | {} ({} / {}) | {} | {:.2} | {} / {} |\n",
+            "| {:?} | {} | {} | {} | **{}** ({:.1} %) | {} ({} / {}) | {} | {} | {:.2} | {} / {} |\n",
             r.set,
             r.mode,
             r.entries,
@@ -364,6 +503,11 @@ pub fn markdown(
             r.collided,
             r.collided_ours,
             r.collided_reference,
+            if by.is_empty() {
+                "—".into()
+            } else {
+                format!("{}; overlap {}", by.join(", "), r.collided_overlapping)
+            },
             if fails.is_empty() {
                 "—".into()
             } else {

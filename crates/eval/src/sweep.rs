@@ -41,6 +41,9 @@ pub struct SweepConfig {
     /// Databases smaller than this skip the k-NN step: every trajectory of the goal's class
     /// goes to the pose filter (the paper: below 50,000 entries, and always in condition 1).
     pub knn_from: u64,
+    /// `swept` mode's bound on the swept overlap ([`QueryOptions::max_swept_overlap`]; `None`:
+    /// the fewest, however many).
+    pub max_swept_overlap: Option<usize>,
     /// Deadline of one request in mode `verified`.
     #[serde(serialize_with = "retrieval::seconds")]
     pub verify_deadline: Duration,
@@ -66,6 +69,7 @@ impl SweepConfig {
             data_dir,
             k: QueryOptions::default().k,
             knn_from: 50_000,
+            max_swept_overlap: None,
             verify_deadline: Duration::from_secs(1),
             birrt_deadline: Duration::from_secs(10),
         }
@@ -142,6 +146,8 @@ pub struct Run {
     pub entry: Option<i64>,
     /// Its similarity S.
     pub similarity: Option<f64>,
+    /// Its swept voxels that meet the scene's map (`swept`, `verified` on a stored trajectory).
+    pub swept_overlap: Option<usize>,
     /// The engine's whole answer (milliseconds).
     pub answer_ms: f64,
     /// The index's stages alone: smoothing, selection, scoring (milliseconds).
@@ -442,6 +448,7 @@ fn ask(
     let opts = QueryOptions {
         mode,
         k: cfg.k_at(size),
+        max_swept_overlap: cfg.max_swept_overlap,
         ..QueryOptions::default()
     };
     let robot = engine.robot();
@@ -480,6 +487,7 @@ fn ask(
                     contacts: exec.contacts,
                     entry: p.entry,
                     similarity: p.similarity,
+                    swept_overlap: p.swept_overlap,
                     answer_ms,
                     retrieval_ms,
                     end_error_mm: Some(mm),
@@ -495,6 +503,7 @@ fn ask(
                 contacts: String::new(),
                 entry: None,
                 similarity: None,
+                swept_overlap: None,
                 answer_ms,
                 retrieval_ms,
                 end_error_mm: None,
