@@ -58,6 +58,10 @@ pub struct ReachRun {
     /// When no trajectory came back: what our exact model (no margin) says of the reference's
     /// own solution — the colliding pairs (`a|b`), empty when it is free there.
     pub ours_at_reference: Option<Vec<String>>,
+    /// When no trajectory came back: the reference's solution itself (group joint values), to
+    /// look into the failure (`pairdiag --configs`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference_solution: Option<Vec<f64>>,
 }
 
 /// One set in one mode.
@@ -323,9 +327,11 @@ pub fn ask(
                     swept_overlap: p.swept_overlap,
                     answer_ms,
                     ours_at_reference: None,
+                    reference_solution: None,
                 }
             }
             Err(f) => ReachRun {
+                reference_solution: Some(c.reference_solution.clone()),
                 ours_at_reference: Some({
                     let exact = CollisionWorld::new(engine.robot().clone(), &env)?;
                     let mut pairs: Vec<String> = exact

@@ -1,8 +1,10 @@
 //! Development aid: which primitives of two links touch where the reference meshes (`../shared`)
 //! do not, over meshstats' 2,000 random configurations (seed 1), ignoring the allowed-collision
 //! matrix: per primitive pair, in how many configurations, and the largest mesh gap among them.
-//! Run: `cargo run --release -p robot --example pairdiag -- LINK_A LINK_B [--refined]`
-//! (`--refined`: the refined level's primitives; `AAD_ASSETS_DIR` names another copy of
+//! Run: `cargo run --release -p robot --example pairdiag -- LINK_A LINK_B [--refined]
+//! [--configs FILE]` (`--refined`: the refined level's primitives; `--configs`: the
+//! configurations of FILE instead, one JSON array of group joint values per line, e.g. the
+//! reference solutions of `aad-eval reach`'s failures; `AAD_ASSETS_DIR` names another copy of
 //! `assets/`).
 
 #![allow(clippy::unwrap_used)]
@@ -46,15 +48,25 @@ fn main() {
     };
     let (pa_, pb_) = (prims(&an), prims(&bn));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let configs: Vec<Vec<f64>> = match args.iter().position(|a| a == "--configs") {
+        Some(i) => std::fs::read_to_string(&args[i + 1])
+            .unwrap()
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect(),
+        None => (0..2000)
+            .map(|_| robot.random_configuration(&mut rng))
+            .collect(),
+    };
     let mut by: BTreeMap<(String, String), (usize, f32)> = BTreeMap::new();
     // Per primitive pair: each side's slack at the deepest contact (its primitive's contact point
     // to its own mesh), over the configurations the pair is falsely in contact.
     let mut slack: BTreeMap<(String, String), (Vec<f32>, Vec<f32>)> = BTreeMap::new();
     let (mut false_cfg, mut miss) = (0, 0);
     let mut gaps = Vec::new();
-    for _ in 0..2000 {
-        let q = robot.random_configuration(&mut rng);
-        let poses = robot.fk(&q).unwrap();
+    for q in &configs {
+        let poses = robot.fk(q).unwrap();
         let (pa, pb) = (poses[ia].cast::<f32>(), poses[ib].cast::<f32>());
         let mesh_hit = parry3d::query::intersection_test(&pa, &ma, &pb, &mb).unwrap();
         let mut any = false;
