@@ -62,6 +62,9 @@ pub struct ReachRun {
     /// look into the failure (`pairdiag --configs`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_solution: Option<Vec<f64>>,
+    /// When no trajectory came back: the engine's diagnostics (as the server returns them).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub diagnostics: Option<serde_json::Value>,
 }
 
 /// One set in one mode.
@@ -295,7 +298,7 @@ pub fn ask(
             ..defaults
         };
         let t = Instant::now();
-        let (answer, _) = engine.plan(index, &req, &opts, &verify)?;
+        let (answer, diagnostics) = engine.plan(index, &req, &opts, &verify)?;
         let answer_ms = 1e3 * t.elapsed().as_secs_f64();
         let run = match answer {
             Ok(p) => {
@@ -328,10 +331,12 @@ pub fn ask(
                     answer_ms,
                     ours_at_reference: None,
                     reference_solution: None,
+                    diagnostics: None,
                 }
             }
             Err(f) => ReachRun {
                 reference_solution: Some(c.reference_solution.clone()),
+                diagnostics: serde_json::to_value(&diagnostics).ok(),
                 ours_at_reference: Some({
                     let exact = CollisionWorld::new(engine.robot().clone(), &env)?;
                     let mut pairs: Vec<String> = exact
