@@ -202,6 +202,7 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
         assert_eq!(swept.swept_overlap, Some(best), "scene {seed}");
         assert_eq!(overlap(swept.entry, swept.ordinal), best);
         assert_eq!(d.swept_free, Some(free), "scene {seed}");
+        assert_eq!(d.swept_fewest, Some(best), "scene {seed}");
         assert_eq!(paper.swept_overlap, None);
         // A bound on the overlap: at the fewest, the same answer; below it, no sample (stage
         // `swept`); paper mode does not look.
@@ -220,6 +221,15 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
             assert_eq!(below.stage, Stage::Swept, "scene {seed}");
             let p = bounded(best - 1, Mode::Paper).unwrap();
             assert_eq!((p.entry, p.ordinal), (paper.entry, paper.ordinal));
+            // Mode `verified` ranks its candidates for the exact check: the bound does not drop
+            // any.
+            let o = QueryOptions {
+                mode: Mode::Verified,
+                max_swept_overlap: Some(best - 1),
+                ..opts
+            };
+            let ranked = index.ranked(&current, &goal, &o, 4).unwrap().0.unwrap();
+            assert_eq!(ranked[0].swept_overlap, Some(best), "scene {seed}");
         }
         queries += 1;
         paper_hits += usize::from(overlap(paper.entry, paper.ordinal) > 0);
@@ -230,6 +240,8 @@ fn swept_mode_prefers_a_free_swept_volume_and_paper_mode_does_not_look() {
          {paper_hits}, the swept mode's in {swept_hits} (where no candidate is free)"
     );
     assert!(swept_hits <= paper_hits);
+    // The bound's refusal above was exercised.
+    assert!(swept_hits > 0);
 }
 
 #[test]

@@ -397,6 +397,14 @@ fn run() -> Result<()> {
                 let mut seed = first_seed;
                 let mut left_out = BTreeMap::new();
                 while drawn.len() < cases {
+                    if seed.wrapping_sub(first_seed) > 20 * cases.max(1) as u64 {
+                        bail!(
+                            "{name}: {} cases of {cases} after {} seeds (the rest left out: \
+                             {left_out:?})",
+                            drawn.len(),
+                            seed.wrapping_sub(first_seed)
+                        );
+                    }
                     let n = cases - drawn.len();
                     let batch = eval::goalgen::draw(&sc, &reference, set, seed, n, min_clearance)?;
                     let batch: Vec<Option<eval::goalgen::ReachCase>> = match goals {
@@ -446,8 +454,9 @@ fn run() -> Result<()> {
                     seed = seed.wrapping_add(n as u64);
                 }
                 eprintln!(
-                    "{name}: {} cases drawn in {:.0} s; left out (reference meshes of a \
-                     \"Never\" pair closer than the clearance): {left_out:?}",
+                    "{name}: {} cases drawn in {:.0} s; left out (a \"Never\" pair's reference \
+                     meshes closer than the clearance, or no qualifying grasp-list goal): \
+                     {left_out:?}",
                     drawn.len(),
                     t.elapsed().as_secs_f64()
                 );

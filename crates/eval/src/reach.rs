@@ -380,27 +380,29 @@ pub fn ask(
     Ok(out)
 }
 
-/// What a collided run touches first: `goal object` (only the goal object's parts), `table`,
-/// `obstacle` (an obstacle, with or without anything else) or `self` (only the robot itself),
+/// What a collided run touches first: `obstacle` (an obstacle, with or without anything else),
+/// else `table` (the table, with or without the goal object or the robot itself), else `goal
+/// object` (only the goal object's parts), `self` (only the robot itself) or `goal object + self`,
 /// from an [`crate::simulate::Execution`]'s contacts.
 pub fn hit_kind(contacts: &str) -> &'static str {
     let others: Vec<&str> = contacts
         .split(';')
         .filter_map(|c| c.split_once('|').map(|(_, b)| b))
         .collect();
+    let goal = |b: &&str| b.starts_with(scene::GOAL_PREFIX);
+    let own = |b: &&str| b.starts_with("self:");
     if others.is_empty() {
         "unknown"
-    } else if others.iter().all(|b| b.starts_with(scene::GOAL_PREFIX)) {
-        "goal object"
-    } else if others.iter().all(|b| b.starts_with("self:")) {
-        "self"
-    } else if others
-        .iter()
-        .any(|b| !b.starts_with("self:") && !b.starts_with(scene::GOAL_PREFIX) && *b != "table")
-    {
+    } else if others.iter().any(|b| !goal(b) && !own(b) && *b != "table") {
         "obstacle"
-    } else {
+    } else if others.contains(&"table") {
         "table"
+    } else if others.iter().all(goal) {
+        "goal object"
+    } else if others.iter().all(own) {
+        "self"
+    } else {
+        "goal object + self"
     }
 }
 
@@ -516,6 +518,8 @@ pub fn markdown(
             r.collided_reference,
             if by.is_empty() {
                 "—".into()
+            } else if r.mode == Mode::Paper.name() {
+                by.join(", ")
             } else {
                 format!("{}; overlap {}", by.join(", "), r.collided_overlapping)
             },
@@ -700,4 +704,20 @@ pub fn reference_approach(
         free = d;
     }
     Ok(free)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::hit_kind;
+
+    #[test]
+    fn hit_kinds_name_the_first_touched() {
+        assert_eq!(hit_kind("LARM_JOINT4_Link|dish#3"), "obstacle");
+        assert_eq!(hit_kind("A|goal/mug.0;B|bowl#1"), "obstacle");
+        assert_eq!(hit_kind("A|table;B|goal/mug.1"), "table");
+        assert_eq!(hit_kind("A|goal/mug.0;B|goal/mug.1"), "goal object");
+        assert_eq!(hit_kind("A|self:CHEST_JOINT0_Link"), "self");
+        assert_eq!(hit_kind("A|goal/mug.0;B|self:C"), "goal object + self");
+        assert_eq!(hit_kind(""), "unknown");
+    }
 }

@@ -101,12 +101,15 @@ fn check_sweep(condition: &str, sizes: &[u64]) {
     let runs = std::fs::read_to_string(out.join(format!("{prefix}-runs.csv"))).unwrap();
     let outcomes = ["success", "bump_obstacle", "bump_goal", "no_usable_sample"];
     let mut n = 0;
+    let header: Vec<&str> = runs.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (outcome, contacts) = (column("outcome"), column("contacts"));
     for l in runs.lines().skip(1) {
         let f: Vec<&str> = l.split(',').collect();
-        assert!(outcomes.contains(&f[3]), "{l}");
+        assert!(outcomes.contains(&f[outcome]), "{l}");
         // A run with a trajectory that touched something names the contact.
-        if f[3].starts_with("bump") {
-            assert!(!f[11].is_empty(), "{l}");
+        if f[outcome].starts_with("bump") {
+            assert!(!f[contacts].is_empty(), "{l}");
         }
         n += 1;
     }

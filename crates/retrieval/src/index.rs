@@ -205,6 +205,9 @@ pub struct Diagnostics {
     pub score_time: Duration,
     /// `swept` mode: candidates whose swept volume is free of the (dilated) current map.
     pub swept_free: Option<usize>,
+    /// `swept` mode: the fewest occupied voxels any candidate's swept volume meets (before a
+    /// bound on it, [`QueryOptions::max_swept_overlap`], drops any).
+    pub swept_fewest: Option<usize>,
 }
 
 /// A retrieved trajectory.
@@ -593,6 +596,7 @@ impl Index {
         };
         let mut best: Vec<(usize, f64, u32, u16)> = Vec::with_capacity(candidates.len());
         let mut free = 0;
+        let mut fewest = usize::MAX;
         let bound = match opts.mode {
             Mode::Swept => opts.max_swept_overlap,
             Mode::Paper | Mode::Verified => None,
@@ -600,6 +604,7 @@ impl Index {
         for (e, k) in candidates {
             let overlap = occupied.map_or(0, |w| self.swept_overlap(e, k, w));
             free += usize::from(overlap == 0);
+            fewest = fewest.min(overlap);
             if bound.is_some_and(|b| overlap > b) {
                 continue;
             }
@@ -616,6 +621,7 @@ impl Index {
         best.sort_unstable_by(rank);
         d.score_time = t2.elapsed();
         d.swept_free = occupied.map(|_| free);
+        d.swept_fewest = occupied.map(|_| fewest);
         if best.is_empty() {
             return Ok((
                 Err(NoUsableSample {

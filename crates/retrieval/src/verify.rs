@@ -258,7 +258,8 @@ impl StartEscape {
 #[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
 #[serde(tag = "code", rename_all = "snake_case")]
 pub enum Failure {
-    /// Modes `paper` and `swept`: no stored candidate.
+    /// Modes `paper` and `swept`: no stored candidate (or, in `swept` with
+    /// [`QueryOptions::max_swept_overlap`], none within the bound).
     #[error(transparent)]
     NoUsableSample(NoUsableSample),
     /// The start state collides (or is within the transit margin of an obstacle) and was not

@@ -5,8 +5,9 @@ use crate::rest::Outcome;
 
 /// A trajectory was returned.
 pub const SUCCESS: (i32, &str) = (1, "SUCCESS");
-/// Modes `paper` and `swept`: no stored candidate passed tile, k-NN and the pose filter
-/// (MoveIt's PLANNING_FAILED value).
+/// Modes `paper` and `swept`: no stored candidate passed tile, k-NN and the pose filter, or (mode
+/// `swept` with a bound on the swept overlap) none was within the bound (MoveIt's PLANNING_FAILED
+/// value).
 pub const NO_USABLE_SAMPLE: (i32, &str) = (-1, "NO_USABLE_SAMPLE");
 /// Nothing stored was usable and planning found no path or approach.
 pub const PLANNING_FAILED: (i32, &str) = (-1, "PLANNING_FAILED");
