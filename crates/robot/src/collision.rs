@@ -1892,19 +1892,26 @@ impl Close {
         let mut q = std::mem::take(&mut s.q);
         q.resize(qa.len(), 0.0);
         let proven = resolution <= 2.0 * self.margin;
-        let mut coarse_free = |i: usize, s: &mut Scratch, q: &mut [f64]| {
+        // Whether state `i` is free of the close obstacles grown by the world's margin (only
+        // asked when that proves an interval free).
+        let coarse_free = |i: usize, s: &mut Scratch, q: &mut [f64]| {
             state_at(qa, qb, i, n, q);
-            result.states_checked += 1;
             self.coarse.is_free_unchecked(q, s, false)
         };
-        let mut ends = Vec::new();
-        if proven {
-            ends = (0..=n).map(|i| coarse_free(i, s, &mut q)).collect();
-        }
+        let mut prev = proven && {
+            result.states_checked += 1;
+            coarse_free(0, s, &mut q)
+        };
         // Sub-steps per interval: `n · m` uniform steps are at least `fine_steps`.
         let m = fine_steps.div_ceil(n).max(1);
         'intervals: for i in 0..n {
-            if proven && ends[i] && ends[i + 1] {
+            let next = proven && {
+                result.states_checked += 1;
+                coarse_free(i + 1, s, &mut q)
+            };
+            let free_ends = prev && next;
+            prev = next;
+            if free_ends {
                 continue;
             }
             // State `i · m` is the previous interval's last (or proven free by the margin).
