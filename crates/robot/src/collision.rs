@@ -2492,6 +2492,156 @@ mod tests {
         }
     }
 
+    /// The benchmark's table and five tabletop objects (as `benches/common`).
+    fn tabletop() -> Environment {
+        use crate::environment::{Obstacle, SolidPrimitive};
+        use crate::math::Pose;
+        let o = |name: &str, shape: SolidPrimitive, p: [f64; 3]| Obstacle {
+            name: name.into(),
+            shape,
+            pose: Pose {
+                position: p,
+                orientation: [0.0, 0.0, 0.0, 1.0],
+            },
+        };
+        Environment {
+            obstacles: vec![
+                o(
+                    "table",
+                    SolidPrimitive::cuboid(0.6, 1.2, 0.03),
+                    [0.45, 0.0, -0.115],
+                ),
+                o(
+                    "bottle",
+                    SolidPrimitive::cylinder(0.22, 0.035),
+                    [0.45, 0.25, 0.01],
+                ),
+                o(
+                    "bowl",
+                    SolidPrimitive::cylinder(0.07, 0.075),
+                    [0.55, -0.05, -0.065],
+                ),
+                o(
+                    "beaker",
+                    SolidPrimitive::cylinder(0.12, 0.04),
+                    [0.35, -0.2, -0.04],
+                ),
+                o(
+                    "dish",
+                    SolidPrimitive::cylinder(0.025, 0.1),
+                    [0.6, 0.35, -0.0875],
+                ),
+                o(
+                    "mug",
+                    SolidPrimitive::cylinder(0.09, 0.03),
+                    [0.4, 0.1, -0.055],
+                ),
+            ],
+        }
+    }
+
+    /// Every (link, other link or `usize::MAX - obstacle`) with a touching primitive pair on
+    /// level `w` at frames `f`, by testing every enabled pair with parry (after the exact test
+    /// of the two primitives' bounding spheres): no broad phase of the checker's.
+    fn touching_links(w: &CollisionWorld, f: &[Iso]) -> Vec<(usize, usize)> {
+        let cm = w.robot.collision_model();
+        let pose = |c: &RobotCollider| f[c.frame] * c.offset;
+        let centre: Vec<Vector3<f64>> = cm
+            .colliders
+            .iter()
+            .map(|c| pose(c).translation.vector)
+            .collect();
+        let mut out = Vec::new();
+        for (c, col) in cm.colliders.iter().enumerate() {
+            if cm.fixed.contains(&(c as u32)) {
+                continue;
+            }
+            for (oi, o) in w.obstacles.iter().enumerate() {
+                if intersects(&pose(col), &col.shape, &o.pose, &o.check_shape) {
+                    out.push((col.link, usize::MAX - oi));
+                }
+            }
+        }
+        for &[i, j] in &cm.self_pairs {
+            let (i, j) = (i as usize, j as usize);
+            let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+            let r = a.radius + b.radius;
+            if (centre[i] - centre[j]).norm_squared() <= r * r
+                && intersects(&pose(a), &a.shape, &pose(b), &b.shape)
+            {
+                out.push((a.link.min(b.link), a.link.max(b.link)));
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
+    }
+
+    /// The validity check against its definition, pair by pair: a state is free unless some
+    /// link pair (or link and obstacle) touches on the first level and on the refined level.
+    /// Random configurations and ones near the boundary (small steps from free states), in the
+    /// benchmark's tabletop scene, with and without self pairs.
+    #[test]
+    fn the_check_answers_what_testing_every_pair_answers() {
+        let robot = hiro();
+        let world = CollisionWorld::new(robot.clone(), &tabletop()).unwrap();
+        let fine = world
+            .refined
+            .as_deref()
+            .expect("the shipped HIRO has a refined level");
+        let mut s = world.scratch();
+        let mut rng = ChaCha8Rng::seed_from_u64(14);
+        let mut frames = vec![Iso::identity(); robot.chain().frame_count()];
+        let (mut free, mut cleared, mut blocked) = (0, 0, 0);
+        let mut last_free = robot.named_pose("init").unwrap().to_vec();
+        for k in 0..1_500 {
+            let q = if k % 2 == 0 {
+                robot.random_configuration(&mut rng)
+            } else {
+                let mut q = last_free.clone();
+                for (v, l) in q.iter_mut().zip(&robot.group().limits) {
+                    *v = (*v + rng.random_range(-0.15..0.15)).clamp(l.lower, l.upper);
+                }
+                q
+            };
+            robot.chain().frames_into(&q, &mut frames);
+            let (all_first, all_second) = (
+                touching_links(&world, &frames),
+                touching_links(fine, &frames),
+            );
+            for self_pairs in [true, false] {
+                let keep = |v: &[(usize, usize)]| -> Vec<(usize, usize)> {
+                    v.iter()
+                        .copied()
+                        .filter(|p| self_pairs || p.1 > usize::MAX / 2)
+                        .collect()
+                };
+                let (first, second) = (keep(&all_first), keep(&all_second));
+                let expected = !first.iter().any(|p| second.contains(p));
+                assert_eq!(
+                    world.is_free_unchecked(&q, &mut s, self_pairs),
+                    expected,
+                    "q = {q:?}, self pairs {self_pairs}: first level {first:?}, refined {second:?}"
+                );
+                if self_pairs {
+                    if expected {
+                        free += 1;
+                        last_free = q.clone();
+                        cleared += usize::from(!first.is_empty());
+                    } else {
+                        blocked += 1;
+                    }
+                }
+            }
+        }
+        eprintln!("free {free}, blocked {blocked}, cleared by the refined level {cleared}");
+        // Both answers, and states only the refined level clears, must be exercised.
+        assert!(
+            free > 600 && blocked > 150 && cleared > 50,
+            "{free} {blocked} {cleared}"
+        );
+    }
+
     #[test]
     fn the_broad_phase_boxes_enclose_every_primitive_and_link() {
         let robot = hiro();
