@@ -187,6 +187,9 @@ pub struct CollisionModel {
     /// For link bounds `a < b`: the index into `link_pairs` of their pair at `a * bounds + b`,
     /// `u32::MAX` when they have none.
     pair_index: Vec<u32>,
+    /// Each link's box aligned with its frame that holds all its bounds' boxes (centre,
+    /// half-extents; zero for a link without geometry).
+    link_box: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 impl std::fmt::Debug for CollisionModel {
@@ -540,7 +543,26 @@ impl CollisionModel {
         for (i, lp) in link_pairs.iter().enumerate() {
             pair_index[lp.a as usize * bounds.len() + lp.b as usize] = i as u32;
         }
+        let link_box = link_bounds
+            .iter()
+            .map(|bs| {
+                if bs.is_empty() {
+                    return (Vector3::zeros(), Vector3::zeros());
+                }
+                let (mut lo, mut hi) = (
+                    Vector3::repeat(f64::INFINITY),
+                    Vector3::repeat(f64::NEG_INFINITY),
+                );
+                for &b in bs {
+                    let lb = &bounds[b as usize];
+                    lo = lo.inf(&(lb.box_centre - lb.box_half));
+                    hi = hi.sup(&(lb.box_centre + lb.box_half));
+                }
+                ((lo + hi) / 2.0, (hi - lo) / 2.0)
+            })
+            .collect();
         Ok(CollisionModel {
+            link_box,
             link_bounds,
             pair_index,
             col_t: colliders
@@ -895,6 +917,70 @@ pub struct Scratch {
     /// First-level contacts (link bound, other bound or `u32::MAX - obstacle`) the refined level
     /// cleared in the current check.
     cleared: Vec<(u32, u32)>,
+    /// The pose of frame `b` in frame `a`'s coordinates at `a * frames + b`, valid when
+    /// `rel_stamp` there is `stamp`.
+    rel: Vec<Rel>,
+    rel_stamp: Vec<u32>,
+    /// A bound pair's buffers ([`visit_bound_pair`]): the second bound's colliders' centres and
+    /// half-extents in the first bound's frame.
+    pair_c: Vec<Vector3<f64>>,
+    pair_e: Vec<Vector3<f64>>,
+    /// The bounds of a refined link pair's second link that reach the first link's box.
+    candidates: Vec<u32>,
+}
+
+/// The pose of one frame in another's coordinates (`x_a = r · x_b + t`), and `|r|` (turns a
+/// box's half-extents into those of the box aligned with the other frame that holds it).
+#[derive(Clone, Copy, Debug)]
+struct Rel {
+    r: nalgebra::Matrix3<f64>,
+    t: Vector3<f64>,
+    abs: nalgebra::Matrix3<f64>,
+}
+
+impl Rel {
+    /// A box of frame `b` (centre, half-extents), as a box aligned with frame `a` that holds it.
+    #[inline(always)]
+    fn box_in_a(&self, c: &Vector3<f64>, e: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        (self.r * c + self.t, self.abs * e)
+    }
+
+    /// A box of frame `a`, as a box aligned with frame `b` that holds it.
+    #[inline(always)]
+    fn box_in_b(&self, c: &Vector3<f64>, e: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        (self.r.tr_mul(&(c - self.t)), self.abs.tr_mul(e))
+    }
+}
+
+impl Scratch {
+    /// Starts a check: stamps every cached placement stale.
+    fn next_stamp(&mut self) {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.link_stamp.fill(0);
+            self.rel_stamp.fill(0);
+            self.stamp = 1;
+        }
+    }
+
+    /// The pose of frame `b` in frame `a`'s coordinates at this check's frames (once per check
+    /// and ordered pair).
+    #[inline]
+    fn rel(&mut self, a: usize, b: usize) -> Rel {
+        let k = a * self.frames.len() + b;
+        if self.rel_stamp[k] != self.stamp {
+            self.rel_stamp[k] = self.stamp;
+            let (ra, rb) = (&self.rot[a], &self.rot[b]);
+            let d = self.frames[b].translation.vector - self.frames[a].translation.vector;
+            let r = ra.tr_mul(rb);
+            self.rel[k] = Rel {
+                r,
+                t: ra.tr_mul(&d),
+                abs: r.abs(),
+            };
+        }
+        self.rel[k]
+    }
 }
 
 /// A robot in an environment: answers "is this configuration free?" and related queries.
@@ -1113,6 +1199,18 @@ impl CollisionWorld {
             motion_frames: vec![Iso::identity(); self.robot.chain().frame_count()],
             refined: self.refined.as_ref().map(|w| Box::new(w.scratch())),
             cleared: Vec::new(),
+            rel: vec![
+                Rel {
+                    r: nalgebra::Matrix3::identity(),
+                    t: Vector3::zeros(),
+                    abs: nalgebra::Matrix3::identity(),
+                };
+                self.robot.chain().frame_count().pow(2)
+            ],
+            rel_stamp: vec![0; self.robot.chain().frame_count().pow(2)],
+            pair_c: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
+            pair_e: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
+            candidates: Vec::new(),
         }
     }
 
@@ -1170,11 +1268,7 @@ impl CollisionWorld {
             if !synced {
                 rs.frames.copy_from_slice(&sc.frames);
                 rs.rot.copy_from_slice(&sc.rot);
-                rs.stamp = rs.stamp.wrapping_add(1);
-                if rs.stamp == 0 {
-                    rs.link_stamp.fill(0);
-                    rs.stamp = 1;
-                }
+                rs.next_stamp();
                 synced = true;
             }
             let other = if env {
@@ -1233,92 +1327,42 @@ impl CollisionWorld {
                 })
             }
             Other::Link(other) => {
-                // Each bound's world box, and each link's union of them: only the bounds that
-                // reach the other link's union are paired.
-                let union = |s: &mut Scratch, l: usize| {
-                    let (mut lo, mut hi) = (
-                        Vector3::repeat(f64::INFINITY),
-                        Vector3::repeat(f64::NEG_INFINITY),
-                    );
-                    for &b in &cm.link_bounds[l] {
-                        let lb = &cm.bounds[b as usize];
-                        let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
-                        let (c, e) = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
-                        s.link_boxes[b as usize] = (c, e);
-                        lo = lo.inf(&(c - e));
-                        hi = hi.sup(&(c + e));
-                    }
-                    ((lo + hi) / 2.0, (hi - lo) / 2.0)
-                };
-                let (ua, ub) = (union(s, link), union(s, other));
-                for &x in &cm.link_bounds[link] {
-                    let (xc, xe) = s.link_boxes[x as usize];
-                    if !boxes_overlap(&xc, &xe, &ub.0, &ub.1) {
+                // In the first link's frame: its bounds that reach the other link's box, against
+                // the other link's bounds that reach its box (both boxes aligned with their own
+                // frames, so one turn each); each pair as the first level tests its bounds.
+                let (bx, by) = (&cm.link_bounds[link], &cm.link_bounds[other]);
+                let rel = s.rel(
+                    cm.bounds[bx[0] as usize].frame,
+                    cm.bounds[by[0] as usize].frame,
+                );
+                let (ux, uy) = (cm.link_box[link], cm.link_box[other]);
+                let (uy_in_x, ux_in_y) = (rel.box_in_a(&uy.0, &uy.1), rel.box_in_b(&ux.0, &ux.1));
+                let mut candidates = std::mem::take(&mut s.candidates);
+                candidates.clear();
+                candidates.extend(by.iter().copied().filter(|&y| {
+                    let lb = &cm.bounds[y as usize];
+                    boxes_overlap(&lb.box_centre, &lb.box_half, &ux_in_y.0, &ux_in_y.1)
+                }));
+                let mut hit = false;
+                'x: for &x in bx {
+                    let lb = &cm.bounds[x as usize];
+                    if !boxes_overlap(&lb.box_centre, &lb.box_half, &uy_in_x.0, &uy_in_x.1) {
                         continue;
                     }
-                    for &y in &cm.link_bounds[other] {
-                        let (yc, ye) = s.link_boxes[y as usize];
-                        if !boxes_overlap(&yc, &ye, &ua.0, &ua.1)
-                            || !boxes_overlap(&xc, &xe, &yc, &ye)
-                        {
+                    for &y in &candidates {
+                        let Some(lp) = cm.pair_of(x.min(y) as usize, x.max(y) as usize) else {
                             continue;
-                        }
-                        let (ia, ib) = (x.min(y) as usize, x.max(y) as usize);
-                        if self.bounds_hit(s, ia, ib) {
-                            return true;
+                        };
+                        if let Visit::Stop = visit_bound_pair(cm, s, lp, |_, _, _| Visit::Stop) {
+                            hit = true;
+                            break 'x;
                         }
                     }
                 }
-                false
+                s.candidates = candidates;
+                hit
             }
         }
-    }
-
-    /// Whether link bounds `ia < ib` have a checked primitive pair in contact (see
-    /// [`CollisionWorld::pair_hits`], which leaves both bounds' world boxes in `s.link_boxes`).
-    fn bounds_hit(&self, s: &mut Scratch, ia: usize, ib: usize) -> bool {
-        let cm = self.robot.collision_model();
-        let Some(lp) = cm.pair_of(ia, ib) else {
-            return false;
-        };
-        let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
-        // The bounds' world boxes, as `pair_hits` left them (they overlap).
-        let (boxa, boxb) = (s.link_boxes[ia], s.link_boxes[ib]);
-        ensure(cm, s, ia);
-        ensure(cm, s, ib);
-        // Each bound's primitives that reach the other bound's box (as the first level's broad
-        // phase does).
-        let (ma, mb) = (near_mask(s, ba, boxb), near_mask(s, bb, boxa));
-        let mut rows = ma;
-        while rows != 0 {
-            let ka = rows.trailing_zeros() as usize;
-            rows &= rows - 1;
-            let i = ba.colliders.start + ka;
-            let mut cols = lp.enabled[ka] & mb;
-            while cols != 0 {
-                let kb = cols.trailing_zeros() as usize;
-                cols &= cols - 1;
-                let j = bb.colliders.start + kb;
-                if !boxes_overlap(
-                    &s.collider_centres[i].coords,
-                    &s.collider_extents[i],
-                    &s.collider_centres[j].coords,
-                    &s.collider_extents[j],
-                ) {
-                    continue;
-                }
-                let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                if spheres_rule_out(cm, s, i, j) {
-                    continue;
-                }
-                let pa = s.frames[a.frame] * a.offset;
-                let pb = s.frames[b.frame] * b.offset;
-                if intersects(&pa, &a.shape, &pb, &b.shape) {
-                    return true;
-                }
-            }
-        }
-        false
     }
 
     /// Every colliding pair at `q` (robot link names; obstacle names for the environment). With a
@@ -1448,12 +1492,8 @@ impl CollisionWorld {
             // colliders' world boxes, at the cost of one transform.
             s.link_boxes[b] = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
         }
-        // Collider centres are computed per link, at most once per check.
-        s.stamp = s.stamp.wrapping_add(1);
-        if s.stamp == 0 {
-            s.link_stamp.fill(0);
-            s.stamp = 1;
-        }
+        // Collider centres and frame pairs are placed at most once per check.
+        s.next_stamp();
         // Environment first: it is the common cause of an invalid state while planning.
         for (g, lg) in cm.groups.iter().enumerate() {
             s.group_centres[g] =
@@ -1534,52 +1574,15 @@ impl CollisionWorld {
                 if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
                     continue;
                 }
-                // World-aligned boxes from here on: tighter than spheres for the thin boxes a
-                // tight fit is made of.
+                // World-aligned boxes (tighter than spheres for the thin boxes a tight fit is
+                // made of), then the pair in the first bound's frame.
                 let (ca, ea) = s.link_boxes[ia];
                 let (cb, eb) = s.link_boxes[ib];
                 if !boxes_overlap(&ca, &ea, &cb, &eb) {
                     continue;
                 }
-                ensure(cm, s, ia);
-                ensure(cm, s, ib);
-                // Colliders of each link that reach the other link's box.
-                let (ma, mb) = (near_mask(s, ba, (cb, eb)), near_mask(s, bb, (ca, ea)));
-                if ma == 0 || mb == 0 {
-                    continue;
-                }
-                let mut rows = ma;
-                'pair: while rows != 0 {
-                    let ka = rows.trailing_zeros() as usize;
-                    rows &= rows - 1;
-                    let mut cols = lp.enabled[ka] & mb;
-                    while cols != 0 {
-                        let kb = cols.trailing_zeros() as usize;
-                        cols &= cols - 1;
-                        let (i, j) = (ba.colliders.start + ka, bb.colliders.start + kb);
-                        if !boxes_overlap(
-                            &s.collider_centres[i].coords,
-                            &s.collider_extents[i],
-                            &s.collider_centres[j].coords,
-                            &s.collider_extents[j],
-                        ) {
-                            continue;
-                        }
-                        let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-                        // Cheap exact rejections before parry.
-                        if spheres_rule_out(cm, s, i, j) {
-                            continue;
-                        }
-                        let pa = s.frames[a.frame] * a.offset;
-                        let pb = s.frames[b.frame] * b.offset;
-                        if intersects(&pa, &a.shape, &pb, &b.shape) {
-                            match f(s, i, j, false) {
-                                Visit::Stop => return,
-                                Visit::NextPair => break 'pair,
-                                Visit::Continue => {}
-                            }
-                        }
-                    }
+                if let Visit::Stop = visit_bound_pair(cm, s, lp, |sc, i, j| f(sc, i, j, false)) {
+                    return;
                 }
             }
         }
@@ -2138,36 +2141,102 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
     d2 > radius * radius
 }
 
-/// Places the colliders of link bound `b` (world centres and box half-extents) for the current
-/// check, at most once per check (`s.stamp`).
-/// One bit per collider of `own` (its colliders' world boxes current in `s`) whose box meets the
-/// world box `(c, e)` (centre, half-extents).
-fn near_mask(s: &Scratch, own: &LinkBound, (c, e): (Vector3<f64>, Vector3<f64>)) -> ColliderMask {
+/// One bit per collider of bound `own` whose box (aligned with the bound's frame) meets the box
+/// `(c, e)` given in that frame.
+#[inline]
+fn frame_mask(
+    cm: &CollisionModel,
+    own: &LinkBound,
+    c: &Vector3<f64>,
+    e: &Vector3<f64>,
+) -> ColliderMask {
     let mut mask: ColliderMask = 0;
     for (k, i) in own.colliders.clone().enumerate() {
-        let hit = boxes_overlap(
-            &s.collider_centres[i].coords,
-            &s.collider_extents[i],
-            &c,
-            &e,
-        );
-        mask |= ColliderMask::from(hit) << k;
+        mask |= ColliderMask::from(boxes_overlap(&cm.col_t[i], &cm.col_e[i], c, e)) << k;
     }
     mask
 }
 
-/// Whether colliders `i` and `j` of `cm` (centres current in `s`) are apart by the cheap exact
-/// test: one primitive misses the other's bounding sphere.
-fn spheres_rule_out(cm: &CollisionModel, s: &Scratch, i: usize, j: usize) -> bool {
-    let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-    let local = |c: &RobotCollider, p: &Point3<f64>| {
-        let in_frame = s.rot[c.frame].tr_mul(&(p - s.frames[c.frame].translation.vector).coords);
-        c.offset
-            .inverse_transform_point(&Point3::from(in_frame))
-            .coords
-    };
-    sphere_misses_local(&a.primitive, &local(a, &s.collider_centres[j]), b.radius)
-        || sphere_misses_local(&b.primitive, &local(b, &s.collider_centres[i]), a.radius)
+/// Tests link bounds `lp.a < lp.b` of `cm` (on different frames, at the frames in `s`) pair by
+/// pair, and calls `f` with each enabled collider pair that touches; returns what `f` last
+/// said (`Continue` when nothing touched or `f` asked to go on).
+///
+/// Everything is done in the first bound's frame, where its boxes need no placing: each bound's
+/// box turned into the other's frame (the six face axes of a separating-axis test of the two),
+/// each bound's colliders that reach the other bound's box (boxes in their own frame), the
+/// second bound's near colliders turned into the first's frame and their boxes tested, then the
+/// exact sphere rejections (one primitive misses the other's bounding sphere) and parry's exact
+/// test at the world poses.
+#[inline]
+fn visit_bound_pair(
+    cm: &CollisionModel,
+    s: &mut Scratch,
+    lp: &LinkPair,
+    mut f: impl FnMut(&Scratch, usize, usize) -> Visit,
+) -> Visit {
+    let (ba, bb) = (&cm.bounds[lp.a as usize], &cm.bounds[lp.b as usize]);
+    let rel = s.rel(ba.frame, bb.frame);
+    let (cb, eb) = rel.box_in_a(&bb.box_centre, &bb.box_half);
+    if !boxes_overlap(&ba.box_centre, &ba.box_half, &cb, &eb) {
+        return Visit::Continue;
+    }
+    let (ca, ea) = rel.box_in_b(&ba.box_centre, &ba.box_half);
+    if !boxes_overlap(&bb.box_centre, &bb.box_half, &ca, &ea) {
+        return Visit::Continue;
+    }
+    let ma = frame_mask(cm, ba, &cb, &eb);
+    if ma == 0 {
+        return Visit::Continue;
+    }
+    let mb = frame_mask(cm, bb, &ca, &ea);
+    if mb == 0 {
+        return Visit::Continue;
+    }
+    let mut m = mb;
+    while m != 0 {
+        let k = m.trailing_zeros() as usize;
+        m &= m - 1;
+        let j = bb.colliders.start + k;
+        (s.pair_c[k], s.pair_e[k]) = rel.box_in_a(&cm.col_t[j], &cm.col_e[j]);
+    }
+    let mut rows = ma;
+    while rows != 0 {
+        let ka = rows.trailing_zeros() as usize;
+        rows &= rows - 1;
+        let mut cols = lp.enabled[ka] & mb;
+        let i = ba.colliders.start + ka;
+        let (ti, ei) = (&cm.col_t[i], &cm.col_e[i]);
+        let mut i_in_b = None;
+        while cols != 0 {
+            let kb = cols.trailing_zeros() as usize;
+            cols &= cols - 1;
+            if !boxes_overlap(ti, ei, &s.pair_c[kb], &s.pair_e[kb]) {
+                continue;
+            }
+            let j = bb.colliders.start + kb;
+            let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
+            let j_in_a = a
+                .offset
+                .inverse_transform_point(&Point3::from(s.pair_c[kb]));
+            if sphere_misses_local(&a.primitive, &j_in_a.coords, b.radius) {
+                continue;
+            }
+            let i_in_b = *i_in_b.get_or_insert_with(|| rel.r.tr_mul(&(ti - rel.t)));
+            let i_in_b = b.offset.inverse_transform_point(&Point3::from(i_in_b));
+            if sphere_misses_local(&b.primitive, &i_in_b.coords, a.radius) {
+                continue;
+            }
+            let pa = s.frames[a.frame] * a.offset;
+            let pb = s.frames[b.frame] * b.offset;
+            if intersects(&pa, &a.shape, &pb, &b.shape) {
+                match f(s, i, j) {
+                    Visit::Continue => {}
+                    v => return v,
+                }
+            }
+        }
+    }
+    Visit::Continue
 }
 
 fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
