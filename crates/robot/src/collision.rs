@@ -187,9 +187,57 @@ pub struct CollisionModel {
     /// For link bounds `a < b`: the index into `link_pairs` of their pair at `a * bounds + b`,
     /// `u32::MAX` when they have none.
     pair_index: Vec<u32>,
-    /// Each link's box aligned with its frame that holds all its bounds' boxes (centre,
-    /// half-extents; zero for a link without geometry).
-    link_box: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// Each link's bounds as a binary tree of boxes aligned with its frame (root first; empty
+    /// for a link without geometry): a link of many bounds (a refined level) meets another
+    /// link's through the branches that reach each other.
+    link_tree: Vec<Vec<TreeNode>>,
+}
+
+/// A node of a link's bound tree: the box aligned with the link's frame that holds the boxes of
+/// its bounds `link_bounds[link][lo..hi]` (centre, half-extents), and its children (a leaf holds
+/// one bound and has none).
+#[derive(Clone, Debug)]
+struct TreeNode {
+    centre: Vector3<f64>,
+    half: Vector3<f64>,
+    lo: u32,
+    hi: u32,
+    children: Option<[u32; 2]>,
+}
+
+/// The tree of boxes over bounds `list` (in the order [`order_by_place`] made them: halves of the
+/// list are halves of the link in space), appended to `nodes`; returns the index of its root.
+fn build_tree(
+    bounds: &[LinkBound],
+    list: &[u32],
+    lo: usize,
+    hi: usize,
+    nodes: &mut Vec<TreeNode>,
+) -> u32 {
+    let (mut min, mut max) = (
+        Vector3::repeat(f64::INFINITY),
+        Vector3::repeat(f64::NEG_INFINITY),
+    );
+    for &b in &list[lo..hi] {
+        let lb = &bounds[b as usize];
+        min = min.inf(&(lb.box_centre - lb.box_half));
+        max = max.sup(&(lb.box_centre + lb.box_half));
+    }
+    let at = nodes.len();
+    nodes.push(TreeNode {
+        centre: (min + max) / 2.0,
+        half: (max - min) / 2.0,
+        lo: lo as u32,
+        hi: hi as u32,
+        children: None,
+    });
+    if hi - lo > 1 {
+        let mid = lo + (hi - lo).div_ceil(2);
+        let left = build_tree(bounds, list, lo, mid, nodes);
+        let right = build_tree(bounds, list, mid, hi, nodes);
+        nodes[at].children = Some([left, right]);
+    }
+    at as u32
 }
 
 impl std::fmt::Debug for CollisionModel {
@@ -543,26 +591,18 @@ impl CollisionModel {
         for (i, lp) in link_pairs.iter().enumerate() {
             pair_index[lp.a as usize * bounds.len() + lp.b as usize] = i as u32;
         }
-        let link_box = link_bounds
+        let link_tree = link_bounds
             .iter()
-            .map(|bs| {
-                if bs.is_empty() {
-                    return (Vector3::zeros(), Vector3::zeros());
+            .map(|list| {
+                let mut nodes = Vec::new();
+                if !list.is_empty() {
+                    build_tree(&bounds, list, 0, list.len(), &mut nodes);
                 }
-                let (mut lo, mut hi) = (
-                    Vector3::repeat(f64::INFINITY),
-                    Vector3::repeat(f64::NEG_INFINITY),
-                );
-                for &b in bs {
-                    let lb = &bounds[b as usize];
-                    lo = lo.inf(&(lb.box_centre - lb.box_half));
-                    hi = hi.sup(&(lb.box_centre + lb.box_half));
-                }
-                ((lo + hi) / 2.0, (hi - lo) / 2.0)
+                nodes
             })
             .collect();
         Ok(CollisionModel {
-            link_box,
+            link_tree,
             link_bounds,
             pair_index,
             col_t: colliders
@@ -925,8 +965,8 @@ pub struct Scratch {
     /// half-extents in the first bound's frame.
     pair_c: Vec<Vector3<f64>>,
     pair_e: Vec<Vector3<f64>>,
-    /// The bounds of a refined link pair's second link that reach the first link's box.
-    candidates: Vec<u32>,
+    /// Node pairs of a refined link pair's tree walk.
+    walk: NodeStack,
 }
 
 /// The pose of one frame in another's coordinates (`x_a = r · x_b + t`), and `|r|` (turns a
@@ -937,6 +977,9 @@ struct Rel {
     t: Vector3<f64>,
     abs: nalgebra::Matrix3<f64>,
 }
+
+/// A frame pair's tree walk ([`CollisionWorld::pair_hits`]): node pairs still to test.
+type NodeStack = Vec<(u32, u32)>;
 
 impl Rel {
     /// A box of frame `b` (centre, half-extents), as a box aligned with frame `a` that holds it.
@@ -965,7 +1008,7 @@ impl Scratch {
 
     /// The pose of frame `b` in frame `a`'s coordinates at this check's frames (once per check
     /// and ordered pair).
-    #[inline]
+    #[inline(always)]
     fn rel(&mut self, a: usize, b: usize) -> Rel {
         let k = a * self.frames.len() + b;
         if self.rel_stamp[k] != self.stamp {
@@ -1210,7 +1253,7 @@ impl CollisionWorld {
             rel_stamp: vec![0; self.robot.chain().frame_count().pow(2)],
             pair_c: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
             pair_e: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
-            candidates: Vec::new(),
+            walk: Vec::new(),
         }
     }
 
@@ -1327,39 +1370,49 @@ impl CollisionWorld {
                 })
             }
             Other::Link(other) => {
-                // In the first link's frame: its bounds that reach the other link's box, against
-                // the other link's bounds that reach its box (both boxes aligned with their own
-                // frames, so one turn each); each pair as the first level tests its bounds.
-                let (bx, by) = (&cm.link_bounds[link], &cm.link_bounds[other]);
+                // The two links' bound trees, walked in the first link's frame: a node pair goes
+                // on when the second node's box, turned, meets the first's; the larger node is
+                // split; two leaves are a bound pair, tested as the first level tests its pairs.
+                let (ta, tb) = (&cm.link_tree[link], &cm.link_tree[other]);
+                let (la, lb) = (&cm.link_bounds[link], &cm.link_bounds[other]);
                 let rel = s.rel(
-                    cm.bounds[bx[0] as usize].frame,
-                    cm.bounds[by[0] as usize].frame,
+                    cm.bounds[la[0] as usize].frame,
+                    cm.bounds[lb[0] as usize].frame,
                 );
-                let (ux, uy) = (cm.link_box[link], cm.link_box[other]);
-                let (uy_in_x, ux_in_y) = (rel.box_in_a(&uy.0, &uy.1), rel.box_in_b(&ux.0, &ux.1));
-                let mut candidates = std::mem::take(&mut s.candidates);
-                candidates.clear();
-                candidates.extend(by.iter().copied().filter(|&y| {
-                    let lb = &cm.bounds[y as usize];
-                    boxes_overlap(&lb.box_centre, &lb.box_half, &ux_in_y.0, &ux_in_y.1)
-                }));
+                let mut walk = std::mem::take(&mut s.walk);
+                walk.clear();
+                walk.push((0, 0));
                 let mut hit = false;
-                'x: for &x in bx {
-                    let lb = &cm.bounds[x as usize];
-                    if !boxes_overlap(&lb.box_centre, &lb.box_half, &uy_in_x.0, &uy_in_x.1) {
+                while let Some((na, nb)) = walk.pop() {
+                    let (a, b) = (&ta[na as usize], &tb[nb as usize]);
+                    let (cb, eb) = rel.box_in_a(&b.centre, &b.half);
+                    if !boxes_overlap(&a.centre, &a.half, &cb, &eb) {
                         continue;
                     }
-                    for &y in &candidates {
-                        let Some(lp) = cm.pair_of(x.min(y) as usize, x.max(y) as usize) else {
-                            continue;
-                        };
-                        if let Visit::Stop = visit_bound_pair(cm, s, lp, |_, _, _| Visit::Stop) {
-                            hit = true;
-                            break 'x;
+                    match (a.children, b.children) {
+                        (None, None) => {
+                            let (x, y) = (la[a.lo as usize], lb[b.lo as usize]);
+                            let Some(lp) = cm.pair_of(x.min(y) as usize, x.max(y) as usize) else {
+                                continue;
+                            };
+                            if let Visit::Stop = visit_bound_pair(cm, s, lp, |_, _, _| Visit::Stop)
+                            {
+                                hit = true;
+                                break;
+                            }
+                        }
+                        (Some([l, r]), None) => walk.extend([(l, nb), (r, nb)]),
+                        (None, Some([l, r])) => walk.extend([(na, l), (na, r)]),
+                        (Some([al, ar]), Some([bl, br])) => {
+                            if a.hi - a.lo >= b.hi - b.lo {
+                                walk.extend([(al, nb), (ar, nb)]);
+                            } else {
+                                walk.extend([(na, bl), (na, br)]);
+                            }
                         }
                     }
                 }
-                s.candidates = candidates;
+                s.walk = walk;
                 hit
             }
         }
