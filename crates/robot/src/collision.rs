@@ -161,6 +161,9 @@ pub struct CollisionModel {
     /// Half-extents of each collider's box aligned with its frame (its frame-aligned bounding
     /// box is centred on `col_t`: every primitive is centred on its origin).
     col_e: Vec<Vector3<f64>>,
+    /// Each box collider's half-extents (as its parry shape holds them) and its rotation in its
+    /// frame, for the box–box test of [`boxes_touch`]; `None` for other primitives.
+    col_box: Vec<Option<(Vector3<f64>, nalgebra::Matrix3<f64>)>>,
     /// Pairs of colliders on different frames whose links are not allowed to collide, grouped by
     /// link pair (see `link_pairs`).
     self_pairs: Vec<[u32; 2]>,
@@ -610,6 +613,7 @@ impl CollisionModel {
                 .map(|c| c.offset.translation.vector)
                 .collect(),
             col_e,
+            col_box: colliders.iter().map(box_of).collect(),
             colliders,
             self_pairs,
             bounds,
@@ -2279,9 +2283,17 @@ fn visit_bound_pair(
             if sphere_misses_local(&b.primitive, &i_in_b.coords, a.radius) {
                 continue;
             }
-            let pa = s.frames[a.frame] * a.offset;
-            let pb = s.frames[b.frame] * b.offset;
-            if intersects(&pa, &a.shape, &pb, &b.shape) {
+            let touching = match (&cm.col_box[i], &cm.col_box[j]) {
+                (Some((ha, ra)), Some((hb, rb))) => {
+                    boxes_touch(ha, hb, &ra.tr_mul(&(rel.r * rb)), &j_in_a.coords)
+                }
+                _ => {
+                    let pa = s.frames[a.frame] * a.offset;
+                    let pb = s.frames[b.frame] * b.offset;
+                    intersects(&pa, &a.shape, &pb, &b.shape)
+                }
+            };
+            if touching {
                 match f(s, i, j) {
                     Visit::Continue => {}
                     v => return v,
@@ -2290,6 +2302,58 @@ fn visit_bound_pair(
         }
     }
     Visit::Continue
+}
+
+/// A box collider's half-extents, as its parry shape holds them, and its rotation in its frame.
+fn box_of(c: &RobotCollider) -> Option<(Vector3<f64>, nalgebra::Matrix3<f64>)> {
+    c.shape.as_cuboid().map(|b| {
+        (
+            b.half_extents.map(f64::from),
+            c.offset.rotation.to_rotation_matrix().into_inner(),
+        )
+    })
+}
+
+/// Whether two boxes touch (touching counts): half-extents `ha` at the origin along the axes,
+/// and `hb` turned by `r` about its centre `t` (separating-axis test of the 15 axes, Ericson,
+/// Real-Time Collision Detection, 4.4.1; in f64, where parry's runs in f32). Edge pairs that
+/// are parallel within 1e-12 get a little of `|r|` added, so that they never separate boxes
+/// that touch.
+#[inline]
+fn boxes_touch(
+    ha: &Vector3<f64>,
+    hb: &Vector3<f64>,
+    r: &nalgebra::Matrix3<f64>,
+    t: &Vector3<f64>,
+) -> bool {
+    let ar = r.abs().add_scalar(1e-12);
+    let (a, b) = (ha, hb);
+    for i in 0..3 {
+        if t[i].abs() > a[i] + b[0] * ar[(i, 0)] + b[1] * ar[(i, 1)] + b[2] * ar[(i, 2)] {
+            return false;
+        }
+    }
+    for j in 0..3 {
+        let ra = a[0] * ar[(0, j)] + a[1] * ar[(1, j)] + a[2] * ar[(2, j)];
+        let d = t[0] * r[(0, j)] + t[1] * r[(1, j)] + t[2] * r[(2, j)];
+        if d.abs() > ra + b[j] {
+            return false;
+        }
+    }
+    // The cross products of A's axis i with B's axis j.
+    for i in 0..3 {
+        let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+        for j in 0..3 {
+            let (j1, j2) = ((j + 1) % 3, (j + 2) % 3);
+            let ra = a[i1] * ar[(i2, j)] + a[i2] * ar[(i1, j)];
+            let rb = b[j1] * ar[(i, j2)] + b[j2] * ar[(i, j1)];
+            let d = t[i2] * r[(i1, j)] - t[i1] * r[(i2, j)];
+            if d.abs() > ra + rb {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 fn ensure(cm: &CollisionModel, s: &mut Scratch, b: usize) {
@@ -2526,6 +2590,43 @@ mod tests {
         assert_eq!(missed, 0, "of {near} overlapping pairs");
     }
 
+    /// The checker's own box–box test: the same answer as the reference separating-axis test
+    /// above, and as parry wherever the boxes overlap or stand apart by more than a micrometre.
+    #[test]
+    fn the_box_test_agrees_with_the_separating_axis_theorem_and_parry() {
+        let mut rng = ChaCha8Rng::seed_from_u64(437);
+        let (mut touching, mut apart) = (0, 0);
+        for k in 0..20_000 {
+            let (h1, h2, p1, mut p2) = random_box_pair(&mut rng, 0.06);
+            if k % 4 == 0 {
+                // Parallel faces and edges, the degenerate axes.
+                p2.rotation = p1.rotation;
+            }
+            let (h1, h2) = (
+                h1.map(|v| f64::from(v as f32)),
+                h2.map(|v| f64::from(v as f32)),
+            );
+            let r = (p1.rotation.inverse() * p2.rotation).to_rotation_matrix();
+            let t = p1.inverse_transform_point(&Point3::from(p2.translation.vector));
+            let ours = boxes_touch(&h1, &h2, r.matrix(), &t.coords);
+            assert_eq!(ours, boxes_intersect_exact(&p1, &h1, &p2, &h2), "{h1} {h2} {p1} {p2}");
+            let s1 = SharedShape::cuboid(h1.x as f32, h1.y as f32, h1.z as f32);
+            let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
+            let grow = Vector3::repeat(1e-6);
+            let clear = !boxes_intersect_exact(&p1, &(h1 + grow), &p2, &(h2 + grow));
+            let deep = boxes_intersect_exact(&p1, &(h1 - grow), &p2, &(h2 - grow));
+            if clear || deep {
+                assert_eq!(ours, intersects(&p1, &s1, &p2, &s2), "{h1} {h2} {p1} {p2}");
+            }
+            if ours {
+                touching += 1;
+            } else {
+                apart += 1;
+            }
+        }
+        assert!(touching > 2_000 && apart > 2_000, "{touching} {apart}");
+    }
+
     /// The shipped HIRO.
     fn hiro() -> Arc<Robot> {
         let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
@@ -2663,8 +2764,9 @@ mod tests {
     }
 
     /// Every (link, other link or `usize::MAX - obstacle`) with a touching primitive pair on
-    /// level `w` at frames `f`, by testing every enabled pair with parry (after the exact test
-    /// of the two primitives' bounding spheres): no broad phase of the checker's.
+    /// level `w` at frames `f`, by testing every enabled pair exactly (after the exact test of
+    /// the two primitives' bounding spheres): no broad phase of the checker's. Pairs of boxes
+    /// with [`boxes_touch`] at their world poses, other pairs with parry, as the checker does.
     fn touching_links(w: &CollisionWorld, f: &[Iso]) -> Vec<(usize, usize)> {
         let cm = w.robot.collision_model();
         let pose = |c: &RobotCollider| f[c.frame] * c.offset;
@@ -2688,9 +2790,16 @@ mod tests {
             let (i, j) = (i as usize, j as usize);
             let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
             let r = a.radius + b.radius;
-            if (centre[i] - centre[j]).norm_squared() <= r * r
-                && intersects(&pose(a), &a.shape, &pose(b), &b.shape)
-            {
+            let exact = || match (&cm.col_box[i], &cm.col_box[j]) {
+                (Some((ha, _)), Some((hb, _))) => {
+                    let (pa, pb) = (pose(a), pose(b));
+                    let r = (pa.rotation.inverse() * pb.rotation).to_rotation_matrix();
+                    let t = pa.inverse_transform_point(&Point3::from(pb.translation.vector));
+                    boxes_touch(ha, hb, r.matrix(), &t.coords)
+                }
+                _ => intersects(&pose(a), &a.shape, &pose(b), &b.shape),
+            };
+            if (centre[i] - centre[j]).norm_squared() <= r * r && exact() {
                 out.push((a.link.min(b.link), a.link.max(b.link)));
             }
         }
