@@ -967,8 +967,7 @@ pub struct Scratch {
     rel_stamp: Vec<u32>,
     /// A bound pair's buffers ([`visit_bound_pair`]): the second bound's colliders' centres and
     /// half-extents in the first bound's frame.
-    pair_c: Vec<Vector3<f64>>,
-    pair_e: Vec<Vector3<f64>>,
+    pair: Box<[(Vector3<f64>, Vector3<f64>); MAX_COLLIDERS_PER_BOUND]>,
     /// Node pairs of a refined link pair's tree walk.
     walk: NodeStack,
 }
@@ -1255,8 +1254,7 @@ impl CollisionWorld {
                 self.robot.chain().frame_count().pow(2)
             ],
             rel_stamp: vec![0; self.robot.chain().frame_count().pow(2)],
-            pair_c: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
-            pair_e: vec![Vector3::zeros(); MAX_COLLIDERS_PER_BOUND],
+            pair: Box::new([(Vector3::zeros(), Vector3::zeros()); MAX_COLLIDERS_PER_BOUND]),
             walk: Vec::new(),
         }
     }
@@ -2200,16 +2198,17 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
 
 /// One bit per collider of bound `own` whose box (aligned with the bound's frame) meets the box
 /// `(c, e)` given in that frame.
-#[inline]
+#[inline(never)]
 fn frame_mask(
     cm: &CollisionModel,
     own: &LinkBound,
     c: &Vector3<f64>,
     e: &Vector3<f64>,
 ) -> ColliderMask {
+    let r = own.colliders.clone();
     let mut mask: ColliderMask = 0;
-    for (k, i) in own.colliders.clone().enumerate() {
-        mask |= ColliderMask::from(boxes_overlap(&cm.col_t[i], &cm.col_e[i], c, e)) << k;
+    for (k, (t, h)) in cm.col_t[r.clone()].iter().zip(&cm.col_e[r]).enumerate() {
+        mask |= ColliderMask::from(boxes_overlap(t, h, c, e)) << k;
     }
     mask
 }
@@ -2224,7 +2223,7 @@ fn frame_mask(
 /// second bound's near colliders turned into the first's frame and their boxes tested, then the
 /// exact sphere rejections (one primitive misses the other's bounding sphere) and parry's exact
 /// test at the world poses.
-#[inline]
+#[inline(never)]
 fn visit_bound_pair(
     cm: &CollisionModel,
     s: &mut Scratch,
@@ -2254,7 +2253,7 @@ fn visit_bound_pair(
         let k = m.trailing_zeros() as usize;
         m &= m - 1;
         let j = bb.colliders.start + k;
-        (s.pair_c[k], s.pair_e[k]) = rel.box_in_a(&cm.col_t[j], &cm.col_e[j]);
+        s.pair[k] = rel.box_in_a(&cm.col_t[j], &cm.col_e[j]);
     }
     let mut rows = ma;
     while rows != 0 {
@@ -2267,14 +2266,15 @@ fn visit_bound_pair(
         while cols != 0 {
             let kb = cols.trailing_zeros() as usize;
             cols &= cols - 1;
-            if !boxes_overlap(ti, ei, &s.pair_c[kb], &s.pair_e[kb]) {
+            let (cj, ej) = &s.pair[kb];
+            if !boxes_overlap(ti, ei, cj, ej) {
                 continue;
             }
             let j = bb.colliders.start + kb;
             let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
             let j_in_a = a
                 .offset
-                .inverse_transform_point(&Point3::from(s.pair_c[kb]));
+                .inverse_transform_point(&Point3::from(*cj));
             if sphere_misses_local(&a.primitive, &j_in_a.coords, b.radius) {
                 continue;
             }
@@ -2319,7 +2319,7 @@ fn box_of(c: &RobotCollider) -> Option<(Vector3<f64>, nalgebra::Matrix3<f64>)> {
 /// Real-Time Collision Detection, 4.4.1; in f64, where parry's runs in f32). Edge pairs that
 /// are parallel within 1e-12 get a little of `|r|` added, so that they never separate boxes
 /// that touch.
-#[inline]
+#[inline(never)]
 fn boxes_touch(
     ha: &Vector3<f64>,
     hb: &Vector3<f64>,
