@@ -100,6 +100,8 @@ struct LinkGroup {
 struct GroupPair {
     a: u32,
     b: u32,
+    /// The sum of the two groups' radii.
+    reach: f64,
     link_pairs: std::ops::Range<usize>,
 }
 
@@ -147,6 +149,8 @@ fn order_by_place(cols: &mut [RobotCollider], size: usize) {
 struct LinkPair {
     a: u32,
     b: u32,
+    /// The sum of the two bounds' radii.
+    reach: f64,
     /// For the `k`-th collider of link `a`: bit `m` set when it is tested against the `m`-th
     /// collider of link `b`.
     enabled: Vec<ColliderMask>,
@@ -463,6 +467,7 @@ impl CollisionModel {
                     link_pairs.push(LinkPair {
                         a: ia as u32,
                         b: ib as u32,
+                        reach: ba.radius + bb.radius,
                         enabled,
                     });
                 }
@@ -547,6 +552,7 @@ impl CollisionModel {
                 _ => group_pairs.push(GroupPair {
                     a: ga as u32,
                     b: gb as u32,
+                    reach: groups[ga].radius + groups[gb].radius,
                     link_pairs: i..i + 1,
                 }),
             }
@@ -651,6 +657,9 @@ impl CollisionModel {
         }
         for (r, o) in self.reach.iter_mut().zip(&other.reach) {
             *r = r.max(*o);
+        }
+        for lp in &mut self.link_pairs {
+            lp.reach = self.bounds[lp.a as usize].radius + self.bounds[lp.b as usize].radius;
         }
         Ok(())
     }
@@ -1615,8 +1624,7 @@ impl CollisionWorld {
             return;
         }
         for gp in &cm.group_pairs {
-            let (ga, gb) = (&cm.groups[gp.a as usize], &cm.groups[gp.b as usize]);
-            let r = ga.radius + gb.radius;
+            let r = gp.reach;
             if (s.group_centres[gp.a as usize] - s.group_centres[gp.b as usize]).norm_squared()
                 > r * r
             {
@@ -1624,8 +1632,7 @@ impl CollisionWorld {
             }
             for lp in &cm.link_pairs[gp.link_pairs.clone()] {
                 let (ia, ib) = (lp.a as usize, lp.b as usize);
-                let (ba, bb) = (&cm.bounds[ia], &cm.bounds[ib]);
-                let r = ba.radius + bb.radius;
+                let r = lp.reach;
                 if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
                     continue;
                 }
