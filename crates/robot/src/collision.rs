@@ -2414,18 +2414,10 @@ fn boxes_overlap(
 
 #[inline]
 fn sphere_box_sq_distance(c: &Vector3<f64>, min: &Vector3<f64>, max: &Vector3<f64>) -> f64 {
-    let mut d = 0.0;
-    for i in 0..3 {
-        let v = if c[i] < min[i] {
-            min[i] - c[i]
-        } else if c[i] > max[i] {
-            c[i] - max[i]
-        } else {
-            0.0
-        };
-        d += v * v;
-    }
-    d
+    // Per axis the distance outside the slab (at most one of the two is positive), without
+    // branches: their outcome is hard to predict, and a missed one costs more than the
+    // arithmetic.
+    (min - c).sup(&(c - max)).sup(&Vector3::zeros()).norm_squared()
 }
 
 #[cfg(test)]
