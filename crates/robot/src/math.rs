@@ -259,8 +259,91 @@ pub fn convex_shape(
     parry3d::shape::SharedShape::convex_mesh(pts, &part.triangles)
 }
 
+/// `(sin x, cos x)`, to within 2 units in the last place of `f64::sin_cos` for `|x| ≤ 64`
+/// (std beyond): the joint angles of a forward kinematics, where libm's `sincos` is a fifth of
+/// a validity check. The angle is brought into [−π/4, π/4] by the nearest multiple of π/2 (π/2
+/// in two parts, the first with 33 significant bits so that small multiples of it are exact),
+/// then Taylor series to x¹⁵ and x¹⁶ (the first term left out is below 5e-17 there).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > 64.0 || x.is_nan() {
+        return x.sin_cos();
+    }
+    const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
+    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+    // The nearest multiple (truncating `as` after adding ±½: no libm call for `round`).
+    let q = (x * std::f64::consts::FRAC_2_PI + 0.5f64.copysign(x)) as i64;
+    let n = q as f64;
+    let r = (x - n * PIO2_1) - n * PIO2_1T;
+    let z = r * r;
+    // Taylor coefficients, 1/n! with alternating signs, in Horner form in z = r².
+    const S: [f64; 7] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+    ];
+    const C: [f64; 8] = [
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+    ];
+    let ps = S.iter().rev().fold(0.0, |acc, c| c + z * acc);
+    let pc = C.iter().rev().fold(0.0, |acc, c| c + z * acc);
+    let (sin, cos) = (r + r * z * ps, 1.0 + z * pc);
+    match q.rem_euclid(4) {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn sin_cos_is_libm_to_two_units_in_the_last_place() {
+        let mut worst = 0.0f64;
+        let n = 2_000_000;
+        for k in 0..=n {
+            // Every multiple of π/4 up to ±70 is hit closely; the ends are past the fallback.
+            let x = -70.0 + 140.0 * k as f64 / n as f64;
+            for x in [
+                x,
+                x + 1e-9,
+                (x * 4.0 / std::f64::consts::PI).round() * std::f64::consts::FRAC_PI_4,
+            ] {
+                let (s, c) = super::sin_cos(x);
+                let (es, ec) = x.sin_cos();
+                worst = worst.max((s - es).abs()).max((c - ec).abs());
+            }
+        }
+        assert!(worst <= 2.0 * f64::EPSILON, "{worst:e}");
+        for x in [0.0, -0.0, 1e-300, f64::NAN, f64::INFINITY, 1e10] {
+            let ((s, c), (es, ec)) = (super::sin_cos(x), x.sin_cos());
+            assert!(
+                s.to_bits() == es.to_bits()
+                    || (s - es).abs() <= f64::EPSILON
+                    || (s.is_nan() && es.is_nan()),
+                "{x}"
+            );
+            assert!(
+                c.to_bits() == ec.to_bits()
+                    || (c - ec).abs() <= f64::EPSILON
+                    || (c.is_nan() && ec.is_nan()),
+                "{x}"
+            );
+        }
+    }
+
     use super::*;
 
     #[test]
