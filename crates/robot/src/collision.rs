@@ -10,13 +10,19 @@
 //!
 //! # Performance
 //! A check is: frame poses (one isometry product per group joint); bounding spheres of link
-//! groups and links, then world-aligned boxes of links (their frame-aligned box turned with the
-//! frame) and, for the links whose boxes meet another's, of each primitive (its centre and
-//! half-extents, one matrix–vector product each); box tests between the primitives of two links
-//! whose boxes reach the other link's, and against obstacle boxes (the broad phase; boxes are much
-//! tighter than spheres for the thin boxes of a fitted link); then an exact sphere-against-
-//! primitive rejection, and parry's exact test only for the pairs left. Full primitive poses are
-//! computed only for those. See `docs/PERFORMANCE.md` for measured times.
+//! groups and links, and world-aligned boxes of links (their frame-aligned box turned with the
+//! frame). Against the environment: for the links whose boxes reach an obstacle's, each
+//! primitive's world box (its centre and half-extents, one matrix–vector product each), box and
+//! exact sphere tests, then parry's exact test. Between two links whose spheres and world boxes
+//! meet, everything happens in the first link's frame, where its primitives' boxes are constant
+//! (`visit_bound_pair`): the pose of the second frame in the first (once per frame pair and
+//! check), each link's box turned into the other's frame (the six face axes of a
+//! separating-axis test of the two), the primitives of each link that reach the other link's
+//! box, the second link's near primitives turned into the first frame and their boxes tested
+//! against the first link's, then exact sphere-against-primitive rejections, and last the exact
+//! test: our own `f64` separating-axis test for two boxes (`boxes_touch`), parry for other
+//! pairs. Boxes are much tighter than spheres for the thin boxes of a fitted link. See
+//! `docs/PERFORMANCE.md` for measured times.
 //!
 //! # Two levels
 //! A URDF may give a link a second, refined level of primitives (`<collision name="fine/…">`,
@@ -27,7 +33,9 @@
 //! obstacle): a pair is in collision only when **both** levels find it so. Both levels enclose
 //! the robot's surface, so no contact of the real geometry is lost, and the answer is at least
 //! as tight as the tighter level. A state the first level calls free costs what it cost before;
-//! each first-level contact costs one test of the two links' refined primitives. Contacts and
+//! each first-level contact costs one test of the two links' refined primitives, whose bounds
+//! are walked as two trees of boxes (the halves `order_by_place` made, in the first link's
+//! frame) down to the bound pairs that meet. Contacts and
 //! penetrations are the pairs both levels find (at the refined level's depths); distances the
 //! larger of the two levels' (both are lower bounds, so the larger is too; it can be below the
 //! pairwise answer). Motion bounds use the first level's link spheres, grown at load to cover the
