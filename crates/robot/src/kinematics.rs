@@ -166,14 +166,10 @@ impl GroupChain {
                 let shift = o.rotation * (self.axis[k].into_inner() * q[k]);
                 Iso::from_parts((o.translation.vector + shift).into(), o.rotation)
             } else {
-                // The turn about the unit axis, as `UnitQuaternion::from_axis_angle` makes it,
-                // with our sin_cos (libm's is a fifth of a validity check).
-                let (sin, cos) = crate::math::sin_cos(q[k] / 2.0);
-                let turn = UnitQuaternion::new_unchecked(nalgebra::Quaternion::from_parts(
-                    cos,
-                    self.axis[k].into_inner() * sin,
-                ));
-                Iso::from_parts(o.translation, o.rotation * turn)
+                Iso::from_parts(
+                    o.translation,
+                    o.rotation * UnitQuaternion::from_axis_angle(&self.axis[k], q[k]),
+                )
             };
             out[k + 1] = out[self.parent_frame[k]] * local;
         }
