@@ -13,7 +13,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut ok = 0;
     for i in 0..n {
-        ok += if std::env::var("ENVONLY").is_ok() { world.is_free_of_environment_unchecked(&free[i % free.len()], &mut s) } else { world.is_valid_unchecked(&free[i % free.len()], &mut s) } as usize;
+        ok += world.is_valid_unchecked(&free[i % free.len()], &mut s) as usize;
     }
     println!(
         "{ok}/{n} free, {:.0} ns per check",

@@ -2287,9 +2287,7 @@ fn visit_bound_pair(
             }
             let j = bb.colliders.start + kb;
             let (a, b) = (&cm.colliders[i], &cm.colliders[j]);
-            let j_in_a = a
-                .offset
-                .inverse_transform_point(&Point3::from(*cj));
+            let j_in_a = a.offset.inverse_transform_point(&Point3::from(*cj));
             if sphere_misses_local(&a.primitive, &j_in_a.coords, b.radius) {
                 continue;
             }
@@ -2425,7 +2423,10 @@ fn sphere_box_sq_distance(c: &Vector3<f64>, min: &Vector3<f64>, max: &Vector3<f6
     // Per axis the distance outside the slab (at most one of the two is positive), without
     // branches: their outcome is hard to predict, and a missed one costs more than the
     // arithmetic.
-    (min - c).sup(&(c - max)).sup(&Vector3::zeros()).norm_squared()
+    (min - c)
+        .sup(&(c - max))
+        .sup(&Vector3::zeros())
+        .norm_squared()
 }
 
 #[cfg(test)]
@@ -2616,7 +2617,11 @@ mod tests {
             let r = (p1.rotation.inverse() * p2.rotation).to_rotation_matrix();
             let t = p1.inverse_transform_point(&Point3::from(p2.translation.vector));
             let ours = boxes_touch(&h1, &h2, r.matrix(), &t.coords);
-            assert_eq!(ours, boxes_intersect_exact(&p1, &h1, &p2, &h2), "{h1} {h2} {p1} {p2}");
+            assert_eq!(
+                ours,
+                boxes_intersect_exact(&p1, &h1, &p2, &h2),
+                "{h1} {h2} {p1} {p2}"
+            );
             let s1 = SharedShape::cuboid(h1.x as f32, h1.y as f32, h1.z as f32);
             let s2 = SharedShape::cuboid(h2.x as f32, h2.y as f32, h2.z as f32);
             let grow = Vector3::repeat(1e-6);
