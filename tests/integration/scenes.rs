@@ -261,6 +261,14 @@ fn grasp_candidates_keep_the_hand_out_of_the_handle_by_its_shapes() {
         for c in all_angles(&s) {
             let is_kept = candidates.iter().any(|k| k.angle == c.angle);
             let mine = ours.clearance(&c.pose, d, 0.001, &h);
+            // The quick yes/no the scenario's filter asks gives what the distance gives.
+            for by in [0.0005, 0.002, 0.005, 0.01, 0.03, 0.1] {
+                assert_eq!(
+                    ours.is_clear_by(&c.pose, d, 0.001, &h, by),
+                    mine >= by,
+                    "{by}"
+                );
+            }
             let theirs = reference
                 .as_ref()
                 .map(|r| r.clearance(&c.pose, d, 0.001, &h));

@@ -1030,6 +1030,11 @@ impl Scratch {
     /// and ordered pair).
     #[inline(always)]
     fn rel(&mut self, a: usize, b: usize) -> Rel {
+        // A new scratch's cache holds stamp 0, which `next_stamp` never leaves current.
+        debug_assert_ne!(
+            self.stamp, 0,
+            "a check places its frame pairs after next_stamp"
+        );
         let k = a * self.frames.len() + b;
         if self.rel_stamp[k] != self.stamp {
             self.rel_stamp[k] = self.stamp;
@@ -2213,6 +2218,8 @@ fn sphere_misses_local(p: &Primitive, l: &Vector3<f64>, radius: f64) -> bool {
 
 /// One bit per collider of bound `own` whose box (aligned with the bound's frame) meets the box
 /// `(c, e)` given in that frame.
+// Out of line, as `visit_bound_pair` and `boxes_touch`: as fast as inlined in alternating
+// criterion runs, 160 fewer instructions a check, and profiles show each one's cost.
 #[inline(never)]
 fn frame_mask(
     cm: &CollisionModel,
@@ -2236,8 +2243,8 @@ fn frame_mask(
 /// box turned into the other's frame (the six face axes of a separating-axis test of the two),
 /// each bound's colliders that reach the other bound's box (boxes in their own frame), the
 /// second bound's near colliders turned into the first's frame and their boxes tested, then the
-/// exact sphere rejections (one primitive misses the other's bounding sphere) and parry's exact
-/// test at the world poses.
+/// exact sphere rejections (one primitive misses the other's bounding sphere) and the exact test
+/// ([`boxes_touch`] for two boxes, parry at the world poses for other pairs).
 #[inline(never)]
 fn visit_bound_pair(
     cm: &CollisionModel,
@@ -2835,7 +2842,7 @@ mod tests {
         let mut s = world.scratch();
         let mut rng = ChaCha8Rng::seed_from_u64(14);
         let mut frames = vec![Iso::identity(); robot.chain().frame_count()];
-        let (mut free, mut cleared, mut blocked) = (0, 0, 0);
+        let (mut free, mut cleared, mut blocked, mut self_only) = (0, 0, 0, 0);
         let mut last_free = robot.named_pose("init").unwrap().to_vec();
         for k in 0..1_500 {
             let q = if k % 2 == 0 {
@@ -2852,6 +2859,7 @@ mod tests {
                 touching_links(&world, &frames),
                 touching_links(fine, &frames),
             );
+            let mut answers = [true; 2];
             for self_pairs in [true, false] {
                 let keep = |v: &[(usize, usize)]| -> Vec<(usize, usize)> {
                     v.iter()
@@ -2861,6 +2869,7 @@ mod tests {
                 };
                 let (first, second) = (keep(&all_first), keep(&all_second));
                 let expected = !first.iter().any(|p| second.contains(p));
+                answers[usize::from(!self_pairs)] = expected;
                 assert_eq!(
                     world.is_free_unchecked(&q, &mut s, self_pairs),
                     expected,
@@ -2876,12 +2885,17 @@ mod tests {
                     }
                 }
             }
+            self_only += usize::from(!answers[0] && answers[1]);
         }
-        eprintln!("free {free}, blocked {blocked}, cleared by the refined level {cleared}");
-        // Both answers, and states only the refined level clears, must be exercised.
+        eprintln!(
+            "free {free}, blocked {blocked} ({self_only} by self-collision alone), cleared by the \
+             refined level {cleared}"
+        );
+        // Both answers, states blocked by self-collision alone and states only the refined
+        // level clears must be exercised.
         assert!(
-            free > 600 && blocked > 150 && cleared > 50,
-            "{free} {blocked} {cleared}"
+            free > 600 && blocked > 150 && self_only > 100 && cleared > 50,
+            "{free} {blocked} {self_only} {cleared}"
         );
     }
 

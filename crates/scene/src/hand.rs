@@ -12,6 +12,8 @@ use robot::{Iso, Robot};
 #[derive(Clone)]
 pub struct Hand {
     parts: Vec<(Iso, SharedShape)>,
+    /// Each part's bounding sphere: centre in the grasp frame, radius.
+    spheres: Vec<(nalgebra::Point3<f64>, f64)>,
 }
 
 impl std::fmt::Debug for Hand {
@@ -36,8 +38,19 @@ impl Hand {
             .iter()
             .filter(|c| c.frame == frame)
             .map(|c| (inv * c.offset, c.shape.clone()))
+            .collect::<Vec<_>>();
+        let spheres = parts
+            .iter()
+            .map(|(offset, shape)| {
+                let b = shape.compute_local_bounding_sphere();
+                let c = b.center();
+                (
+                    offset * nalgebra::Point3::new(c.x.into(), c.y.into(), c.z.into()),
+                    f64::from(b.radius()) + 1e-6,
+                )
+            })
             .collect();
-        Hand { parts }
+        Hand { parts, spheres }
     }
 
     /// Number of colliders.
@@ -78,5 +91,48 @@ impl Hand {
             }
         }
         best
+    }
+
+    /// Whether [`Hand::clearance`] is at least `d`, for the same poses, answered without the
+    /// exact distance of pairs whose bounding spheres are `d` apart (the sphere gap bounds the
+    /// distance from below) and stopping at the first pair closer than `d`.
+    pub fn is_clear_by(
+        &self,
+        grasp: &Iso,
+        approach: f64,
+        step: f64,
+        others: &[PreparedObstacle],
+        d: f64,
+    ) -> bool {
+        let steps = if approach > 0.0 && step > 0.0 {
+            (approach / step).ceil() as usize
+        } else {
+            0
+        };
+        let others: Vec<(&PreparedObstacle, nalgebra::Point3<f64>, f64)> = others
+            .iter()
+            .map(|o| {
+                let (lo, hi) = (o.aabb_min, o.aabb_max);
+                let c = nalgebra::Point3::from((lo + hi) / 2.0);
+                (o, c, (hi - lo).norm() / 2.0 + 1e-6)
+            })
+            .collect();
+        for k in 0..=steps {
+            let back = approach * k as f64 / steps.max(1) as f64;
+            let at = grasp * Iso::translation(0.0, 0.0, -back);
+            for ((offset, shape), (centre, radius)) in self.parts.iter().zip(&self.spheres) {
+                let c = at * centre;
+                for (o, oc, or) in &others {
+                    if (c - oc).norm() - radius - or >= d {
+                        continue;
+                    }
+                    let pose = at * offset;
+                    if robot::collision::shape_distance(&pose, shape, &o.pose, &o.shape) < d {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
     }
 }

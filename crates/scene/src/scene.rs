@@ -207,8 +207,13 @@ impl Scene {
             ));
             let local = Iso::from_parts(Translation3::new(g.x, g.y, sc.grasp.height), rot);
             let pose = table * local;
-            let clear = hand.clearance(&pose, sc.grasp.pregrasp_distance, HAND_STEP, &others);
-            if clear >= sc.grasp.finger_clearance {
+            if hand.is_clear_by(
+                &pose,
+                sc.grasp.pregrasp_distance,
+                HAND_STEP,
+                &others,
+                sc.grasp.finger_clearance,
+            ) {
                 out.push(GraspCandidate { angle, pose });
             }
         }
