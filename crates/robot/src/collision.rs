@@ -220,6 +220,22 @@ struct TreeNode {
     children: Option<[u32; 2]>,
 }
 
+/// The smallest box holding `boxes` (each and the result: centre, half-extents; all aligned
+/// with the same axes).
+fn enclosing_box(
+    boxes: impl IntoIterator<Item = (Vector3<f64>, Vector3<f64>)>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (mut lo, mut hi) = (
+        Vector3::repeat(f64::INFINITY),
+        Vector3::repeat(f64::NEG_INFINITY),
+    );
+    for (c, e) in boxes {
+        lo = lo.inf(&(c - e));
+        hi = hi.sup(&(c + e));
+    }
+    ((lo + hi) / 2.0, (hi - lo) / 2.0)
+}
+
 /// The tree of boxes over bounds `list` (in the order [`order_by_place`] made them: halves of the
 /// list are halves of the link in space), appended to `nodes`; returns the index of its root.
 fn build_tree(
@@ -229,19 +245,14 @@ fn build_tree(
     hi: usize,
     nodes: &mut Vec<TreeNode>,
 ) -> u32 {
-    let (mut min, mut max) = (
-        Vector3::repeat(f64::INFINITY),
-        Vector3::repeat(f64::NEG_INFINITY),
-    );
-    for &b in &list[lo..hi] {
+    let (centre, half) = enclosing_box(list[lo..hi].iter().map(|&b| {
         let lb = &bounds[b as usize];
-        min = min.inf(&(lb.box_centre - lb.box_half));
-        max = max.sup(&(lb.box_centre + lb.box_half));
-    }
+        (lb.box_centre, lb.box_half)
+    }));
     let at = nodes.len();
     nodes.push(TreeNode {
-        centre: (min + max) / 2.0,
-        half: (max - min) / 2.0,
+        centre,
+        half,
         lo: lo as u32,
         hi: hi as u32,
         children: None,
@@ -367,16 +378,11 @@ impl CollisionModel {
             }
         }
         for b in &mut bounds {
-            let (mut lo, mut hi) = (
-                Vector3::repeat(f64::INFINITY),
-                Vector3::repeat(f64::NEG_INFINITY),
+            (b.box_centre, b.box_half) = enclosing_box(
+                b.colliders
+                    .clone()
+                    .map(|c| (colliders[c].offset.translation.vector, col_e[c])),
             );
-            for c in b.colliders.clone() {
-                let t = colliders[c].offset.translation.vector;
-                lo = lo.inf(&(t - col_e[c]));
-                hi = hi.sup(&(t + col_e[c]));
-            }
-            (b.box_centre, b.box_half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
             let cols = &colliders[b.colliders.clone()];
             let n = cols.len() as f64;
             let centre = cols

@@ -11,9 +11,9 @@ use robot::{Iso, Robot};
 /// The hand's colliders, posed in the grasp frame.
 #[derive(Clone)]
 pub struct Hand {
-    parts: Vec<(Iso, SharedShape)>,
-    /// Each part's bounding sphere: centre in the grasp frame, radius.
-    spheres: Vec<(nalgebra::Point3<f64>, f64)>,
+    /// Each collider's pose in the grasp frame, its shape and the radius of its bounding sphere
+    /// (centred at the pose's origin, [`robot::collision::RobotCollider::radius`]).
+    parts: Vec<(Iso, SharedShape, f64)>,
 }
 
 impl std::fmt::Debug for Hand {
@@ -37,20 +37,9 @@ impl Hand {
             .colliders()
             .iter()
             .filter(|c| c.frame == frame)
-            .map(|c| (inv * c.offset, c.shape.clone()))
-            .collect::<Vec<_>>();
-        let spheres = parts
-            .iter()
-            .map(|(offset, shape)| {
-                let b = shape.compute_local_bounding_sphere();
-                let c = b.center();
-                (
-                    offset * nalgebra::Point3::new(c.x.into(), c.y.into(), c.z.into()),
-                    f64::from(b.radius()) + 1e-6,
-                )
-            })
+            .map(|c| (inv * c.offset, c.shape.clone(), c.radius))
             .collect();
-        Hand { parts, spheres }
+        Hand { parts }
     }
 
     /// Number of colliders.
@@ -63,6 +52,19 @@ impl Hand {
         self.parts.is_empty()
     }
 
+    /// The grasp frame at `grasp` and at every `step` back along its −z up to `approach`.
+    fn poses(grasp: &Iso, approach: f64, step: f64) -> impl Iterator<Item = Iso> + '_ {
+        let steps = if approach > 0.0 && step > 0.0 {
+            (approach / step).ceil() as usize
+        } else {
+            0
+        };
+        (0..=steps).map(move |k| {
+            let back = approach * k as f64 / steps.max(1) as f64;
+            grasp * Iso::translation(0.0, 0.0, -back)
+        })
+    }
+
     /// The smallest distance (metres, 0 when touching) between the hand and `others` with its
     /// grasp frame at `grasp` and at every `step` back along the grasp frame's −z up to
     /// `approach` (the straight approach into the grasp).
@@ -73,16 +75,9 @@ impl Hand {
         step: f64,
         others: &[PreparedObstacle],
     ) -> f64 {
-        let steps = if approach > 0.0 && step > 0.0 {
-            (approach / step).ceil() as usize
-        } else {
-            0
-        };
         let mut best = f64::INFINITY;
-        for k in 0..=steps {
-            let back = approach * k as f64 / steps.max(1) as f64;
-            let at = grasp * Iso::translation(0.0, 0.0, -back);
-            for (offset, shape) in &self.parts {
+        for at in Self::poses(grasp, approach, step) {
+            for (offset, shape, _) in &self.parts {
                 for o in others {
                     let d =
                         robot::collision::shape_distance(&(at * offset), shape, &o.pose, &o.shape);
@@ -104,11 +99,7 @@ impl Hand {
         others: &[PreparedObstacle],
         d: f64,
     ) -> bool {
-        let steps = if approach > 0.0 && step > 0.0 {
-            (approach / step).ceil() as usize
-        } else {
-            0
-        };
+        // Each obstacle's sphere around its box; 1 µm each for parry's single precision.
         let others: Vec<(&PreparedObstacle, nalgebra::Point3<f64>, f64)> = others
             .iter()
             .map(|o| {
@@ -117,16 +108,14 @@ impl Hand {
                 (o, c, (hi - lo).norm() / 2.0 + 1e-6)
             })
             .collect();
-        for k in 0..=steps {
-            let back = approach * k as f64 / steps.max(1) as f64;
-            let at = grasp * Iso::translation(0.0, 0.0, -back);
-            for ((offset, shape), (centre, radius)) in self.parts.iter().zip(&self.spheres) {
-                let c = at * centre;
+        for at in Self::poses(grasp, approach, step) {
+            for (offset, shape, radius) in &self.parts {
+                let pose = at * offset;
+                let c = nalgebra::Point3::from(pose.translation.vector);
                 for (o, oc, or) in &others {
-                    if (c - oc).norm() - radius - or >= d {
+                    if (c - oc).norm() - (radius + 1e-6) - or >= d {
                         continue;
                     }
-                    let pose = at * offset;
                     if robot::collision::shape_distance(&pose, shape, &o.pose, &o.shape) < d {
                         return false;
                     }
