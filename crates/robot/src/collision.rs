@@ -9,12 +9,12 @@
 //! world is built.
 //!
 //! # Performance
-//! A check is: frame poses (one isometry product per group joint); bounding spheres of link
-//! groups and links, and world-aligned boxes of links (their frame-aligned box turned with the
-//! frame). Against the environment: for the links whose boxes reach an obstacle's, each
-//! primitive's world box (its centre and half-extents, one matrix–vector product each), box and
-//! exact sphere tests, then parry's exact test. Between two links whose spheres and world boxes
-//! meet, everything happens in the first link's frame, where its primitives' boxes are constant
+//! A check is: frame poses (one isometry product per group joint); world-aligned boxes of links
+//! (their frame-aligned box turned with the frame) and of link groups (the union of their links'
+//! boxes). Against the environment: for the groups and then the links whose boxes reach an
+//! obstacle's, each primitive's world box (its centre and half-extents, one matrix–vector
+//! product each), box and exact sphere tests, then parry's exact test. Between two links whose
+//! groups' and own world boxes meet, everything happens in the first link's frame, where its primitives' boxes are constant
 //! (`visit_bound_pair`): the pose of the second frame in the first (once per frame pair and
 //! check), each link's box turned into the other's frame (the six face axes of a
 //! separating-axis test of the two), the primitives of each link that reach the other link's
@@ -95,12 +95,10 @@ struct LinkBound {
 }
 
 /// Links of one frame that hang off the frame's base link through the same child (the right arm,
-/// the head, one finger...), bounded by one sphere: the broad phase tests groups before links.
+/// the head, one finger...): the broad phase tests groups' boxes before links'.
 #[derive(Clone, Debug)]
 struct LinkGroup {
     frame: usize,
-    centre: Point3<f64>,
-    radius: f64,
 }
 
 /// A pair of groups and the range of `link_pairs` between their links.
@@ -108,8 +106,6 @@ struct LinkGroup {
 struct GroupPair {
     a: u32,
     b: u32,
-    /// The sum of the two groups' radii.
-    reach: f64,
     link_pairs: std::ops::Range<usize>,
 }
 
@@ -157,8 +153,6 @@ fn order_by_place(cols: &mut [RobotCollider], size: usize) {
 struct LinkPair {
     a: u32,
     b: u32,
-    /// The sum of the two bounds' radii.
-    reach: f64,
     /// For the `k`-th collider of link `a`: bit `m` set when it is tested against the `m`-th
     /// collider of link `b`.
     enabled: Vec<ColliderMask>,
@@ -481,7 +475,6 @@ impl CollisionModel {
                     link_pairs.push(LinkPair {
                         a: ia as u32,
                         b: ib as u32,
-                        reach: ba.radius + bb.radius,
                         enabled,
                     });
                 }
@@ -518,33 +511,7 @@ impl CollisionModel {
             });
             group_of_bound.push(g);
         }
-        let mut groups: Vec<LinkGroup> = keys
-            .iter()
-            .enumerate()
-            .map(|(g, &(frame, _))| {
-                let members: Vec<&LinkBound> = bounds
-                    .iter()
-                    .zip(&group_of_bound)
-                    .filter(|(_, gg)| **gg == g)
-                    .map(|(b, _)| b)
-                    .collect();
-                let centre = members
-                    .iter()
-                    .map(|b| b.centre.coords)
-                    .sum::<Vector3<f64>>()
-                    / members.len() as f64;
-                let radius = members
-                    .iter()
-                    .map(|b| (b.centre.coords - centre).norm() + b.radius)
-                    .fold(0.0, f64::max);
-                LinkGroup {
-                    frame,
-                    centre: Point3::from(centre),
-                    radius,
-                }
-            })
-            .collect();
-        groups.shrink_to_fit();
+        let groups: Vec<LinkGroup> = keys.iter().map(|&(frame, _)| LinkGroup { frame }).collect();
         let group_bounds: Vec<Vec<u32>> = (0..groups.len())
             .map(|g| {
                 (0..bounds.len())
@@ -566,7 +533,6 @@ impl CollisionModel {
                 _ => group_pairs.push(GroupPair {
                     a: ga as u32,
                     b: gb as u32,
-                    reach: groups[ga].radius + groups[gb].radius,
                     link_pairs: i..i + 1,
                 }),
             }
@@ -671,9 +637,6 @@ impl CollisionModel {
         }
         for (r, o) in self.reach.iter_mut().zip(&other.reach) {
             *r = r.max(*o);
-        }
-        for lp in &mut self.link_pairs {
-            lp.reach = self.bounds[lp.a as usize].radius + self.bounds[lp.b as usize].radius;
         }
         Ok(())
     }
@@ -962,10 +925,8 @@ pub struct Scratch {
     frames: Vec<Iso>,
     /// The rotation of each frame as a matrix.
     rot: Vec<nalgebra::Matrix3<f64>>,
-    /// World centre of each link's bounding sphere.
-    centres: Vec<Point3<f64>>,
-    /// World centre of each link group's bounding sphere.
-    group_centres: Vec<Point3<f64>>,
+    /// Each link group's world-aligned box (min, max corners): the union of its links' boxes.
+    group_boxes: Vec<(Vector3<f64>, Vector3<f64>)>,
     /// World centre of each collider's bounding sphere, valid when its link's stamp is current.
     collider_centres: Vec<Point3<f64>>,
     /// World half-extents of each collider's world-aligned bounding box (about its centre),
@@ -1262,8 +1223,7 @@ impl CollisionWorld {
         Scratch {
             frames: vec![Iso::identity(); self.robot.chain().frame_count()],
             rot: vec![nalgebra::Matrix3::identity(); self.robot.chain().frame_count()],
-            centres: vec![Point3::origin(); cm.bounds.len()],
-            group_centres: vec![Point3::origin(); cm.groups.len()],
+            group_boxes: vec![(Vector3::zeros(), Vector3::zeros()); cm.groups.len()],
             collider_centres: vec![Point3::origin(); cm.colliders.len()],
             collider_extents: vec![Vector3::zeros(); cm.colliders.len()],
             link_boxes: vec![(Vector3::zeros(), Vector3::zeros()); cm.bounds.len()],
@@ -1570,7 +1530,6 @@ impl CollisionWorld {
         }
         for (b, lb) in cm.bounds.iter().enumerate() {
             let (rot, t) = (s.rot[lb.frame], s.frames[lb.frame].translation.vector);
-            s.centres[b] = rot * lb.centre + t;
             // The link's frame-aligned box, turned: a little looser than the union of its
             // colliders' world boxes, at the cost of one transform.
             s.link_boxes[b] = (rot * lb.box_centre + t, rot.abs() * lb.box_half);
@@ -1578,18 +1537,21 @@ impl CollisionWorld {
         // Collider centres and frame pairs are placed at most once per check.
         s.next_stamp();
         // Environment first: it is the common cause of an invalid state while planning.
-        for (g, lg) in cm.groups.iter().enumerate() {
-            s.group_centres[g] =
-                s.rot[lg.frame] * lg.centre + s.frames[lg.frame].translation.vector;
-        }
-        // Bit g set: group g reaches the bounding box of the whole scene.
+        // Bit g set: group g's box meets the bounding box of the whole scene.
         let mut near_scene = 0u64;
-        for (g, lg) in cm.groups.iter().enumerate() {
-            if sphere_box_sq_distance(&s.group_centres[g].coords, &self.scene_min, &self.scene_max)
-                <= lg.radius * lg.radius
-            {
-                near_scene |= 1 << g;
+        for (g, members) in cm.group_bounds.iter().enumerate() {
+            let (mut lo, mut hi) = (
+                Vector3::repeat(f64::INFINITY),
+                Vector3::repeat(f64::NEG_INFINITY),
+            );
+            for &b in members {
+                let (c, e) = &s.link_boxes[b as usize];
+                lo = lo.inf(&(c - e));
+                hi = hi.sup(&(c + e));
             }
+            s.group_boxes[g] = (lo, hi);
+            near_scene |=
+                u64::from(corners_overlap(&lo, &hi, &self.scene_min, &self.scene_max)) << g;
         }
         for (g, oi, members) in &self.env_pairs {
             let (g, oi) = (*g as usize, *oi as usize);
@@ -1597,10 +1559,8 @@ impl CollisionWorld {
                 continue;
             }
             let o = &self.obstacles[oi];
-            let gr = cm.groups[g].radius;
-            if sphere_box_sq_distance(&s.group_centres[g].coords, &o.aabb_min, &o.aabb_max)
-                > gr * gr
-            {
+            let (lo, hi) = &s.group_boxes[g];
+            if !corners_overlap(lo, hi, &o.aabb_min, &o.aabb_max) {
                 continue;
             }
             for &b in members {
@@ -1611,9 +1571,13 @@ impl CollisionWorld {
                     (o.aabb_max - o.aabb_min) / 2.0,
                 );
                 let (lc, le) = &s.link_boxes[b];
-                if sphere_box_sq_distance(&s.centres[b].coords, &o.aabb_min, &o.aabb_max)
-                    > lb.radius * lb.radius
-                    || !boxes_overlap(lc, le, &oc, &oe)
+                if !boxes_overlap(lc, le, &oc, &oe)
+                    || sphere_box_sq_distance(
+                        &(s.rot[lb.frame] * lb.centre + s.frames[lb.frame].translation.vector)
+                            .coords,
+                        &o.aabb_min,
+                        &o.aabb_max,
+                    ) > lb.radius * lb.radius
                 {
                     continue;
                 }
@@ -1643,18 +1607,13 @@ impl CollisionWorld {
             return;
         }
         for gp in &cm.group_pairs {
-            let r = gp.reach;
-            if (s.group_centres[gp.a as usize] - s.group_centres[gp.b as usize]).norm_squared()
-                > r * r
-            {
+            let ((la, ha), (lb, hb)) =
+                (&s.group_boxes[gp.a as usize], &s.group_boxes[gp.b as usize]);
+            if !corners_overlap(la, ha, lb, hb) {
                 continue;
             }
             for lp in &cm.link_pairs[gp.link_pairs.clone()] {
                 let (ia, ib) = (lp.a as usize, lp.b as usize);
-                let r = lp.reach;
-                if (s.centres[ia] - s.centres[ib]).norm_squared() > r * r {
-                    continue;
-                }
                 // World-aligned boxes (tighter than spheres for the thin boxes a tight fit is
                 // made of), then the pair in the first bound's frame.
                 let (ca, ea) = s.link_boxes[ia];
@@ -2429,6 +2388,23 @@ fn boxes_overlap(
     ((ca.x - cb.x).abs() <= ea.x + eb.x)
         & ((ca.y - cb.y).abs() <= ea.y + eb.y)
         & ((ca.z - cb.z).abs() <= ea.z + eb.z)
+}
+
+/// Whether two world-aligned boxes given by their corners (min, max) overlap (touching
+/// counts), without branches.
+#[inline(always)]
+fn corners_overlap(
+    la: &Vector3<f64>,
+    ha: &Vector3<f64>,
+    lb: &Vector3<f64>,
+    hb: &Vector3<f64>,
+) -> bool {
+    (la.x <= hb.x)
+        & (lb.x <= ha.x)
+        & (la.y <= hb.y)
+        & (lb.y <= ha.y)
+        & (la.z <= hb.z)
+        & (lb.z <= ha.z)
 }
 
 #[inline]
