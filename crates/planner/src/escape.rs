@@ -262,6 +262,96 @@ pub fn exit_margin(
     (None, tried)
 }
 
+/// A way out of the transit margin for `q` (as [`exit_margin`]'s) when no straight one is free:
+/// a tree grown from `q` in `approach` (each edge a straight joint motion free there at
+/// `resolution`, at most [`EXIT_SEARCH_STEP`] radians on any joint, towards samples drawn in the
+/// joint-space box of half-width [`EXIT_SEARCH_RADIUS`] about `q`, seeded with `seed`) until a
+/// node is free in `transit`, for at most [`EXIT_SEARCH_ITERATIONS`] samples. Returns the path
+/// from `q` (excluded) to that node (included) and the states checked; `None` when the budget or
+/// `deadline` runs out first.
+pub fn exit_search(
+    transit: &CollisionWorld,
+    approach: &CollisionWorld,
+    q: &[f64],
+    resolution: f64,
+    seed: u64,
+    deadline: Instant,
+) -> (Option<Vec<Vec<f64>>>, usize) {
+    let limits = &transit.robot().group().limits;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut ts, mut as_) = (transit.scratch(), approach.scratch());
+    let mut nodes: Vec<(Vec<f64>, usize)> = vec![(q.to_vec(), usize::MAX)];
+    let mut checked = 0;
+    for _ in 0..EXIT_SEARCH_ITERATIONS {
+        if Instant::now() >= deadline {
+            break;
+        }
+        let sample: Vec<f64> = q
+            .iter()
+            .zip(limits)
+            .map(|(v, l)| {
+                (v + rng.random_range(-EXIT_SEARCH_RADIUS..=EXIT_SEARCH_RADIUS))
+                    .clamp(l.lower, l.upper)
+            })
+            .collect();
+        let dist = |a: &[f64]| -> f64 {
+            a.iter()
+                .zip(&sample)
+                .map(|(x, y)| (x - y).powi(2))
+                .sum::<f64>()
+        };
+        let Some((near, _)) = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, (n, _))| (i, dist(n)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            break;
+        };
+        let from = nodes[near].0.clone();
+        let largest = from
+            .iter()
+            .zip(&sample)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let t = if largest > EXIT_SEARCH_STEP {
+            EXIT_SEARCH_STEP / largest
+        } else {
+            1.0
+        };
+        let to: Vec<f64> = from
+            .iter()
+            .zip(&sample)
+            .map(|(a, b)| a + t * (b - a))
+            .collect();
+        let m = approach.check_motion_unchecked(&from, &to, resolution, &mut as_);
+        checked += m.states_checked;
+        if !m.valid {
+            continue;
+        }
+        nodes.push((to, near));
+        checked += 1;
+        if transit.is_valid_unchecked(&nodes[nodes.len() - 1].0, &mut ts) {
+            let mut path = Vec::new();
+            let mut i = nodes.len() - 1;
+            while i != 0 {
+                path.push(nodes[i].0.clone());
+                i = nodes[i].1;
+            }
+            path.reverse();
+            return (Some(path), checked);
+        }
+    }
+    (None, checked)
+}
+
+/// Samples of [`exit_search`]'s tree.
+pub const EXIT_SEARCH_ITERATIONS: usize = 200;
+/// Largest joint change (radians) of one edge of [`exit_search`]'s tree.
+pub const EXIT_SEARCH_STEP: f64 = 0.05;
+/// Half-width (radians) of the joint-space box [`exit_search`] samples in.
+pub const EXIT_SEARCH_RADIUS: f64 = 0.4;
+
 /// Smallest clearance (metres) escaped in a grown world; below, the sampled rule applies.
 const MIN_GROWN_CLEARANCE: f64 = 1e-4;
 
@@ -308,4 +398,92 @@ fn leaves_monotonically(
         least.retain(|pair, _| now.contains_key(pair));
     }
     Ok(least.is_empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use robot::{Obstacle, Pose, SolidPrimitive, SolidPrimitiveType};
+
+    fn hiro() -> Arc<Robot> {
+        let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
+        Arc::new(Robot::hiro(assets).unwrap())
+    }
+
+    /// A 2 cm sphere beside the hand at `q` (along the root's +y from the wrist link's origin),
+    /// its surface `gap` metres from the robot.
+    fn sphere_beside(robot: &Arc<Robot>, q: &[f64], gap: f64) -> Environment {
+        let link = robot.model().link_id("LARM_JOINT5_Link").unwrap();
+        let c = robot.fk(q).unwrap()[link].translation.vector;
+        let at = |y: f64| Environment {
+            obstacles: vec![Obstacle {
+                name: "sphere".into(),
+                shape: SolidPrimitive {
+                    kind: SolidPrimitiveType::Sphere,
+                    dimensions: vec![0.02],
+                },
+                pose: Pose {
+                    position: [c.x, y, c.z],
+                    orientation: [0.0, 0.0, 0.0, 1.0],
+                },
+            }],
+        };
+        let distance = |y: f64| {
+            let w = CollisionWorld::new(robot.clone(), &at(y)).unwrap();
+            if w.is_valid(q).unwrap() {
+                w.obstacle_distance(q).unwrap().distance
+            } else {
+                -1.0
+            }
+        };
+        let (mut lo, mut hi) = (c.y, c.y + 0.3);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if distance(mid) < gap {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        assert!((distance(hi) - gap).abs() < 1e-4, "{}", distance(hi));
+        at(hi)
+    }
+
+    #[test]
+    fn an_exit_search_leaves_the_margin_through_motions_free_in_the_approach_world() {
+        let robot = hiro();
+        let q = robot.named_pose("home").unwrap().to_vec();
+        let env = sphere_beside(&robot, &q, 0.003);
+        let transit = CollisionWorld::with_margin(robot.clone(), &env, 0.005, |_| true).unwrap();
+        let approach = CollisionWorld::with_margin(robot.clone(), &env, 0.0005, |_| true).unwrap();
+        assert!(!transit.is_valid(&q).unwrap(), "inside the transit margin");
+        assert!(approach.is_valid(&q).unwrap());
+        let far = Instant::now() + std::time::Duration::from_secs(60);
+        let (path, checked) = exit_search(&transit, &approach, &q, 0.001, 3, far);
+        let path = path.expect("an exit");
+        assert!(checked > 0);
+        let mut from = q.clone();
+        for p in &path {
+            let largest = p
+                .iter()
+                .zip(&from)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(largest <= EXIT_SEARCH_STEP + 1e-12);
+            assert!(approach.check_motion_with(&from, p, 0.001).unwrap().valid);
+            from = p.clone();
+        }
+        assert!(transit.is_valid(path.last().unwrap()).unwrap());
+        for p in &path[..path.len() - 1] {
+            assert!(!transit.is_valid(p).unwrap(), "the first free node ends it");
+        }
+        // Seeded: the same search finds the same exit.
+        assert_eq!(
+            exit_search(&transit, &approach, &q, 0.001, 3, far).0,
+            Some(path)
+        );
+        // Past the deadline nothing is searched.
+        let (none, n) = exit_search(&transit, &approach, &q, 0.001, 3, Instant::now());
+        assert_eq!((none, n), (None, 0));
+    }
 }

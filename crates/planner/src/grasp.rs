@@ -126,16 +126,57 @@ const LIFT_STEP: f64 = 0.01;
 /// Iterations of each step's IK along an approach (seeded with the previous step).
 const APPROACH_IK_ITERATIONS: usize = 200;
 
+/// Drifts (radians of self-motion per approach step, each tried both ways) of the walks that
+/// use a redundant arm's self-motion when the plain walk back along the approach is blocked
+/// ([`GraspPlanner::approach_path`]).
+const APPROACH_DRIFTS: [f64; 2] = [0.02, 0.05];
+
+/// Margin (metres) kept from the obstacles other than the goal object by a walk that drifts
+/// along the self-motion ([`GraspPlanner::drift_world`]).
+const DRIFT_MARGIN: f64 = 0.002;
+
+/// The unit self-motion of a redundant arm at `q`: the null vector of the grasp frame's
+/// Jacobian (the eigenvector of `JᵀJ` of the smallest eigenvalue), signed to agree with `prev`
+/// when given (else with the first joint's positive direction, then the next nonzero one);
+/// `None` for an arm without redundancy or when the Jacobian fails.
+fn self_motion(
+    robot: &Robot,
+    q: &[f64],
+    prev: Option<&nalgebra::DVector<f64>>,
+) -> Option<nalgebra::DVector<f64>> {
+    let j = robot.jacobian(q).ok()?;
+    if j.ncols() <= 6 {
+        return None;
+    }
+    let jtj = j.transpose() * &j;
+    let eig = nalgebra::SymmetricEigen::new(jtj);
+    let (i, _) = eig
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))?;
+    let mut n: nalgebra::DVector<f64> = eig.eigenvectors.column(i).into_owned();
+    let reference = match prev {
+        Some(p) => n.dot(p),
+        None => n.iter().copied().find(|v| v.abs() > 1e-9).unwrap_or(1.0),
+    };
+    if reference < 0.0 {
+        n = -n;
+    }
+    let norm = n.norm();
+    (norm > 1e-12 && norm.is_finite()).then(|| n / norm)
+}
+
 /// An IK solution with a checked approach, waiting for its transit.
 struct Ready {
     /// The grasp pose reached.
     reached: Iso,
-    /// Transit end (the exit, when `exited`), pre-grasp, …, grasp.
+    /// Transit end (the exit's last state, when `exit > 0`), …, pre-grasp, …, grasp.
     approach: Vec<Vec<f64>>,
     /// The approach's length (metres).
     distance: f64,
-    /// An exit out of the transit margin precedes the pre-grasp configuration.
-    exited: bool,
+    /// How many exit states out of the transit margin precede the pre-grasp configuration.
+    exit: usize,
 }
 
 /// Why a grasp target got no trajectory.
@@ -221,6 +262,9 @@ pub struct GraspStats {
     /// An approach tried ended inside the transit margin and got a straight exit out of it (the
     /// hand moved on, else [`crate::escape::exit_margin`]'s sampled one).
     pub margin_exit: bool,
+    /// An approach tried was walked with the arm's self-motion (the plain walk back was blocked
+    /// sooner; [`GraspPlanner::approach_path`]).
+    pub approach_drift: bool,
     /// Transit searches run (each towards one goal or several at once).
     pub searches: usize,
     /// The last transit search ran out of samples or time.
@@ -290,6 +334,10 @@ pub struct GraspPlanner {
     approach: CollisionWorld,
     /// The robot alone: the self-collision re-check.
     alone: CollisionWorld,
+    /// The environment, for [`GraspPlanner::drift_world`].
+    env: Environment,
+    /// Built when first needed: see [`GraspPlanner::drift_world`].
+    drift: std::sync::OnceLock<Option<CollisionWorld>>,
     start: Vec<f64>,
     opts: GraspOptions,
 }
@@ -356,6 +404,8 @@ impl GraspPlanner {
             transit,
             approach,
             alone,
+            env: env.clone(),
+            drift: std::sync::OnceLock::new(),
             start: start.to_vec(),
             opts,
         })
@@ -688,11 +738,11 @@ impl GraspPlanner {
         let approach = self.approach_path(&reached, joints, approach_spec, t0 + timeout, stats);
         stats.approach_time += ta.elapsed();
         Ok(match approach {
-            Ok((approach, distance, exited)) => Ok(Ready {
+            Ok((approach, distance, exit)) => Ok(Ready {
                 reached,
                 approach,
                 distance,
-                exited,
+                exit,
             }),
             Err(reason) => Err(GraspFailure::Approach(reason)),
         })
@@ -787,8 +837,8 @@ impl GraspPlanner {
         let approach_len = length(&r.approach);
         stats.length_before = length(&planned.path) + approach_len;
         stats.length_after = length(&short.path) + approach_len;
-        let pregrasp_index = short.path.len() - 1 + usize::from(r.exited);
-        let pregrasp = r.approach[usize::from(r.exited)].clone();
+        let pregrasp_index = short.path.len() - 1 + r.exit;
+        let pregrasp = r.approach[r.exit].clone();
         let mut path = short.path;
         path.extend(r.approach.into_iter().skip(1));
         let (free, checks) = self.self_collision_free(&path);
@@ -918,8 +968,15 @@ impl GraspPlanner {
     /// The approach from the pre-grasp configuration to `grasp` (both included), checked, and its
     /// length: the hand moves along `approach.direction` (grasp frame) into `target`, by the
     /// desired distance or, when that is blocked, by the longest whole number of approach steps
-    /// down to the minimum that is free; `true` when an exit out of the transit margin precedes
-    /// the pre-grasp configuration (see [`crate::escape::exit_margin`]).
+    /// down to the minimum that is free; with the number of exit states out of the transit
+    /// margin that precede the pre-grasp configuration (see [`crate::escape::exit_margin`] and
+    /// [`crate::escape::exit_search`]).
+    ///
+    /// With a minimum shorter than the desired distance, a walk blocked before the whole
+    /// distance (by a collision or by IK losing the line) is walked again using the arm's
+    /// redundancy: each step drifts along the self-motion of the previous configuration (the
+    /// Jacobian's null space, which leaves the hand where it is), both ways at
+    /// [`APPROACH_DRIFTS`]; the walk free for longest is kept (the plain one on ties).
     fn approach_path(
         &self,
         target: &Iso,
@@ -927,31 +984,116 @@ impl GraspPlanner {
         approach: &Approach,
         deadline: Instant,
         stats: &mut GraspStats,
-    ) -> Result<(Vec<Vec<f64>>, f64, bool), String> {
-        let robot = &*self.robot;
-        let opts = &self.opts;
+    ) -> Result<(Vec<Vec<f64>>, f64, usize), String> {
         let d = approach.desired_distance;
-        let steps = (d / opts.approach_step).ceil().max(1.0) as usize;
+        let steps = (d / self.opts.approach_step).ceil().max(1.0) as usize;
         let back = -approach.direction;
         let along =
             |k: usize| -> Iso { target * Translation3::from(back * (d * k as f64 / steps as f64)) };
+        let length = |n: usize| d * n as f64 / steps as f64;
         // The fewest steps the approach may be cut to (at least the minimum distance).
         let min_steps = ((approach.min_distance / d * steps as f64) - 1e-9)
             .ceil()
             .clamp(1.0, steps as f64) as usize;
-        // Walk back from the grasp, each IK seeded with the previous configuration, as far as
-        // the desired distance or until IK loses the line.
+        let (mut chain, mut failure) = self.walk_back(grasp, steps, &along, None)?;
+        let mut walked = chain.len() - 1;
+        // With a shorter minimum: how far out from the grasp the step-by-step chain is free, so
+        // that blocked lengths are not simplified and checked one by one. (Conservative: a
+        // simplified path past the chain's first colliding step is not tried even where its
+        // joint interpolation would have been free.)
+        if min_steps < walked
+            && let Some((k, why)) = self.first_collision(&chain, stats)
+        {
+            walked = k;
+            failure = Some(format!(
+                "the approach collides {:.3} m back ({why})",
+                length(k)
+            ));
+        }
+        if min_steps < steps && walked < steps && self.robot.dof() > 6 {
+            for drift in APPROACH_DRIFTS.iter().flat_map(|a| [*a, -*a]) {
+                if Instant::now() >= deadline {
+                    break;
+                }
+                let (c, _) = self.walk_back(grasp, steps, &along, Some(drift))?;
+                let free = match self.first_collision(&c, stats) {
+                    Some((k, _)) => k,
+                    None => c.len() - 1,
+                };
+                let free = free.min(self.drift_clear(&c[..=free], stats));
+                if free > walked {
+                    stats.approach_drift = true;
+                    chain = c;
+                    walked = free;
+                    if walked == steps {
+                        break;
+                    }
+                }
+            }
+        }
+        let failure = failure.unwrap_or_default();
+        // The longest free approach first.
+        let mut tried: Vec<(usize, String)> = Vec::new();
+        for n in (min_steps..=walked).rev() {
+            if Instant::now() >= deadline {
+                return Err("the deadline passed while shortening the approach".into());
+            }
+            match self.approach_prefix(&chain[..=n], &along(n), target, deadline, stats) {
+                Ok((path, exit)) => return Ok((path, length(n), exit)),
+                Err(e) => tried.push((n, e)),
+            }
+        }
+        // What stopped the walk, and what stopped the longest and the shortest length tried.
+        let mut why: Vec<String> = Vec::new();
+        if !failure.is_empty() {
+            why.push(failure);
+        }
+        let ends = match tried.as_slice() {
+            [] => vec![],
+            [one] => vec![one],
+            [first, .., last] => vec![first, last],
+        };
+        why.extend(
+            ends.into_iter()
+                .map(|(n, e)| format!("at {:.3} m: {e}", length(*n))),
+        );
+        Err(why.join("; "))
+    }
+
+    /// Walks back from `grasp` through the poses `along(1..=steps)`, each IK seeded with the
+    /// previous configuration — moved by `drift` radians along its self-motion when given (the
+    /// unit null vector of the grasp frame's Jacobian, its sign kept from step to step) — until
+    /// the last step or until IK loses the line (the reason returned with the chain).
+    fn walk_back(
+        &self,
+        grasp: &[f64],
+        steps: usize,
+        along: &dyn Fn(usize) -> Iso,
+        drift: Option<f64>,
+    ) -> Result<(Vec<Vec<f64>>, Option<String>), String> {
+        let robot = &*self.robot;
+        let opts = &self.opts;
         let mut chain = vec![grasp.to_vec()];
-        let mut failure = None;
+        let mut sign: Option<nalgebra::DVector<f64>> = None;
         for k in 1..=steps {
             let prev = chain[k - 1].clone();
+            let mut seed = prev.clone();
+            if let Some(a) = drift {
+                let Some(n) = self_motion(robot, &prev, sign.as_ref()) else {
+                    return Ok((chain, Some("no self-motion to drift along".into())));
+                };
+                for ((s, v), l) in seed.iter_mut().zip(n.iter()).zip(&robot.group().limits) {
+                    *s = (*s + a * v).clamp(l.lower, l.upper);
+                }
+                sign = Some(n);
+            }
             // Seeded with the previous step, a few more iterations than a search from afar
             // (near a wrist singularity the strict tolerances converge slowly).
             let ik = IkOptions {
                 max_solutions: 1,
                 attempts: 1,
                 iterations: opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
-                initial: Some(prev.clone()),
+                initial: Some(seed),
                 ..opts.ik.clone()
             };
             let Some(sol) = solve(robot, &along(k), &ik, None)
@@ -959,11 +1101,14 @@ impl GraspPlanner {
                 .into_iter()
                 .next()
             else {
-                failure = Some(format!(
-                    "ik lost the approach line {:.3} m back",
-                    d * k as f64 / steps as f64
+                let back = along(0).translation.vector - along(k).translation.vector;
+                return Ok((
+                    chain,
+                    Some(format!(
+                        "ik lost the approach line {:.3} m back",
+                        back.norm()
+                    )),
                 ));
-                break;
             };
             // One branch: a small Cartesian step is a small joint step.
             let jump = sol
@@ -973,52 +1118,101 @@ impl GraspPlanner {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
             if jump > 0.2 {
-                failure = Some(format!("ik jumps {jump:.3} rad along the approach"));
-                break;
+                return Ok((
+                    chain,
+                    Some(format!("ik jumps {jump:.3} rad along the approach")),
+                ));
             }
             chain.push(sol.joints);
         }
-        let mut walked = chain.len() - 1;
-        let mut failure = failure.unwrap_or_default();
-        // With a shorter minimum: how far out from the grasp the step-by-step chain is free, so
-        // that blocked lengths are not simplified and checked one by one. (Conservative: a
-        // simplified path past the chain's first colliding step is not tried even where its
-        // joint interpolation would have been free.)
-        if min_steps < walked {
-            let mut s = self.approach.scratch();
-            for k in 0..walked {
-                let m = self.approach.check_motion_unchecked(
-                    &chain[k],
-                    &chain[k + 1],
-                    opts.approach_resolution,
-                    &mut s,
-                );
-                stats.collision_checks += m.states_checked;
-                stats.approach_checks += m.states_checked;
-                if !m.valid {
-                    failure = "the approach collides".into();
-                    walked = k;
-                    break;
-                }
+        Ok((chain, None))
+    }
+
+    /// The obstacles other than the goal object grown by [`DRIFT_MARGIN`] (the goal object exact):
+    /// a walk that drifts along the self-motion moves the whole arm, so its links other than the
+    /// hand keep more than the approach's margin from the other obstacles (the approach world
+    /// checks the goal object). `None` if the world cannot be built (never for a valid
+    /// environment: the planner's own worlds were built from it).
+    fn drift_world(&self) -> Option<&CollisionWorld> {
+        self.drift
+            .get_or_init(|| {
+                let prefixes = &self.opts.grasped_prefixes;
+                CollisionWorld::with_margin(self.robot.clone(), &self.env, DRIFT_MARGIN, |name| {
+                    !prefixes.iter().any(|p| name.starts_with(p))
+                })
+                .ok()
+            })
+            .as_ref()
+    }
+
+    /// How many steps of `chain` from its start are free in [`GraspPlanner::drift_world`]
+    /// (the environment only, at the approach's resolution): `chain.len() - 1` when all are.
+    fn drift_clear(&self, chain: &[Vec<f64>], stats: &mut GraspStats) -> usize {
+        let Some(w) = self.drift_world() else {
+            return 0;
+        };
+        let mut s = w.scratch();
+        for (k, m) in chain.windows(2).enumerate() {
+            let c = w.check_motion_environment_unchecked(
+                &m[0],
+                &m[1],
+                self.opts.approach_resolution,
+                &mut s,
+            );
+            stats.collision_checks += c.states_checked;
+            stats.approach_checks += c.states_checked;
+            if !c.valid {
+                return k;
             }
         }
-        // The longest free approach first.
-        for n in (min_steps..=walked).rev() {
-            if Instant::now() >= deadline {
-                return Err("the deadline passed while shortening the approach".into());
-            }
-            match self.approach_prefix(&chain[..=n], &along(n), target, deadline, stats) {
-                Ok((path, exited)) => return Ok((path, d * n as f64 / steps as f64, exited)),
-                Err(e) => failure = e,
+        chain.len() - 1
+    }
+
+    /// The first step `k` of `chain` whose motion to step `k + 1` collides in the approach
+    /// world, with the pairs touching there; `None` when every motion is free.
+    fn first_collision(
+        &self,
+        chain: &[Vec<f64>],
+        stats: &mut GraspStats,
+    ) -> Option<(usize, String)> {
+        let mut s = self.approach.scratch();
+        for (k, w) in chain.windows(2).enumerate() {
+            let m = self.approach.check_motion_unchecked(
+                &w[0],
+                &w[1],
+                self.opts.approach_resolution,
+                &mut s,
+            );
+            stats.collision_checks += m.states_checked;
+            stats.approach_checks += m.states_checked;
+            if !m.valid {
+                let t = m.invalid_at.unwrap_or(1.0);
+                let q: Vec<f64> = w[0]
+                    .iter()
+                    .zip(&w[1])
+                    .map(|(a, b)| a + t * (b - a))
+                    .collect();
+                let pairs = self
+                    .approach
+                    .contacts(&q)
+                    .map(|c| {
+                        c.iter()
+                            .map(|c| format!("{}–{}", c.a, c.b))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                    .unwrap_or_default();
+                return Some((k, pairs));
             }
         }
-        Err(failure)
+        None
     }
 
     /// The approach along `chain` (grasp first, one configuration per approach step, the last
     /// at `pre`): as few of its configurations as the line tolerance allows, pre-grasp first,
     /// every segment checked, the pre-grasp configuration checked in the transit world — inside
-    /// its margin, an exit state out of it goes first (`true` with the path).
+    /// its margin, an exit out of it goes first (returned with the path: how many states it
+    /// adds before the pre-grasp configuration).
     fn approach_prefix(
         &self,
         chain: &[Vec<f64>],
@@ -1026,7 +1220,7 @@ impl GraspPlanner {
         target: &Iso,
         deadline: Instant,
         stats: &mut GraspStats,
-    ) -> Result<(Vec<Vec<f64>>, bool), String> {
+    ) -> Result<(Vec<Vec<f64>>, usize), String> {
         let opts = &self.opts;
         let chain: Vec<&Vec<f64>> = chain.iter().rev().collect(); // pre-grasp first
         let steps = chain.len() - 1;
@@ -1076,7 +1270,9 @@ impl GraspPlanner {
         // checked like the approach goes first, and the transit ends there.
         stats.collision_checks += 1;
         if !self.transit.is_valid_unchecked(&path[0], &mut s) {
-            let mut exit = self.directed_exit(&path[0], pre, target, deadline, stats);
+            let mut exit = self
+                .directed_exit(&path[0], pre, target, deadline, stats)
+                .map(|e| vec![e]);
             if exit.is_none() {
                 let (random, tried) = crate::escape::exit_margin(
                     &self.transit,
@@ -1088,20 +1284,47 @@ impl GraspPlanner {
                 );
                 stats.collision_checks += tried;
                 stats.approach_checks += tried;
-                exit = random;
+                exit = random.map(|e| vec![e]);
+            }
+            if exit.is_none() {
+                // No straight exit: a short search in the approach world, out of the margin.
+                let (found, tried) = crate::escape::exit_search(
+                    &self.transit,
+                    &self.approach,
+                    &path[0],
+                    opts.approach_resolution,
+                    crate::EscapeOptions::default().seed,
+                    deadline,
+                );
+                stats.collision_checks += tried;
+                stats.approach_checks += tried;
+                exit = found;
             }
             let Some(exit) = exit else {
+                let near = self
+                    .transit
+                    .contacts(&path[0])
+                    .map(|c| {
+                        c.iter()
+                            .map(|c| format!("{}–{}", c.a, c.b))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                    .unwrap_or_default();
                 return Err(format!(
-                    "the pre-grasp configuration is within {} m of an obstacle and no straight \
+                    "the pre-grasp configuration is within {} m of an obstacle ({near}) and no \
                      exit out of that margin is free",
                     opts.plan.resolution / 2.0
                 ));
             };
             stats.margin_exit = true;
-            path.insert(0, exit);
-            return Ok((path, true));
+            let n = exit.len();
+            // Transit end first: the exit's states from the farthest to the pre-grasp's next.
+            let mut out: Vec<Vec<f64>> = exit.into_iter().rev().collect();
+            out.extend(path);
+            return Ok((out, n));
         }
-        Ok((path, false))
+        Ok((path, 0))
     }
 
     /// `[q, l1, l2, …]`: the hand lifted from `q` straight up (the root frame's +z, orientation
@@ -1238,5 +1461,46 @@ impl GraspPlanner {
             off <= self.opts.approach_tolerance
                 && pose.rotation.angle_to(&target.rotation) <= self.opts.approach_angle_tolerance
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn hiro() -> Arc<Robot> {
+        let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
+        Arc::new(Robot::hiro(assets).unwrap())
+    }
+
+    #[test]
+    fn the_self_motion_leaves_the_hand_where_it_is_and_keeps_its_sign() {
+        let robot = hiro();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..200 {
+            let q = robot.random_configuration(&mut rng);
+            let Some(n) = self_motion(&robot, &q, None) else {
+                panic!("a 7-joint group has a self-motion at {q:?}");
+            };
+            assert!((n.norm() - 1.0).abs() < 1e-9);
+            // The hand's velocity along it is (numerically) zero, against the Jacobian's scale.
+            let j = robot.jacobian(&q).unwrap();
+            let scale = j.norm();
+            assert!((&j * &n).norm() <= 1e-9 * scale.max(1.0), "{q:?}");
+            // A small step along it moves the hand by second order only.
+            let eps = 1e-4;
+            let moved: Vec<f64> = q.iter().zip(n.iter()).map(|(a, b)| a + eps * b).collect();
+            let (p0, p1) = (
+                robot.grasp_pose(&q).unwrap(),
+                robot.grasp_pose(&moved).unwrap(),
+            );
+            assert!((p0.translation.vector - p1.translation.vector).norm() < 1e-6);
+            // Asked to agree with a direction, it does; the opposite one flips it.
+            let again = self_motion(&robot, &q, Some(&n)).unwrap();
+            assert!(again.dot(&n) > 0.999);
+            let flipped = self_motion(&robot, &q, Some(&-n.clone())).unwrap();
+            assert!(flipped.dot(&n) < -0.999);
+        }
     }
 }
