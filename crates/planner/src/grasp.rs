@@ -135,6 +135,20 @@ const APPROACH_DRIFTS: [f64; 2] = [0.02, 0.05];
 /// along the self-motion ([`GraspPlanner::drift_world`]).
 const DRIFT_MARGIN: f64 = 0.002;
 
+/// The pairs touching at `q` in `world`, named `a–b` and joined by commas (empty when none or
+/// when `q` is not a valid state): for failure messages.
+fn touching(world: &CollisionWorld, q: &[f64]) -> String {
+    world
+        .contacts(q)
+        .map(|c| {
+            c.iter()
+                .map(|c| format!("{}–{}", c.a, c.b))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .unwrap_or_default()
+}
+
 /// The unit self-motion of a redundant arm at `q`: the null vector of the grasp frame's
 /// Jacobian (the eigenvector of `JᵀJ` of the smallest eigenvalue), signed to agree with `prev`
 /// when given (else with the first joint's positive direction, then the next nonzero one);
@@ -1192,17 +1206,7 @@ impl GraspPlanner {
                     .zip(&w[1])
                     .map(|(a, b)| a + t * (b - a))
                     .collect();
-                let pairs = self
-                    .approach
-                    .contacts(&q)
-                    .map(|c| {
-                        c.iter()
-                            .map(|c| format!("{}–{}", c.a, c.b))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    })
-                    .unwrap_or_default();
-                return Some((k, pairs));
+                return Some((k, touching(&self.approach, &q)));
             }
         }
         None
@@ -1301,16 +1305,7 @@ impl GraspPlanner {
                 exit = found;
             }
             let Some(exit) = exit else {
-                let near = self
-                    .transit
-                    .contacts(&path[0])
-                    .map(|c| {
-                        c.iter()
-                            .map(|c| format!("{}–{}", c.a, c.b))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    })
-                    .unwrap_or_default();
+                let near = touching(&self.transit, &path[0]);
                 return Err(format!(
                     "the pre-grasp configuration is within {} m of an obstacle ({near}) and no \
                      exit out of that margin is free",
