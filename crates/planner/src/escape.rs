@@ -346,11 +346,11 @@ pub fn exit_search(
 }
 
 /// Samples of [`exit_search`]'s tree.
-pub const EXIT_SEARCH_ITERATIONS: usize = 200;
+pub const EXIT_SEARCH_ITERATIONS: usize = 800;
 /// Largest joint change (radians) of one edge of [`exit_search`]'s tree.
 pub const EXIT_SEARCH_STEP: f64 = 0.05;
 /// Half-width (radians) of the joint-space box [`exit_search`] samples in.
-pub const EXIT_SEARCH_RADIUS: f64 = 0.4;
+pub const EXIT_SEARCH_RADIUS: f64 = 0.8;
 
 /// Smallest clearance (metres) escaped in a grown world; below, the sampled rule applies.
 const MIN_GROWN_CLEARANCE: f64 = 1e-4;
