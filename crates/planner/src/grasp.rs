@@ -990,7 +990,9 @@ impl GraspPlanner {
     /// distance (by a collision or by IK losing the line) is walked again using the arm's
     /// redundancy: each step drifts along the self-motion of the previous configuration (the
     /// Jacobian's null space, which leaves the hand where it is), both ways at
-    /// [`APPROACH_DRIFTS`]; the walk free for longest is kept (the plain one on ties).
+    /// [`APPROACH_DRIFTS`]; the walk free for longest is kept (the plain one on ties). Otherwise
+    /// (a fixed approach, or a plain walk free all the way), the drifting walks are tried when
+    /// every length of the plain one fails, each from the longest length it keeps free.
     fn approach_path(
         &self,
         target: &Iso,
@@ -1024,17 +1026,31 @@ impl GraspPlanner {
                 length(k)
             ));
         }
-        if min_steps < steps && walked < steps && self.robot.dof() > 6 {
-            for drift in APPROACH_DRIFTS.iter().flat_map(|a| [*a, -*a]) {
-                if Instant::now() >= deadline {
-                    break;
-                }
+        // A drifting walk: the chain and how many of its steps are free in the approach world
+        // and keep the drift margin.
+        let drifted =
+            |drift: f64, stats: &mut GraspStats| -> Result<(Vec<Vec<f64>>, usize), String> {
                 let (c, _) = self.walk_back(grasp, steps, &along, Some(drift))?;
                 let free = match self.first_collision(&c, stats) {
                     Some((k, _)) => k,
                     None => c.len() - 1,
                 };
                 let free = free.min(self.drift_clear(&c[..=free], stats));
+                Ok((c, free))
+            };
+        let drifts: Vec<f64> = if self.robot.dof() > 6 {
+            APPROACH_DRIFTS.iter().flat_map(|a| [*a, -*a]).collect()
+        } else {
+            Vec::new()
+        };
+        let mut drifts_tried = false;
+        if min_steps < steps && walked < steps {
+            drifts_tried = true;
+            for &drift in &drifts {
+                if Instant::now() >= deadline {
+                    break;
+                }
+                let (c, free) = drifted(drift, stats)?;
                 if free > walked {
                     stats.approach_drift = true;
                     chain = c;
@@ -1055,6 +1071,27 @@ impl GraspPlanner {
             match self.approach_prefix(&chain[..=n], &along(n), target, deadline, stats) {
                 Ok((path, exit)) => return Ok((path, length(n), exit)),
                 Err(e) => tried.push((n, e)),
+            }
+        }
+        // Every length of the walk failed (a fixed approach, or each pre-grasp without an exit):
+        // the drifting walks, each at the lengths it keeps free.
+        if !drifts_tried {
+            for &drift in &drifts {
+                if Instant::now() >= deadline {
+                    break;
+                }
+                let (c, free) = drifted(drift, stats)?;
+                for n in (min_steps..=free).rev() {
+                    if Instant::now() >= deadline {
+                        return Err("the deadline passed while shortening the approach".into());
+                    }
+                    if let Ok((path, exit)) =
+                        self.approach_prefix(&c[..=n], &along(n), target, deadline, stats)
+                    {
+                        stats.approach_drift = true;
+                        return Ok((path, length(n), exit));
+                    }
+                }
             }
         }
         // What stopped the walk, and what stopped the longest and the shortest length tried.
