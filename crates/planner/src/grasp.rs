@@ -76,6 +76,13 @@ pub struct GraspOptions {
     pub grasped_prefixes: Vec<String>,
     /// See [`GraspOptions::grasped_prefixes`] (metres; in (0, `approach_resolution / 2`]).
     pub grasped_margin: f64,
+    /// When every length of an approach's plain walk fails (a fixed approach, or no pre-grasp
+    /// with an exit), try the walks that drift along the arm's self-motion too (see
+    /// [`GraspPlanner::approach_path`]). Off by default: a dataset's generation meets many
+    /// blocked approaches, whose median cost it raised from 0.7 to 16–18 ms, for 5 more of 880
+    /// planned targets in 300 scenes (docs/PERFORMANCE.md); a robot's request turns it on
+    /// (`retrieval::VerifyOptions`).
+    pub drift_when_blocked: bool,
     /// The transit RRT (its `resolution` also sets the transit margin; `timeout` bounds the whole
     /// target, IK included).
     pub plan: PlanOptions,
@@ -110,6 +117,7 @@ impl Default for GraspOptions {
             approach_resolution: 0.001,
             grasped_prefixes: Vec::new(),
             grasped_margin: 0.0001,
+            drift_when_blocked: false,
             plan: PlanOptions::default(),
             shortcut_iterations: 100,
             timing: TimingOptions::default(),
@@ -991,8 +999,9 @@ impl GraspPlanner {
     /// redundancy: each step drifts along the self-motion of the previous configuration (the
     /// Jacobian's null space, which leaves the hand where it is), both ways at
     /// [`APPROACH_DRIFTS`]; the walk free for longest is kept (the plain one on ties). Otherwise
-    /// (a fixed approach, or a plain walk free all the way), the drifting walks are tried when
-    /// every length of the plain one fails, each from the longest length it keeps free.
+    /// (a fixed approach, or a plain walk free all the way), with
+    /// [`GraspOptions::drift_when_blocked`], the drifting walks are tried when every length of
+    /// the plain one fails, each from the longest length it keeps free.
     fn approach_path(
         &self,
         target: &Iso,
@@ -1074,8 +1083,11 @@ impl GraspPlanner {
             }
         }
         // Every length of the walk failed (a fixed approach, or each pre-grasp without an exit):
-        // the drifting walks, each at the lengths it keeps free.
-        if !drifts_tried {
+        // the drifting walks, each at the lengths it keeps free whose pre-grasp is outside the
+        // transit margin (exits are searched for the plain walk only: they cost milliseconds,
+        // and a dataset's generation meets many blocked approaches).
+        if !drifts_tried && self.opts.drift_when_blocked {
+            let mut ts = self.transit.scratch();
             for &drift in &drifts {
                 if Instant::now() >= deadline {
                     break;
@@ -1084,6 +1096,10 @@ impl GraspPlanner {
                 for n in (min_steps..=free).rev() {
                     if Instant::now() >= deadline {
                         return Err("the deadline passed while shortening the approach".into());
+                    }
+                    stats.collision_checks += 1;
+                    if !self.transit.is_valid_unchecked(&c[n], &mut ts) {
+                        continue;
                     }
                     if let Ok((path, exit)) =
                         self.approach_prefix(&c[..=n], &along(n), target, deadline, stats)

@@ -134,6 +134,10 @@ impl Default for VerifyOptions {
                 // nearer than the approach's 0.5 mm; 38 of the reach benchmark's 600 goals had
                 // the reference hand within 1 mm of the mug, docs/EVALUATION.md).
                 grasped_prefixes: vec![scene::GOAL_PREFIX.to_string()],
+                // A robot's goal is worth the self-motion drifts of a blocked fixed approach too
+                // (the reach benchmark's 5 cm run: 163/149/149 -> 167/150/150 solved,
+                // docs/EVALUATION.md).
+                drift_when_blocked: true,
                 ..GraspOptions::default()
             },
             seed: 0,
