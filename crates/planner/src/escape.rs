@@ -454,7 +454,8 @@ mod tests {
         let robot = hiro();
         let q = robot.named_pose("home").unwrap().to_vec();
         let env = sphere_beside(&robot, &q, 0.003);
-        let transit = CollisionWorld::with_margin(robot.clone(), &env, 0.005, |_| true).unwrap();
+        // A wide margin, so that the way out takes several edges.
+        let transit = CollisionWorld::with_margin(robot.clone(), &env, 0.03, |_| true).unwrap();
         let approach = CollisionWorld::with_margin(robot.clone(), &env, 0.0005, |_| true).unwrap();
         assert!(!transit.is_valid(&q).unwrap(), "inside the transit margin");
         assert!(approach.is_valid(&q).unwrap());
@@ -462,6 +463,7 @@ mod tests {
         let (path, checked) = exit_search(&transit, &approach, &q, 0.001, 3, far);
         let path = path.expect("an exit");
         assert!(checked > 0);
+        assert!(path.len() >= 2, "{} states", path.len());
         let mut from = q.clone();
         for p in &path {
             let largest = p

@@ -143,6 +143,10 @@ const APPROACH_DRIFTS: [f64; 2] = [0.02, 0.05];
 /// along the self-motion ([`GraspPlanner::drift_world`]).
 const DRIFT_MARGIN: f64 = 0.002;
 
+/// Exits searched as a tree ([`crate::escape::exit_search`]) per approach: each costs
+/// milliseconds, and a blocked approach tries many lengths.
+const EXIT_SEARCHES_PER_APPROACH: usize = 2;
+
 /// The pairs touching at `q` in `world`, named `a–b` and joined by commas (empty when none or
 /// when `q` is not a valid state): for failure messages.
 fn touching(world: &CollisionWorld, q: &[f64]) -> String {
@@ -284,8 +288,8 @@ pub struct GraspStats {
     /// An approach tried ended inside the transit margin and got a straight exit out of it (the
     /// hand moved on, else [`crate::escape::exit_margin`]'s sampled one).
     pub margin_exit: bool,
-    /// An approach tried was walked with the arm's self-motion (the plain walk back was blocked
-    /// sooner; [`GraspPlanner::approach_path`]).
+    /// An approach found (for some IK solution tried) was walked with the arm's self-motion (the
+    /// plain walk back was blocked sooner; [`GraspPlanner::approach_path`]).
     pub approach_drift: bool,
     /// Transit searches run (each towards one goal or several at once).
     pub searches: usize,
@@ -302,10 +306,11 @@ pub struct GraspPlan {
     /// blocked (never below the minimum).
     pub approach_distance: f64,
     /// The pre-grasp configuration (where the straight approach starts). When it is inside the
-    /// transit margin (near the object), the transit ends at an exit state just before it and the
-    /// motion from there is checked with the approach's margin ([`GraspStats::margin_exit`]).
+    /// transit margin (near the object), the transit ends at an exit out of it — one state, or
+    /// a few found by [`crate::escape::exit_search`] — just before it, and the motions from there
+    /// are checked with the approach's margin ([`GraspStats::margin_exit`]).
     pub pregrasp: Vec<f64>,
-    /// Waypoints: start, transit, (exit,) pre-grasp, approach, grasp.
+    /// Waypoints: start, transit, (exit states,) pre-grasp, approach, grasp.
     pub path: Vec<Vec<f64>>,
     /// Index in `path` of the pre-grasp configuration.
     pub pregrasp_index: usize,
@@ -897,8 +902,9 @@ impl GraspPlanner {
 
     /// A checked straight approach to `target` from an IK solution found first from `near` (a
     /// stored trajectory's final configuration, so the arm stays on its branch), for re-aiming a
-    /// stored trajectory at a slightly different grasp pose. Returns the approach (pre-grasp
-    /// configuration first) and the states checked; the IK is collision-checked in the approach
+    /// stored trajectory at a slightly different grasp pose. Returns the approach (from its first
+    /// state outside the transit margin: the pre-grasp configuration, or an exit out of the
+    /// margin before it) and the states checked; the IK is collision-checked in the approach
     /// world, the approach as in [`GraspPlanner::plan`].
     pub fn approach_near(
         &self,
@@ -998,10 +1004,13 @@ impl GraspPlanner {
     /// distance (by a collision or by IK losing the line) is walked again using the arm's
     /// redundancy: each step drifts along the self-motion of the previous configuration (the
     /// Jacobian's null space, which leaves the hand where it is), both ways at
-    /// [`APPROACH_DRIFTS`]; the walk free for longest is kept (the plain one on ties). Otherwise
-    /// (a fixed approach, or a plain walk free all the way), with
-    /// [`GraspOptions::drift_when_blocked`], the drifting walks are tried when every length of
-    /// the plain one fails, each from the longest length it keeps free.
+    /// [`APPROACH_DRIFTS`]; the one free for longest, if longer than the plain walk, has its
+    /// lengths tried first, then the plain walk's. A drifting walk keeps the robot
+    /// [`DRIFT_MARGIN`] from the obstacles other than the goal object along every returned
+    /// motion, exits included ([`GraspPlanner::drift_world`]). Otherwise (a fixed approach, or a
+    /// plain walk free all the way), with [`GraspOptions::drift_when_blocked`], the drifting
+    /// walks are tried when every length of the plain one fails, each from the longest length it
+    /// keeps free, at lengths whose pre-grasp is outside the transit margin.
     fn approach_path(
         &self,
         target: &Iso,
@@ -1020,92 +1029,124 @@ impl GraspPlanner {
         let min_steps = ((approach.min_distance / d * steps as f64) - 1e-9)
             .ceil()
             .clamp(1.0, steps as f64) as usize;
-        let (mut chain, mut failure) = self.walk_back(grasp, steps, &along, None)?;
-        let mut walked = chain.len() - 1;
+        let (plain, mut failure) = self.walk_back(grasp, steps, &along, None)?;
+        let mut plain_walked = plain.len() - 1;
         // With a shorter minimum: how far out from the grasp the step-by-step chain is free, so
         // that blocked lengths are not simplified and checked one by one. (Conservative: a
         // simplified path past the chain's first colliding step is not tried even where its
         // joint interpolation would have been free.)
-        if min_steps < walked
-            && let Some((k, why)) = self.first_collision(&chain, stats)
+        if min_steps < plain_walked
+            && let Some((k, why)) = self.first_collision(&plain, stats)
         {
-            walked = k;
+            plain_walked = k;
             failure = Some(format!(
                 "the approach collides {:.3} m back ({why})",
                 length(k)
             ));
         }
         // A drifting walk: the chain and how many of its steps are free in the approach world
-        // and keep the drift margin.
-        let drifted =
-            |drift: f64, stats: &mut GraspStats| -> Result<(Vec<Vec<f64>>, usize), String> {
-                let (c, _) = self.walk_back(grasp, steps, &along, Some(drift))?;
-                let free = match self.first_collision(&c, stats) {
-                    Some((k, _)) => k,
-                    None => c.len() - 1,
-                };
-                let free = free.min(self.drift_clear(&c[..=free], stats));
-                Ok((c, free))
+        // and in the drift world (`None` when IK fails outright).
+        let drifted = |drift: f64, stats: &mut GraspStats| -> Option<(Vec<Vec<f64>>, usize)> {
+            let (c, _) = self.walk_back(grasp, steps, &along, Some(drift)).ok()?;
+            let free = match self.first_collision(&c, stats) {
+                Some((k, _)) => k,
+                None => c.len() - 1,
             };
+            let free = free.min(self.drift_clear(&c[..=free], stats));
+            Some((c, free))
+        };
         let drifts: Vec<f64> = if self.robot.dof() > 6 {
             APPROACH_DRIFTS.iter().flat_map(|a| [*a, -*a]).collect()
         } else {
             Vec::new()
         };
-        let mut drifts_tried = false;
-        if min_steps < steps && walked < steps {
-            drifts_tried = true;
+        // The walks to try, longest free first: the best drifting one when the plain walk is
+        // blocked before a shortened approach's desired distance, then the plain one.
+        let mut walks: Vec<(Vec<Vec<f64>>, usize, bool)> = Vec::new();
+        let blocked_short = min_steps < steps && plain_walked < steps;
+        if blocked_short {
+            let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
             for &drift in &drifts {
                 if Instant::now() >= deadline {
                     break;
                 }
-                let (c, free) = drifted(drift, stats)?;
-                if free > walked {
-                    stats.approach_drift = true;
-                    chain = c;
-                    walked = free;
-                    if walked == steps {
+                let Some((c, free)) = drifted(drift, stats) else {
+                    continue;
+                };
+                if free > best.as_ref().map_or(plain_walked, |b| b.1) {
+                    let whole = free == steps;
+                    best = Some((c, free));
+                    if whole {
                         break;
                     }
                 }
             }
+            walks.extend(best.map(|(c, free)| (c, free, true)));
         }
+        walks.push((plain, plain_walked, false));
         let failure = failure.unwrap_or_default();
-        // The longest free approach first.
+        let mut searches = EXIT_SEARCHES_PER_APPROACH;
         let mut tried: Vec<(usize, String)> = Vec::new();
-        for n in (min_steps..=walked).rev() {
-            if Instant::now() >= deadline {
-                return Err("the deadline passed while shortening the approach".into());
+        for (chain, walked, drift) in &walks {
+            let extra = if *drift { self.drift_world() } else { None };
+            if *drift && extra.is_none() {
+                continue;
             }
-            match self.approach_prefix(&chain[..=n], &along(n), target, deadline, stats) {
-                Ok((path, exit)) => return Ok((path, length(n), exit)),
-                Err(e) => tried.push((n, e)),
+            for n in (min_steps..=*walked).rev() {
+                if Instant::now() >= deadline {
+                    return Err("the deadline passed while shortening the approach".into());
+                }
+                match self.approach_prefix(
+                    &chain[..=n],
+                    &along(n),
+                    target,
+                    deadline,
+                    extra,
+                    &mut searches,
+                    stats,
+                ) {
+                    Ok((path, exit)) => {
+                        stats.approach_drift |= *drift;
+                        return Ok((path, length(n), exit));
+                    }
+                    Err(e) => tried.push((n, e)),
+                }
             }
         }
         // Every length of the walk failed (a fixed approach, or each pre-grasp without an exit):
-        // the drifting walks, each at the lengths it keeps free whose pre-grasp is outside the
-        // transit margin (exits are searched for the plain walk only: they cost milliseconds,
-        // and a dataset's generation meets many blocked approaches).
-        if !drifts_tried && self.opts.drift_when_blocked {
-            let mut ts = self.transit.scratch();
-            for &drift in &drifts {
-                if Instant::now() >= deadline {
-                    break;
-                }
-                let (c, free) = drifted(drift, stats)?;
-                for n in (min_steps..=free).rev() {
+        // with `drift_when_blocked`, the drifting walks, each at the lengths it keeps free whose
+        // pre-grasp is outside the transit margin (no exits: a dataset's generation meets many
+        // blocked approaches).
+        if !blocked_short && self.opts.drift_when_blocked {
+            if let Some(extra) = self.drift_world() {
+                let mut ts = self.transit.scratch();
+                for &drift in &drifts {
                     if Instant::now() >= deadline {
-                        return Err("the deadline passed while shortening the approach".into());
+                        break;
                     }
-                    stats.collision_checks += 1;
-                    if !self.transit.is_valid_unchecked(&c[n], &mut ts) {
+                    let Some((c, free)) = drifted(drift, stats) else {
                         continue;
-                    }
-                    if let Ok((path, exit)) =
-                        self.approach_prefix(&c[..=n], &along(n), target, deadline, stats)
-                    {
-                        stats.approach_drift = true;
-                        return Ok((path, length(n), exit));
+                    };
+                    for n in (min_steps..=free).rev() {
+                        if Instant::now() >= deadline {
+                            return Err("the deadline passed while shortening the approach".into());
+                        }
+                        stats.collision_checks += 1;
+                        if !self.transit.is_valid_unchecked(&c[n], &mut ts) {
+                            continue;
+                        }
+                        if let Ok((path, exit)) = self.approach_prefix(
+                            &c[..=n],
+                            &along(n),
+                            target,
+                            deadline,
+                            Some(extra),
+                            &mut 0,
+                            stats,
+                        ) {
+                            stats.approach_drift = true;
+                            return Ok((path, length(n), exit));
+                        }
                     }
                 }
             }
@@ -1125,6 +1166,28 @@ impl GraspPlanner {
                 .map(|(n, e)| format!("at {:.3} m: {e}", length(*n))),
         );
         Err(why.join("; "))
+    }
+
+    /// Whether every motion along `path` is free of `world`'s environment at the approach's
+    /// resolution.
+    fn environment_free(
+        &self,
+        world: &CollisionWorld,
+        path: &[Vec<f64>],
+        stats: &mut GraspStats,
+    ) -> bool {
+        let mut s = world.scratch();
+        path.windows(2).all(|w| {
+            let m = world.check_motion_environment_unchecked(
+                &w[0],
+                &w[1],
+                self.opts.approach_resolution,
+                &mut s,
+            );
+            stats.collision_checks += m.states_checked;
+            stats.approach_checks += m.states_checked;
+            m.valid
+        })
     }
 
     /// Walks back from `grasp` through the poses `along(1..=steps)`, each IK seeded with the
@@ -1196,9 +1259,9 @@ impl GraspPlanner {
     }
 
     /// The obstacles other than the goal object grown by [`DRIFT_MARGIN`] (the goal object exact):
-    /// a walk that drifts along the self-motion moves the whole arm, so its links other than the
-    /// hand keep more than the approach's margin from the other obstacles (the approach world
-    /// checks the goal object). `None` if the world cannot be built (never for a valid
+    /// a walk that drifts along the self-motion moves the whole arm, so the whole robot keeps more
+    /// than the approach's margin from the other obstacles along it (the approach world checks
+    /// the goal object). `None` if the world cannot be built (never for a valid
     /// environment: the planner's own worlds were built from it).
     fn drift_world(&self) -> Option<&CollisionWorld> {
         self.drift
@@ -1270,12 +1333,20 @@ impl GraspPlanner {
     /// every segment checked, the pre-grasp configuration checked in the transit world — inside
     /// its margin, an exit out of it goes first (returned with the path: how many states it
     /// adds before the pre-grasp configuration).
+    ///
+    /// With `extra` (the drift world, for a walk that drifted), every returned motion is also
+    /// checked there (the environment only, at the approach's resolution). An exit searched as a
+    /// tree ([`crate::escape::exit_search`]) costs milliseconds: it runs only while `searches`
+    /// (the caller's budget for one approach) is above zero, and takes one from it.
+    #[allow(clippy::too_many_arguments)]
     fn approach_prefix(
         &self,
         chain: &[Vec<f64>],
         pre: &Iso,
         target: &Iso,
         deadline: Instant,
+        extra: Option<&CollisionWorld>,
+        searches: &mut usize,
         stats: &mut GraspStats,
     ) -> Result<(Vec<Vec<f64>>, usize), String> {
         let opts = &self.opts;
@@ -1309,7 +1380,7 @@ impl GraspPlanner {
                 stats.collision_checks += m.states_checked;
                 stats.approach_checks += m.states_checked;
                 m.valid
-            })
+            }) && extra.is_none_or(|w| self.environment_free(w, path, stats))
         };
         let mut path: Vec<Vec<f64>> = kept.iter().map(|&k| chain[k].clone()).collect();
         // The simplified path may stray up to the line tolerance between its configurations; where
@@ -1327,9 +1398,21 @@ impl GraspPlanner {
         // checked like the approach goes first, and the transit ends there.
         stats.collision_checks += 1;
         if !self.transit.is_valid_unchecked(&path[0], &mut s) {
-            let mut exit = self
+            // An exit's states, from the pre-grasp's next outwards; with `extra`, free there too.
+            let pre_q = path[0].clone();
+            let kept = |exit: Option<Vec<Vec<f64>>>, stats: &mut GraspStats| {
+                exit.filter(|e| {
+                    extra.is_none_or(|w| {
+                        let mut all = vec![pre_q.clone()];
+                        all.extend(e.iter().cloned());
+                        self.environment_free(w, &all, stats)
+                    })
+                })
+            };
+            let found = self
                 .directed_exit(&path[0], pre, target, deadline, stats)
                 .map(|e| vec![e]);
+            let mut exit = kept(found, stats);
             if exit.is_none() {
                 let (random, tried) = crate::escape::exit_margin(
                     &self.transit,
@@ -1341,9 +1424,10 @@ impl GraspPlanner {
                 );
                 stats.collision_checks += tried;
                 stats.approach_checks += tried;
-                exit = random.map(|e| vec![e]);
+                exit = kept(random.map(|e| vec![e]), stats);
             }
-            if exit.is_none() {
+            if exit.is_none() && *searches > 0 {
+                *searches -= 1;
                 // No straight exit: a short search in the approach world, out of the margin.
                 let (found, tried) = crate::escape::exit_search(
                     &self.transit,
@@ -1355,7 +1439,7 @@ impl GraspPlanner {
                 );
                 stats.collision_checks += tried;
                 stats.approach_checks += tried;
-                exit = found;
+                exit = kept(found, stats);
             }
             let Some(exit) = exit else {
                 let near = touching(&self.transit, &path[0]);

@@ -1028,7 +1028,7 @@ pub struct CollisionWorld {
     static_contacts: Vec<Contact>,
     /// (link group, obstacle, link bounds of the group) that can meet in some configuration:
     /// every moving link against every obstacle, less the pairs ruled out once per world (see
-    /// `env_pair_possible`), grouped so that one sphere test can skip a whole group.
+    /// `env_pair_possible`), grouped so that one box test can skip a whole group.
     env_pairs: Vec<(u32, u32, Vec<u32>)>,
     /// The bounding box of all obstacles: a group that misses it misses every obstacle.
     scene_min: Vector3<f64>,
