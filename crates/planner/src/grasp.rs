@@ -1117,36 +1117,37 @@ impl GraspPlanner {
         // with `drift_when_blocked`, the drifting walks, each at the lengths it keeps free whose
         // pre-grasp is outside the transit margin (no exits: a dataset's generation meets many
         // blocked approaches).
-        if !blocked_short && self.opts.drift_when_blocked {
-            if let Some(extra) = self.drift_world() {
-                let mut ts = self.transit.scratch();
-                for &drift in &drifts {
+        if !blocked_short
+            && self.opts.drift_when_blocked
+            && let Some(extra) = self.drift_world()
+        {
+            let mut ts = self.transit.scratch();
+            for &drift in &drifts {
+                if Instant::now() >= deadline {
+                    break;
+                }
+                let Some((c, free)) = drifted(drift, stats) else {
+                    continue;
+                };
+                for n in (min_steps..=free).rev() {
                     if Instant::now() >= deadline {
-                        break;
+                        return Err("the deadline passed while shortening the approach".into());
                     }
-                    let Some((c, free)) = drifted(drift, stats) else {
+                    stats.collision_checks += 1;
+                    if !self.transit.is_valid_unchecked(&c[n], &mut ts) {
                         continue;
-                    };
-                    for n in (min_steps..=free).rev() {
-                        if Instant::now() >= deadline {
-                            return Err("the deadline passed while shortening the approach".into());
-                        }
-                        stats.collision_checks += 1;
-                        if !self.transit.is_valid_unchecked(&c[n], &mut ts) {
-                            continue;
-                        }
-                        if let Ok((path, exit)) = self.approach_prefix(
-                            &c[..=n],
-                            &along(n),
-                            target,
-                            deadline,
-                            Some(extra),
-                            &mut 0,
-                            stats,
-                        ) {
-                            stats.approach_drift = true;
-                            return Ok((path, length(n), exit));
-                        }
+                    }
+                    if let Ok((path, exit)) = self.approach_prefix(
+                        &c[..=n],
+                        &along(n),
+                        target,
+                        deadline,
+                        Some(extra),
+                        &mut 0,
+                        stats,
+                    ) {
+                        stats.approach_drift = true;
+                        return Ok((path, length(n), exit));
                     }
                 }
             }
