@@ -1177,8 +1177,19 @@ impl GraspPlanner {
         path: &[Vec<f64>],
         stats: &mut GraspStats,
     ) -> bool {
+        self.environment_blocked_at(world, path, stats).is_none()
+    }
+
+    /// The first motion `k` (from `path[k]` to `path[k + 1]`) that meets `world`'s environment at
+    /// the approach's resolution; `None` when every one is free.
+    fn environment_blocked_at(
+        &self,
+        world: &CollisionWorld,
+        path: &[Vec<f64>],
+        stats: &mut GraspStats,
+    ) -> Option<usize> {
         let mut s = world.scratch();
-        path.windows(2).all(|w| {
+        path.windows(2).position(|w| {
             let m = world.check_motion_environment_unchecked(
                 &w[0],
                 &w[1],
@@ -1187,7 +1198,7 @@ impl GraspPlanner {
             );
             stats.collision_checks += m.states_checked;
             stats.approach_checks += m.states_checked;
-            m.valid
+            !m.valid
         })
     }
 
@@ -1282,21 +1293,8 @@ impl GraspPlanner {
         let Some(w) = self.drift_world() else {
             return 0;
         };
-        let mut s = w.scratch();
-        for (k, m) in chain.windows(2).enumerate() {
-            let c = w.check_motion_environment_unchecked(
-                &m[0],
-                &m[1],
-                self.opts.approach_resolution,
-                &mut s,
-            );
-            stats.collision_checks += c.states_checked;
-            stats.approach_checks += c.states_checked;
-            if !c.valid {
-                return k;
-            }
-        }
-        chain.len() - 1
+        self.environment_blocked_at(w, chain, stats)
+            .unwrap_or(chain.len() - 1)
     }
 
     /// The first step `k` of `chain` whose motion to step `k + 1` collides in the approach
