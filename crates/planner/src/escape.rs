@@ -197,6 +197,20 @@ pub fn fix_start(
 
 /// `samples` states drawn uniformly in the joint-space box of half-width `r` about `q` (clamped
 /// to `limits`), nearest first, each with its distance from `q` (radians).
+/// A state drawn uniformly in the joint-space box of half-width `r` about `q`, clamped to the
+/// limits.
+fn draw_near(
+    q: &[f64],
+    limits: &[robot::model::JointLimits],
+    r: f64,
+    rng: &mut ChaCha8Rng,
+) -> Vec<f64> {
+    q.iter()
+        .zip(limits)
+        .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
+        .collect()
+}
+
 fn candidates(
     q: &[f64],
     limits: &[robot::model::JointLimits],
@@ -206,11 +220,7 @@ fn candidates(
 ) -> Vec<(f64, Vec<f64>)> {
     let mut out: Vec<(f64, Vec<f64>)> = (0..samples)
         .map(|_| {
-            let c: Vec<f64> = q
-                .iter()
-                .zip(limits)
-                .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
-                .collect();
+            let c = draw_near(q, limits, r, rng);
             let d = c
                 .iter()
                 .zip(q)
@@ -286,14 +296,7 @@ pub fn exit_search(
         if Instant::now() >= deadline {
             break;
         }
-        let sample: Vec<f64> = q
-            .iter()
-            .zip(limits)
-            .map(|(v, l)| {
-                (v + rng.random_range(-EXIT_SEARCH_RADIUS..=EXIT_SEARCH_RADIUS))
-                    .clamp(l.lower, l.upper)
-            })
-            .collect();
+        let sample = draw_near(q, limits, EXIT_SEARCH_RADIUS, &mut rng);
         let dist = |a: &[f64]| -> f64 {
             a.iter()
                 .zip(&sample)

@@ -147,6 +147,21 @@ const DRIFT_MARGIN: f64 = 0.002;
 /// milliseconds, and a blocked approach tries many lengths.
 const EXIT_SEARCHES_PER_APPROACH: usize = 2;
 
+/// The first motion `k` of `path` (from `path[k]` to `path[k + 1]`) that `check` finds invalid,
+/// with its result; every motion's states are counted as approach checks.
+fn first_invalid(
+    path: &[Vec<f64>],
+    stats: &mut GraspStats,
+    mut check: impl FnMut(&[f64], &[f64]) -> robot::MotionCheck,
+) -> Option<(usize, robot::MotionCheck)> {
+    path.windows(2).enumerate().find_map(|(k, w)| {
+        let m = check(&w[0], &w[1]);
+        stats.collision_checks += m.states_checked;
+        stats.approach_checks += m.states_checked;
+        (!m.valid).then_some((k, m))
+    })
+}
+
 /// The pairs touching at `q` in `world`, named `a–b` and joined by commas (empty when none or
 /// when `q` is not a valid state): for failure messages.
 fn touching(world: &CollisionWorld, q: &[f64]) -> String {
@@ -1189,17 +1204,11 @@ impl GraspPlanner {
         stats: &mut GraspStats,
     ) -> Option<usize> {
         let mut s = world.scratch();
-        path.windows(2).position(|w| {
-            let m = world.check_motion_environment_unchecked(
-                &w[0],
-                &w[1],
-                self.opts.approach_resolution,
-                &mut s,
-            );
-            stats.collision_checks += m.states_checked;
-            stats.approach_checks += m.states_checked;
-            !m.valid
+        let r = self.opts.approach_resolution;
+        first_invalid(path, stats, |a, b| {
+            world.check_motion_environment_unchecked(a, b, r, &mut s)
         })
+        .map(|(k, _)| k)
     }
 
     /// Walks back from `grasp` through the poses `along(1..=steps)`, each IK seeded with the
@@ -1305,26 +1314,17 @@ impl GraspPlanner {
         stats: &mut GraspStats,
     ) -> Option<(usize, String)> {
         let mut s = self.approach.scratch();
-        for (k, w) in chain.windows(2).enumerate() {
-            let m = self.approach.check_motion_unchecked(
-                &w[0],
-                &w[1],
-                self.opts.approach_resolution,
-                &mut s,
-            );
-            stats.collision_checks += m.states_checked;
-            stats.approach_checks += m.states_checked;
-            if !m.valid {
-                let t = m.invalid_at.unwrap_or(1.0);
-                let q: Vec<f64> = w[0]
-                    .iter()
-                    .zip(&w[1])
-                    .map(|(a, b)| a + t * (b - a))
-                    .collect();
-                return Some((k, touching(&self.approach, &q)));
-            }
-        }
-        None
+        let r = self.opts.approach_resolution;
+        let (k, m) = first_invalid(chain, stats, |a, b| {
+            self.approach.check_motion_unchecked(a, b, r, &mut s)
+        })?;
+        let t = m.invalid_at.unwrap_or(1.0);
+        let q: Vec<f64> = chain[k]
+            .iter()
+            .zip(&chain[k + 1])
+            .map(|(a, b)| a + t * (b - a))
+            .collect();
+        Some((k, touching(&self.approach, &q)))
     }
 
     /// The approach along `chain` (grasp first, one configuration per approach step, the last
@@ -1369,17 +1369,12 @@ impl GraspPlanner {
         }
         let mut s = self.approach.scratch();
         let mut free = |path: &[Vec<f64>], stats: &mut GraspStats| {
-            path.windows(2).all(|w| {
-                let m = self.approach.check_motion_unchecked(
-                    &w[0],
-                    &w[1],
-                    opts.approach_resolution,
-                    &mut s,
-                );
-                stats.collision_checks += m.states_checked;
-                stats.approach_checks += m.states_checked;
-                m.valid
-            }) && extra.is_none_or(|w| self.environment_free(w, path, stats))
+            first_invalid(path, stats, |a, b| {
+                self.approach
+                    .check_motion_unchecked(a, b, opts.approach_resolution, &mut s)
+            })
+            .is_none()
+                && extra.is_none_or(|w| self.environment_free(w, path, stats))
         };
         let mut path: Vec<Vec<f64>> = kept.iter().map(|&k| chain[k].clone()).collect();
         // The simplified path may stray up to the line tolerance between its configurations; where

@@ -219,6 +219,16 @@ struct TreeNode {
 fn enclosing_box(
     boxes: impl IntoIterator<Item = (Vector3<f64>, Vector3<f64>)>,
 ) -> (Vector3<f64>, Vector3<f64>) {
+    let (lo, hi) = enclosing_corners(boxes);
+    ((lo + hi) / 2.0, (hi - lo) / 2.0)
+}
+
+/// [`enclosing_box`] as its corners (min, max); none: min +∞, max −∞ (a box that meets
+/// nothing).
+#[inline(always)]
+fn enclosing_corners(
+    boxes: impl IntoIterator<Item = (Vector3<f64>, Vector3<f64>)>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let (mut lo, mut hi) = (
         Vector3::repeat(f64::INFINITY),
         Vector3::repeat(f64::NEG_INFINITY),
@@ -227,7 +237,7 @@ fn enclosing_box(
         lo = lo.inf(&(c - e));
         hi = hi.sup(&(c + e));
     }
-    ((lo + hi) / 2.0, (hi - lo) / 2.0)
+    (lo, hi)
 }
 
 /// The tree of boxes over bounds `list` (in the order [`order_by_place`] made them: halves of the
@@ -1540,15 +1550,7 @@ impl CollisionWorld {
         // Bit g set: group g's box meets the bounding box of the whole scene.
         let mut near_scene = 0u64;
         for (g, members) in cm.group_bounds.iter().enumerate() {
-            let (mut lo, mut hi) = (
-                Vector3::repeat(f64::INFINITY),
-                Vector3::repeat(f64::NEG_INFINITY),
-            );
-            for &b in members {
-                let (c, e) = &s.link_boxes[b as usize];
-                lo = lo.inf(&(c - e));
-                hi = hi.sup(&(c + e));
-            }
+            let (lo, hi) = enclosing_corners(members.iter().map(|&b| s.link_boxes[b as usize]));
             s.group_boxes[g] = (lo, hi);
             near_scene |=
                 u64::from(corners_overlap(&lo, &hi, &self.scene_min, &self.scene_max)) << g;
