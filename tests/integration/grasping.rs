@@ -470,3 +470,93 @@ fn first_planned(
     })?;
     Some((env, target, p))
 }
+
+/// A shortened approach whose plain walk back is blocked is walked again: along the arm's
+/// self-motion (the elbow swings, the hand stays on the line) or with the hand half a millimetre
+/// beside the line (a finger sliding along the goal object). Cases of the reach benchmark's
+/// generator (qualified on our own model) that the planner is known to need each for: the
+/// answers are free at 1 mm on our exact model, the approach keeps the hand within the line's
+/// tolerance, and a side-stepped one never brings the robot nearer the goal object than the
+/// grasp configuration is.
+#[test]
+fn a_blocked_approach_is_walked_with_the_self_motion_or_beside_the_line() {
+    use eval::goalgen::ReachSet;
+    let (sc, robot) = setup();
+    let grasp = retrieval::VerifyOptions::default().grasp;
+    let line = grasp.approach_tolerance;
+    // (set, seed, drifted, side-stepped)
+    let cases = [
+        (ReachSet::Condition2, 15_039, true, false),
+        (ReachSet::Anywhere, 15_055, true, false),
+        (ReachSet::Anywhere, 15_049, false, true),
+    ];
+    for (set, seed, drifted, sidestepped) in cases {
+        let c = eval::goalgen::draw(&sc, &robot, set, seed, 1, 0.005)
+            .unwrap()
+            .remove(0);
+        assert_eq!(c.seed, seed);
+        let (_, env) = eval::reach::inputs(&sc, &c).unwrap();
+        let planner = GraspPlanner::new(robot.clone(), &env, &c.start, grasp.clone()).unwrap();
+        let goal = planner::GraspGoal {
+            pose: c.goal,
+            tolerance: planner::GoalTolerance::default(),
+            approach: planner::Approach {
+                min_distance: 0.01,
+                ..planner::Approach::straight(0.05)
+            },
+        };
+        // A deadline a loaded machine does not reach: the outcome is the seed's.
+        let a = planner
+            .plan_goal_within(&goal, c.seed, Duration::from_secs(600))
+            .unwrap();
+        let what = format!("{set:?} {seed}");
+        let p = a.result.unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(a.stats.approach_drift, drifted, "{what}: {:?}", a.stats);
+        assert_eq!(
+            a.stats.approach_sidestep, sidestepped,
+            "{what}: {:?}",
+            a.stats
+        );
+        assert!(p.approach_distance >= 0.01 - 1e-9, "{what}");
+        let exact = CollisionWorld::new(robot.clone(), &env).unwrap();
+        assert_trajectory_ok(&robot, &exact, &p.trajectory, &what);
+        // From the pre-grasp on: within the tolerance of the line through the goal along its
+        // approach (+z of the grasp frame), every 0.2 mm of the hand's travel.
+        let axis = c.goal.rotation * Vector3::z();
+        let end = c.goal.translation.vector;
+        let goal_object = CollisionWorld::new(
+            robot.clone(),
+            &robot::Environment {
+                obstacles: env
+                    .obstacles
+                    .iter()
+                    .filter(|o| o.name.starts_with(scene::GOAL_PREFIX))
+                    .cloned()
+                    .collect(),
+            },
+        )
+        .unwrap();
+        let grasped = p.path.last().unwrap();
+        let floor = goal_object.obstacle_distance(grasped).unwrap().distance;
+        for w in p.path[p.pregrasp_index..].windows(2) {
+            for i in 0..=50 {
+                let t = i as f64 / 50.0;
+                let q: Vec<f64> = w[0]
+                    .iter()
+                    .zip(&w[1])
+                    .map(|(a, b)| a + t * (b - a))
+                    .collect();
+                let r = robot.grasp_pose(&q).unwrap().translation.vector - end;
+                let off = (r - axis * r.dot(&axis)).norm();
+                assert!(off <= line + 1e-9, "{what}: {off} m off the line");
+                if sidestepped {
+                    let d = goal_object.obstacle_distance(&q).unwrap().distance;
+                    assert!(
+                        d >= floor - 1e-9,
+                        "{what}: {d} m from the object, grasp {floor}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -82,8 +82,11 @@ fn rrt_connect_plans_from_the_side_to_grasp_in_random_scenes() {
             });
         let Some(goal) = goal else { continue };
         attempted += 1;
+        // Half the scenes with uniform samples only, half with a third of them growing the goal
+        // tree about itself (a request's transit, `retrieval::VerifyOptions`).
         let opts = PlanOptions {
             seed,
+            local_fraction: if seed % 2 == 0 { 0.0 } else { 0.3 },
             ..PlanOptions::default()
         };
         let p = match rrt_connect(&world, &home, &goal.joints, &opts) {

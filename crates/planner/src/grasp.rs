@@ -118,7 +118,15 @@ impl Default for GraspOptions {
             grasped_prefixes: Vec::new(),
             grasped_margin: 0.0001,
             drift_when_blocked: false,
-            plan: PlanOptions::default(),
+            // A third of the transit's samples grow the goal tree about itself: a pre-grasp in
+            // a pocket (the reach benchmark's far-side goals, the chest against its limit) is
+            // met in thousands of samples instead of hundreds of thousands; on 300 condition-2
+            // scenes it plans the 2 targets that ran out of time (docs/EVALUATION.md,
+            // docs/PERFORMANCE.md).
+            plan: PlanOptions {
+                local_fraction: 0.3,
+                ..PlanOptions::default()
+            },
             shortcut_iterations: 100,
             timing: TimingOptions::default(),
         }
@@ -138,6 +146,14 @@ const APPROACH_IK_ITERATIONS: usize = 200;
 /// use a redundant arm's self-motion when the plain walk back along the approach is blocked
 /// ([`GraspPlanner::approach_path`]).
 const APPROACH_DRIFTS: [f64; 2] = [0.02, 0.05];
+
+/// How far (metres) a side-stepping walk holds the hand off the approach line
+/// ([`GraspPlanner::approach_path`]); within [`GraspOptions::approach_tolerance`] of it.
+const APPROACH_SIDESTEP: f64 = 0.0005;
+
+/// States per motion of a side-stepping walk at which its distance from the goal object is
+/// measured ([`GraspPlanner::sidestep_clear`]).
+const SIDESTEP_SAMPLES: usize = 5;
 
 /// Margin (metres) kept from the obstacles other than the goal object by a walk that drifts
 /// along the self-motion ([`GraspPlanner::drift_world`]).
@@ -306,6 +322,9 @@ pub struct GraspStats {
     /// An approach found (for some IK solution tried) was walked with the arm's self-motion (the
     /// plain walk back was blocked sooner; [`GraspPlanner::approach_path`]).
     pub approach_drift: bool,
+    /// An approach found was walked back with the hand held beside the line
+    /// ([`APPROACH_SIDESTEP`]; the plain walk was blocked sooner).
+    pub approach_sidestep: bool,
     /// Transit searches run (each towards one goal or several at once).
     pub searches: usize,
     /// The last transit search ran out of samples or time.
@@ -380,6 +399,8 @@ pub struct GraspPlanner {
     env: Environment,
     /// Built when first needed: see [`GraspPlanner::drift_world`].
     drift: std::sync::OnceLock<Option<CollisionWorld>>,
+    /// Built when first needed: see [`GraspPlanner::goal_object_world`].
+    goal_object: std::sync::OnceLock<Option<CollisionWorld>>,
     start: Vec<f64>,
     opts: GraspOptions,
 }
@@ -402,6 +423,7 @@ impl GraspPlanner {
             ("grasped_margin", opts.grasped_margin),
             ("plan.resolution", opts.plan.resolution),
             ("plan.step", opts.plan.step),
+            ("plan.local_radius", opts.plan.local_radius),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(GraspPlannerError::Options {
@@ -409,6 +431,12 @@ impl GraspPlanner {
                     message: format!("must be positive and finite, got {v}"),
                 });
             }
+        }
+        if !(0.0..1.0).contains(&opts.plan.local_fraction) {
+            return Err(GraspPlannerError::Options {
+                field: "plan.local_fraction".into(),
+                message: format!("must be in [0, 1), got {}", opts.plan.local_fraction),
+            });
         }
         let all = |_: &str| true;
         let transit =
@@ -448,6 +476,7 @@ impl GraspPlanner {
             alone,
             env: env.clone(),
             drift: std::sync::OnceLock::new(),
+            goal_object: std::sync::OnceLock::new(),
             start: start.to_vec(),
             opts,
         })
@@ -1070,6 +1099,49 @@ impl GraspPlanner {
             let free = free.min(self.drift_clear(&c[..=free], stats));
             Some((c, free))
         };
+        // Side-stepping walks: the same line, the hand held APPROACH_SIDESTEP off it on either
+        // side (a finger sliding along the goal object a fraction of a millimetre from it).
+        let sides: Vec<Vector3<f64>> = {
+            let b = back.normalize();
+            let other = if b.x.abs() < 0.9 {
+                Vector3::x()
+            } else {
+                Vector3::y()
+            };
+            let e1 = b.cross(&other).normalize();
+            let e2 = b.cross(&e1);
+            vec![e1, -e1, e2, -e2]
+        };
+        // The chain is `[grasp, beside, step 1, …]`: the hand first steps aside at the grasp,
+        // then walks back beside the line (one configuration more than a plain walk's).
+        let sidestepped = |u: &Vector3<f64>, stats: &mut GraspStats| {
+            let shifted = |k: usize| -> Iso {
+                target
+                    * Translation3::from(
+                        back * (d * k as f64 / steps as f64) + u * APPROACH_SIDESTEP,
+                    )
+            };
+            let ik = IkOptions {
+                max_solutions: 1,
+                attempts: 1,
+                iterations: self.opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
+                initial: Some(grasp.to_vec()),
+                ..self.opts.ik.clone()
+            };
+            let beside = solve(&self.robot, &shifted(0), &ik, None)
+                .ok()?
+                .into_iter()
+                .next()?;
+            let (c, _) = self.walk_back(&beside.joints, steps, &shifted, None).ok()?;
+            let mut chain = vec![grasp.to_vec()];
+            chain.extend(c);
+            let free = match self.first_collision(&chain, stats) {
+                Some((k, _)) => k,
+                None => chain.len() - 1,
+            };
+            let free = free.min(self.sidestep_clear(&chain[..=free], stats));
+            Some((chain, free.saturating_sub(1)))
+        };
         let drifts: Vec<f64> = if self.robot.dof() > 6 {
             APPROACH_DRIFTS.iter().flat_map(|a| [*a, -*a]).collect()
         } else {
@@ -1077,7 +1149,9 @@ impl GraspPlanner {
         };
         // The walks to try, longest free first: the best drifting one when the plain walk is
         // blocked before a shortened approach's desired distance, then the plain one.
-        let mut walks: Vec<(Vec<Vec<f64>>, usize, bool)> = Vec::new();
+        // (chain, steps free, drifted, configurations before the first step's: 0, or 1 for a
+        // side-stepping walk)
+        let mut walks: Vec<(Vec<Vec<f64>>, usize, bool, usize)> = Vec::new();
         let blocked_short = min_steps < steps && plain_walked < steps;
         if blocked_short {
             let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
@@ -1096,13 +1170,30 @@ impl GraspPlanner {
                     }
                 }
             }
-            walks.extend(best.map(|(c, free)| (c, free, true)));
+            walks.extend(best.map(|(c, free)| (c, free, true, 0)));
+            let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
+            for u in &sides {
+                if Instant::now() >= deadline {
+                    break;
+                }
+                let Some((c, free)) = sidestepped(u, stats) else {
+                    continue;
+                };
+                if free > best.as_ref().map_or(plain_walked, |b| b.1) {
+                    let whole = free == steps;
+                    best = Some((c, free));
+                    if whole {
+                        break;
+                    }
+                }
+            }
+            walks.extend(best.map(|(c, free)| (c, free, false, 1)));
         }
-        walks.push((plain, plain_walked, false));
+        walks.push((plain, plain_walked, false, 0));
         let failure = failure.unwrap_or_default();
         let mut searches = EXIT_SEARCHES_PER_APPROACH;
         let mut tried: Vec<(usize, String)> = Vec::new();
-        for (chain, walked, drift) in &walks {
+        for (chain, walked, drift, lead) in &walks {
             let extra = if *drift { self.drift_world() } else { None };
             if *drift && extra.is_none() {
                 continue;
@@ -1112,7 +1203,7 @@ impl GraspPlanner {
                     return Err("the deadline passed while shortening the approach".into());
                 }
                 match self.approach_prefix(
-                    &chain[..=n],
+                    &chain[..=n + lead],
                     &along(n),
                     target,
                     deadline,
@@ -1122,6 +1213,7 @@ impl GraspPlanner {
                 ) {
                     Ok((path, exit)) => {
                         stats.approach_drift |= *drift;
+                        stats.approach_sidestep |= *lead > 0;
                         return Ok((path, length(n), exit));
                     }
                     Err(e) => tried.push((n, e)),
@@ -1294,6 +1386,57 @@ impl GraspPlanner {
                 .ok()
             })
             .as_ref()
+    }
+
+    /// The goal object alone, exact (`None` without [`GraspOptions::grasped_prefixes`], or if the
+    /// world cannot be built).
+    fn goal_object_world(&self) -> Option<&CollisionWorld> {
+        self.goal_object
+            .get_or_init(|| {
+                let prefixes = &self.opts.grasped_prefixes;
+                if prefixes.is_empty() {
+                    return None;
+                }
+                let env = Environment {
+                    obstacles: self
+                        .env
+                        .obstacles
+                        .iter()
+                        .filter(|o| prefixes.iter().any(|p| o.name.starts_with(p)))
+                        .cloned()
+                        .collect(),
+                };
+                CollisionWorld::new(self.robot.clone(), &env).ok()
+            })
+            .as_ref()
+    }
+
+    /// How many motions of a side-stepping walk's `chain` (grasp first) keep the robot at least
+    /// as far from the goal object as the grasp configuration is (our model's distance, at
+    /// [`SIDESTEP_SAMPLES`] states a motion): stepping aside moves the other finger towards the
+    /// object, and a walk that brings any part nearer than the grasp itself is not one the
+    /// grasp's clearance vouches for. 0 without a goal object.
+    fn sidestep_clear(&self, chain: &[Vec<f64>], stats: &mut GraspStats) -> usize {
+        let Some(w) = self.goal_object_world() else {
+            return 0;
+        };
+        let at = |q: &[f64]| w.obstacle_distance(q).map(|d| d.distance).unwrap_or(0.0);
+        let floor = at(&chain[0]);
+        let mut q = vec![0.0; chain[0].len()];
+        for (k, m) in chain.windows(2).enumerate() {
+            for i in 1..=SIDESTEP_SAMPLES {
+                let t = i as f64 / SIDESTEP_SAMPLES as f64;
+                for (j, v) in q.iter_mut().enumerate() {
+                    *v = m[0][j] + t * (m[1][j] - m[0][j]);
+                }
+                stats.collision_checks += 1;
+                stats.approach_checks += 1;
+                if at(&q) < floor {
+                    return k;
+                }
+            }
+        }
+        chain.len() - 1
     }
 
     /// How many steps of `chain` from its start are free in [`GraspPlanner::drift_world`]

@@ -7,7 +7,7 @@
 
 use std::time::{Duration, Instant};
 
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use robot::{CollisionWorld, RobotError};
 
@@ -46,6 +46,15 @@ pub struct PlanOptions {
     pub timeout: Duration,
     /// Cartesian resolution of every edge check (metres).
     pub resolution: f64,
+    /// Share of the iterations (in [0, 1)) that grow the goal tree near itself: a sample drawn
+    /// within [`PlanOptions::local_radius`] of one of its nodes, the start tree then connected
+    /// towards what it reached. A goal in a narrow pocket (against a joint limit, among
+    /// obstacles) is rarely met by uniform samples; 0 (the default) draws every sample uniformly,
+    /// and the sampler's sequence is then that of a search without the option.
+    pub local_fraction: f64,
+    /// Half-width (radians, per joint) of the box about a goal-tree node that a local sample is
+    /// drawn in ([`PlanOptions::local_fraction`]).
+    pub local_radius: f64,
 }
 
 impl Default for PlanOptions {
@@ -56,6 +65,8 @@ impl Default for PlanOptions {
             max_iterations: 20_000,
             timeout: Duration::from_secs(1),
             resolution: robot::collision::DEFAULT_MOTION_RESOLUTION,
+            local_fraction: 0.0,
+            local_radius: 0.5,
         }
     }
 }
@@ -236,8 +247,55 @@ pub fn rrt_connect_any(
             Extend::Advanced(id)
         }
     };
+    // The path through the meeting of start-tree node `s` and goal-tree node `g` (equal
+    // configurations).
+    let join = |start_tree: &Tree, s: usize, goal_tree: &Tree, g: usize| -> Vec<Vec<f64>> {
+        let mut path = start_tree.path_to_root(s);
+        path.reverse();
+        path.extend(goal_tree.path_to_root(g).into_iter().skip(1));
+        path
+    };
+    let limits = &robot.group().limits;
+    // (A radius that is not a positive distance leaves every sample uniform.)
+    let local =
+        opts.local_fraction > 0.0 && opts.local_radius > 0.0 && opts.local_radius.is_finite();
     while stats.iterations < opts.max_iterations && t0.elapsed() < opts.timeout {
         stats.iterations += 1;
+        if local && rng.random::<f64>() < opts.local_fraction {
+            // Grow the goal tree about one of its nodes, then connect the start tree to it.
+            let (start_tree, goal_tree) = if a_is_start {
+                (&mut a, &mut b)
+            } else {
+                (&mut b, &mut a)
+            };
+            let about = goal_tree.nodes[rng.random_range(0..goal_tree.nodes.len())].clone();
+            let sample: Vec<f64> = about
+                .iter()
+                .zip(limits)
+                .map(|(v, l)| {
+                    (v + rng.random_range(-opts.local_radius..=opts.local_radius))
+                        .clamp(l.lower, l.upper)
+                })
+                .collect();
+            if let Extend::Advanced(new) | Extend::Reached(new) =
+                extend(goal_tree, &sample, &mut stats, &mut scratch)
+            {
+                let target = goal_tree.nodes[new].clone();
+                loop {
+                    match extend(start_tree, &target, &mut stats, &mut scratch) {
+                        Extend::Advanced(_) => continue,
+                        Extend::Trapped => break,
+                        Extend::Reached(met) => {
+                            let path = join(start_tree, met, goal_tree, new);
+                            stats.nodes = a.nodes.len() + b.nodes.len();
+                            stats.elapsed = t0.elapsed();
+                            return Ok(Planned { path, stats });
+                        }
+                    }
+                }
+            }
+            continue;
+        }
         let sample = robot.random_configuration(&mut rng);
         if let Extend::Advanced(new) | Extend::Reached(new) =
             extend(&mut a, &sample, &mut stats, &mut scratch)
@@ -249,15 +307,12 @@ pub fn rrt_connect_any(
                     Extend::Advanced(_) => continue,
                     Extend::Trapped => break,
                     Extend::Reached(met) => {
-                        let mut from_a = a.path_to_root(new);
-                        from_a.reverse();
-                        let from_b = b.path_to_root(met);
-                        // `from_b` starts at the meeting node, which equals `target`: skip it.
-                        let mut path = from_a;
-                        path.extend(from_b.into_iter().skip(1));
-                        if !a_is_start {
-                            path.reverse();
-                        }
+                        // `b`'s meeting node equals `target`, `a`'s node `new`.
+                        let path = if a_is_start {
+                            join(&a, new, &b, met)
+                        } else {
+                            join(&b, met, &a, new)
+                        };
                         stats.nodes = a.nodes.len() + b.nodes.len();
                         stats.elapsed = t0.elapsed();
                         return Ok(Planned { path, stats });

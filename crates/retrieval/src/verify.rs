@@ -355,6 +355,10 @@ pub struct PlanDiagnostics {
     /// self-motion because the plain walk was blocked sooner (absent when not).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub approach_drift: bool,
+    /// `verified`, planning from scratch: an approach was walked back with the hand half a
+    /// millimetre beside the line because the plain walk was blocked sooner (absent when not).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub approach_sidestep: bool,
     /// `verified`, planning from scratch: IK solutions tried and RRT-Connect samples drawn.
     #[serde(skip_serializing_if = "is_zero")]
     pub solutions_tried: usize,
@@ -786,6 +790,7 @@ impl Engine {
         d.ik_retried = attempt.stats.ik_retried;
         d.approach_exit = attempt.stats.margin_exit;
         d.approach_drift = attempt.stats.approach_drift;
+        d.approach_sidestep = attempt.stats.approach_sidestep;
         d.solutions_tried = attempt.stats.solutions_tried;
         d.rrt_iterations = attempt.stats.rrt_iterations;
         // The planner timed the trajectory itself.
