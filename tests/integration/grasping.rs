@@ -536,6 +536,15 @@ fn a_blocked_approach_is_walked_with_the_self_motion_or_beside_the_line() {
             },
         )
         .unwrap();
+        // The pre-grasp is as far back along the line as the answer says.
+        let r = robot.grasp_pose(&p.pregrasp).unwrap().translation.vector - end;
+        assert!(
+            (-r.dot(&axis) - p.approach_distance).abs() <= 1e-3,
+            "{what}: the pre-grasp is {} m back, the answer says {}",
+            -r.dot(&axis),
+            p.approach_distance
+        );
+        assert_eq!(p.path[p.pregrasp_index], p.pregrasp, "{what}");
         let grasped = p.path.last().unwrap();
         let floor = goal_object.obstacle_distance(grasped).unwrap().distance;
         for w in p.path[p.pregrasp_index..].windows(2) {

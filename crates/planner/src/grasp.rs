@@ -118,7 +118,7 @@ impl Default for GraspOptions {
             grasped_prefixes: Vec::new(),
             grasped_margin: 0.0001,
             drift_when_blocked: false,
-            // A third of the transit's samples grow the goal tree about itself: a pre-grasp in
+            // 30 % of the transit's samples grow the goal tree about itself: a pre-grasp in
             // a pocket (the reach benchmark's far-side goals, the chest against its limit) is
             // met in thousands of samples instead of hundreds of thousands; on 300 condition-2
             // scenes it plans the 2 targets that ran out of time (docs/EVALUATION.md,
@@ -162,6 +162,18 @@ const DRIFT_MARGIN: f64 = 0.002;
 /// Exits searched as a tree ([`crate::escape::exit_search`]) per approach: each costs
 /// milliseconds, and a blocked approach tries many lengths.
 const EXIT_SEARCHES_PER_APPROACH: usize = 2;
+
+/// Largest joint change (radians) between consecutive states of an approach walk: more is IK
+/// jumping to another branch.
+const MAX_APPROACH_JUMP: f64 = 0.2;
+
+/// The largest joint change between `a` and `b` (radians, max norm).
+fn joint_jump(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
 
 /// The first motion `k` of `path` (from `path[k]` to `path[k + 1]`) that `check` finds invalid,
 /// with its result; every motion's states are counted as approach checks.
@@ -431,6 +443,12 @@ impl GraspPlanner {
                     message: format!("must be positive and finite, got {v}"),
                 });
             }
+        }
+        if opts.plan.local_radius > std::f64::consts::TAU {
+            return Err(GraspPlannerError::Options {
+                field: "plan.local_radius".into(),
+                message: format!("must be at most 2π, got {}", opts.plan.local_radius),
+            });
         }
         if !(0.0..1.0).contains(&opts.plan.local_fraction) {
             return Err(GraspPlannerError::Options {
@@ -1049,7 +1067,11 @@ impl GraspPlanner {
     /// redundancy: each step drifts along the self-motion of the previous configuration (the
     /// Jacobian's null space, which leaves the hand where it is), both ways at
     /// [`APPROACH_DRIFTS`]; the one free for longest, if longer than the plain walk, has its
-    /// lengths tried first, then the plain walk's. A drifting walk keeps the robot
+    /// lengths tried first; so has, next, the walk with the hand stepped [`APPROACH_SIDESTEP`]
+    /// aside at the grasp and held beside the line (four directions across it; kept only as far
+    /// as no state, and no motion of the path returned from it, comes nearer the goal object than
+    /// the grasp configuration: [`GraspPlanner::sidestep_clear`]); then the plain walk's. A
+    /// drifting walk keeps the robot
     /// [`DRIFT_MARGIN`] from the obstacles other than the goal object along every returned
     /// motion, exits included ([`GraspPlanner::drift_world`]). Otherwise (a fixed approach, or a
     /// plain walk free all the way), with [`GraspOptions::drift_when_blocked`], the drifting
@@ -1101,7 +1123,13 @@ impl GraspPlanner {
         };
         // Side-stepping walks: the same line, the hand held APPROACH_SIDESTEP off it on either
         // side (a finger sliding along the goal object a fraction of a millimetre from it).
-        let sides: Vec<Vector3<f64>> = {
+        // (Only with a goal object to keep the walk from, and a line tolerance wider than the
+        // step aside.)
+        let sides: Vec<Vector3<f64>> = if self.goal_object_world().is_none()
+            || self.opts.approach_tolerance <= APPROACH_SIDESTEP
+        {
+            Vec::new()
+        } else {
             let b = back.normalize();
             let other = if b.x.abs() < 0.9 {
                 Vector3::x()
@@ -1132,6 +1160,10 @@ impl GraspPlanner {
                 .ok()?
                 .into_iter()
                 .next()?;
+            // One branch, as along the walk.
+            if joint_jump(&beside.joints, grasp) > MAX_APPROACH_JUMP {
+                return None;
+            }
             let (c, _) = self.walk_back(&beside.joints, steps, &shifted, None).ok()?;
             let mut chain = vec![grasp.to_vec()];
             chain.extend(c);
@@ -1147,8 +1179,10 @@ impl GraspPlanner {
         } else {
             Vec::new()
         };
-        // The walks to try, longest free first: the best drifting one when the plain walk is
-        // blocked before a shortened approach's desired distance, then the plain one.
+        // The walks to try, in this order: when the plain walk is blocked before a shortened
+        // approach's desired distance, the drifting walk free for longest and the side-stepping
+        // walk free for longest (each only if longer free than the plain walk); then the plain
+        // one.
         // (chain, steps free, drifted, configurations before the first step's: 0, or 1 for a
         // side-stepping walk)
         let mut walks: Vec<(Vec<Vec<f64>>, usize, bool, usize)> = Vec::new();
@@ -1211,6 +1245,21 @@ impl GraspPlanner {
                     &mut searches,
                     stats,
                 ) {
+                    // A side-stepping walk's returned motions (simplified, exits included)
+                    // keep its rule too.
+                    Ok((path, _))
+                        if *lead > 0 && {
+                            let back: Vec<Vec<f64>> = path.iter().rev().cloned().collect();
+                            self.sidestep_clear(&back, stats) < back.len() - 1
+                        } =>
+                    {
+                        tried.push((
+                            n,
+                            "the simplified approach comes nearer the goal object \
+                                        than the grasp"
+                                .into(),
+                        ));
+                    }
                     Ok((path, exit)) => {
                         stats.approach_drift |= *drift;
                         stats.approach_sidestep |= *lead > 0;
@@ -1354,13 +1403,8 @@ impl GraspPlanner {
                 ));
             };
             // One branch: a small Cartesian step is a small joint step.
-            let jump = sol
-                .joints
-                .iter()
-                .zip(&prev)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
-            if jump > 0.2 {
+            let jump = joint_jump(&sol.joints, &prev);
+            if jump > MAX_APPROACH_JUMP {
                 return Ok((
                     chain,
                     Some(format!("ik jumps {jump:.3} rad along the approach")),
@@ -1420,8 +1464,11 @@ impl GraspPlanner {
         let Some(w) = self.goal_object_world() else {
             return 0;
         };
+        // (A failed query counts as touching; at the grasp it rejects the walk.)
         let at = |q: &[f64]| w.obstacle_distance(q).map(|d| d.distance).unwrap_or(0.0);
-        let floor = at(&chain[0]);
+        let Ok(floor) = w.obstacle_distance(&chain[0]).map(|d| d.distance) else {
+            return 0;
+        };
         let mut q = vec![0.0; chain[0].len()];
         for (k, m) in chain.windows(2).enumerate() {
             for i in 1..=SIDESTEP_SAMPLES {
@@ -1470,8 +1517,9 @@ impl GraspPlanner {
         Some((k, touching(&self.approach, &q)))
     }
 
-    /// The approach along `chain` (grasp first, one configuration per approach step, the last
-    /// at `pre`): as few of its configurations as the line tolerance allows, pre-grasp first,
+    /// The approach along `chain` (grasp first, one configuration per approach step — a
+    /// side-stepping walk's configuration beside the grasp before them —, the last near `pre`,
+    /// the pose on the requested line whose tolerance the path keeps): as few of its configurations as the line tolerance allows, pre-grasp first,
     /// every segment checked, the pre-grasp configuration checked in the transit world — inside
     /// its margin, an exit out of it goes first (returned with the path: how many states it
     /// adds before the pre-grasp configuration).
@@ -1741,6 +1789,48 @@ mod tests {
     fn hiro() -> Arc<Robot> {
         let assets = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets"));
         Arc::new(Robot::hiro(assets).unwrap())
+    }
+
+    #[test]
+    fn bad_options_are_refused_naming_the_field() {
+        let robot = hiro();
+        let home = robot.named_pose("home").unwrap().to_vec();
+        let env = Environment::default();
+        let with = |f: &dyn Fn(&mut GraspOptions)| {
+            let mut o = GraspOptions::default();
+            f(&mut o);
+            match GraspPlanner::new(robot.clone(), &env, &home, o) {
+                Err(GraspPlannerError::Options { field, .. }) => field,
+                other => panic!("accepted: {:?}", other.err()),
+            }
+        };
+        assert_eq!(
+            with(&|o| o.plan.local_fraction = 1.0),
+            "plan.local_fraction"
+        );
+        assert_eq!(
+            with(&|o| o.plan.local_fraction = -0.1),
+            "plan.local_fraction"
+        );
+        assert_eq!(
+            with(&|o| o.plan.local_fraction = f64::NAN),
+            "plan.local_fraction"
+        );
+        assert_eq!(with(&|o| o.plan.local_radius = 0.0), "plan.local_radius");
+        assert_eq!(with(&|o| o.plan.local_radius = 7.0), "plan.local_radius");
+        assert_eq!(with(&|o| o.plan.step = f64::INFINITY), "plan.step");
+        assert_eq!(with(&|o| o.pregrasp_distance = 0.0), "pregrasp_distance");
+        // The defaults are accepted, and so is a search with uniform samples only.
+        for f in [0.0, 0.3, 0.99] {
+            let o = GraspOptions {
+                plan: PlanOptions {
+                    local_fraction: f,
+                    ..PlanOptions::default()
+                },
+                ..GraspOptions::default()
+            };
+            assert!(GraspPlanner::new(robot.clone(), &env, &home, o).is_ok());
+        }
     }
 
     #[test]

@@ -259,6 +259,8 @@ pub fn rrt_connect_any(
     // (A radius that is not a positive distance leaves every sample uniform.)
     let local =
         opts.local_fraction > 0.0 && opts.local_radius > 0.0 && opts.local_radius.is_finite();
+    // (Wider than a turn is no more local, and keeps the sampler's range finite.)
+    let radius = opts.local_radius.min(std::f64::consts::TAU);
     while stats.iterations < opts.max_iterations && t0.elapsed() < opts.timeout {
         stats.iterations += 1;
         if local && rng.random::<f64>() < opts.local_fraction {
@@ -272,10 +274,7 @@ pub fn rrt_connect_any(
             let sample: Vec<f64> = about
                 .iter()
                 .zip(limits)
-                .map(|(v, l)| {
-                    (v + rng.random_range(-opts.local_radius..=opts.local_radius))
-                        .clamp(l.lower, l.upper)
-                })
+                .map(|(v, l)| (v + rng.random_range(-radius..=radius)).clamp(l.lower, l.upper))
                 .collect();
             if let Extend::Advanced(new) | Extend::Reached(new) =
                 extend(goal_tree, &sample, &mut stats, &mut scratch)
