@@ -4759,80 +4759,80 @@
       <geometry><box size="0.0607 0.0075 0.0638"/></geometry>
     </collision>
     <collision name="fine/part0">
-      <origin xyz="0 0.03315 0.0047" rpy="0 0 0"/>
-      <geometry><box size="0.0442 0.0239 0.0348"/></geometry>
+      <origin xyz="-0.03405 0.02415 -0.0772" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0171 0.0056"/></geometry>
     </collision>
     <collision name="fine/part1">
-      <origin xyz="-0.0003 0.061 -0.0358" rpy="0 0 0"/>
-      <geometry><box size="0.0338 0.0206 0.015"/></geometry>
+      <origin xyz="-0.02 -0.00445 -0.11075" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0065 0.0013"/></geometry>
     </collision>
     <collision name="fine/part2">
-      <origin xyz="0 0.04845 -0.07095" rpy="0 0 0"/>
-      <geometry><box size="0.0322 0.0157 0.0171"/></geometry>
+      <origin xyz="0 0.04655 -0.0731" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0119 0.0044"/></geometry>
     </collision>
     <collision name="fine/part3">
-      <origin xyz="0.02435 -0.01945 -0.08985" rpy="0 0 0"/>
-      <geometry><box size="0.0185 0.0033 0.0295"/></geometry>
+      <origin xyz="0.02595 -0.00935 -0.0874" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0037 0.0486"/></geometry>
     </collision>
     <collision name="fine/part4">
-      <origin xyz="0.02595 0.03265 -0.0595" rpy="0 0 0"/>
-      <geometry><box size="0.0153 0.0085 0.0398"/></geometry>
+      <origin xyz="0.0164 -0.00935 -0.06345" rpy="0 0 0"/>
+      <geometry><box size="0.004 0.0037 0.0079"/></geometry>
     </collision>
     <collision name="fine/part5">
-      <origin xyz="0 0.0141 0" rpy="0 0 0"/>
-      <geometry><box size="0.0232 0.0144 0.0232"/></geometry>
+      <origin xyz="0.02595 0.0213 -0.07" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.004 0.0648"/></geometry>
     </collision>
     <collision name="fine/part6">
-      <origin xyz="-0.00015 0.06475 0.0204" rpy="0 0 0"/>
-      <geometry><box size="0.0361 0.0131 0.0082"/></geometry>
+      <origin xyz="0.0165 0.0394 -0.0353" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0028 0.014"/></geometry>
     </collision>
     <collision name="fine/part7">
-      <origin xyz="-0.03405 0.022 -0.0619" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.0302 0.0504"/></geometry>
+      <origin xyz="0 0.06045 -0.03765" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0161 0.0039"/></geometry>
     </collision>
     <collision name="fine/part8">
-      <origin xyz="-0.01675 0.0169 -0.08775" rpy="0 0 0"/>
-      <geometry><box size="0.0037 0.005 0.0291"/></geometry>
+      <origin xyz="-0.0001 0.0287 -0.06355" rpy="0 0 0"/>
+      <geometry><box size="0.037 0.0188 0.0705"/></geometry>
     </collision>
     <collision name="fine/part9">
-      <origin xyz="-0.0001 0.03005 -0.0659" rpy="0 0 0"/>
-      <geometry><box size="0.037 0.0215 0.0752"/></geometry>
+      <origin xyz="0.0155 -0.00605 -0.0597" rpy="0 0 0"/>
+      <geometry><box size="0.0058 0.0033 0.007"/></geometry>
     </collision>
     <collision name="fine/part10">
-      <origin xyz="-0.03405 -0.002 -0.0571" rpy="0 0 0"/>
-      <geometry><box size="0.0141 0.0182 0.0242"/></geometry>
+      <origin xyz="-0.01675 0.0169 -0.0778" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.005 0.0092"/></geometry>
     </collision>
     <collision name="fine/part11">
-      <origin xyz="0.00325 -0.00415 -0.0844" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.0059 0.0638"/></geometry>
-    </collision>
-    <collision name="fine/part12">
-      <origin xyz="-0.0228 0.02575 -0.07095" rpy="0 0 0"/>
-      <geometry><box size="0.0086 0.0227 0.0685"/></geometry>
-    </collision>
-    <collision name="fine/part13">
-      <origin xyz="0 0.05285 -0.05285" rpy="0 0 0"/>
-      <geometry><box size="0.0322 0.0245 0.0193"/></geometry>
-    </collision>
-    <collision name="fine/part14">
-      <origin xyz="0.00325 0.0031 -0.07995" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.009 0.0727"/></geometry>
-    </collision>
-    <collision name="fine/part15">
-      <origin xyz="0.0316 0.011 -0.07555" rpy="0 0 0"/>
-      <geometry><box size="0.004 0.007 0.0717"/></geometry>
-    </collision>
-    <collision name="fine/part16">
-      <origin xyz="0.02595 0.02145 -0.0728" rpy="0 0 0"/>
-      <geometry><box size="0.0153 0.0141 0.0704"/></geometry>
-    </collision>
-    <collision name="fine/part17">
       <origin xyz="0.0244 -0.0221 -0.08995" rpy="0 0 0"/>
       <geometry><box size="0.0184 0.0024 0.0191"/></geometry>
     </collision>
+    <collision name="fine/part12">
+      <origin xyz="0 0.0339 0.0129" rpy="0 0 0"/>
+      <geometry><box size="0.0384 0.0224 0.0054"/></geometry>
+    </collision>
+    <collision name="fine/part13">
+      <origin xyz="-0.02 -0.00935 -0.0891" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0037 0.0406"/></geometry>
+    </collision>
+    <collision name="fine/part14">
+      <origin xyz="0 0.034 -0.018" rpy="0 0 0"/>
+      <geometry><box size="0.0378 0.0222 0.011"/></geometry>
+    </collision>
+    <collision name="fine/part15">
+      <origin xyz="-0.00315 0.00675 -0.0445" rpy="0 0 0"/>
+      <geometry><box size="0.0479 0.0017 0.0018"/></geometry>
+    </collision>
+    <collision name="fine/part16">
+      <origin xyz="0.02435 -0.0159 -0.08945" rpy="0 0 0"/>
+      <geometry><box size="0.0185 0.0042 0.0381"/></geometry>
+    </collision>
+    <collision name="fine/part17">
+      <origin xyz="-0.0011 -0.01945 -0.0899" rpy="0 0 0"/>
+      <geometry><box size="0.0328 0.0033 0.0392"/></geometry>
+    </collision>
     <collision name="fine/part18">
-      <origin xyz="-0.0001 0.0169 -0.0353" rpy="0 0 0"/>
-      <geometry><box size="0.037 0.005 0.0082"/></geometry>
+      <origin xyz="-0.02 0.01295 -0.10685" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0031 0.0021"/></geometry>
     </collision>
     <collision name="fine/part19">
       <origin xyz="-0.0001 0.0169 -0.1071" rpy="0 0 0"/>
@@ -4843,56 +4843,432 @@
       <geometry><box size="0.0346 0.0045 0.015"/></geometry>
     </collision>
     <collision name="fine/part21">
-      <origin xyz="0 0.0336 -0.02045" rpy="0 0 0"/>
-      <geometry><box size="0.0378 0.023 0.0159"/></geometry>
+      <origin xyz="0 0.034 0.0206" rpy="0 0 0"/>
+      <geometry><box size="0.0206 0.0222 0.003"/></geometry>
     </collision>
     <collision name="fine/part22">
-      <origin xyz="0.0001 0.0644 -0.0234" rpy="0 0 0"/>
-      <geometry><box size="0.0384 0.0138 0.01"/></geometry>
+      <origin xyz="0 0.0339 0.00095" rpy="0 0 0"/>
+      <geometry><box size="0.0442 0.0224 0.0187"/></geometry>
     </collision>
     <collision name="fine/part23">
-      <origin xyz="0.0262 -0.0159 -0.08945" rpy="0 0 0"/>
-      <geometry><box size="0.0148 0.0042 0.0377"/></geometry>
+      <origin xyz="-0.03405 0.02185 -0.03915" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0219 0.0049"/></geometry>
     </collision>
     <collision name="fine/part24">
-      <origin xyz="0.00425 -0.01275 -0.0887" rpy="0 0 0"/>
-      <geometry><box size="0.0587 0.0025 0.0502"/></geometry>
+      <origin xyz="0 -0.02495 -0.09" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.0033 0.024"/></geometry>
     </collision>
     <collision name="fine/part25">
-      <origin xyz="-0.0031 -0.0159 -0.0892" rpy="0 0 0"/>
-      <geometry><box size="0.044 0.0042 0.0462"/></geometry>
+      <origin xyz="-0.0218 0.0177 -0.0966" rpy="0 0 0"/>
+      <geometry><box size="0.0066 0.0066 0.0172"/></geometry>
     </collision>
     <collision name="fine/part26">
-      <origin xyz="-0.0049 -0.01945 -0.0899" rpy="0 0 0"/>
-      <geometry><box size="0.0404 0.0033 0.0392"/></geometry>
+      <origin xyz="-0.03405 0.02105 -0.0559" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0283 0.029"/></geometry>
     </collision>
     <collision name="fine/part27">
-      <origin xyz="0.00325 -0.0093 -0.08645" rpy="0 0 0"/>
-      <geometry><box size="0.0607 0.0046 0.0577"/></geometry>
+      <origin xyz="-0.025 -0.00325 -0.0904" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0041 0.0398"/></geometry>
     </collision>
     <collision name="fine/part28">
-      <origin xyz="0.00015 -0.02375 -0.0899" rpy="0 0 0"/>
-      <geometry><box size="0.0305 0.0057 0.032"/></geometry>
+      <origin xyz="0.0002 0.0018 -0.0496" rpy="0 0 0"/>
+      <geometry><box size="0.0546 0.0028 0.0028"/></geometry>
     </collision>
     <collision name="fine/part29">
-      <origin xyz="0 0.02845 -0.1059" rpy="0 0 0"/>
-      <geometry><box size="0.0302 0.0183 0.0052"/></geometry>
+      <origin xyz="0.0001 0.06475 -0.02185" rpy="0 0 0"/>
+      <geometry><box size="0.0384 0.0131 0.0069"/></geometry>
     </collision>
     <collision name="fine/part30">
-      <origin xyz="0.00015 0.06475 -0.001" rpy="0 0 0"/>
-      <geometry><box size="0.0489 0.0131 0.035"/></geometry>
+      <origin xyz="0 0.0309 -0.10465" rpy="0 0 0"/>
+      <geometry><box size="0.0236 0.0134 0.0027"/></geometry>
     </collision>
     <collision name="fine/part31">
-      <origin xyz="0.00135 0.011 -0.07575" rpy="0 0 0"/>
-      <geometry><box size="0.0569 0.007 0.0789"/></geometry>
+      <origin xyz="-0.0228 0.0311 -0.0402" rpy="0 0 0"/>
+      <geometry><box size="0.0086 0.0036 0.0028"/></geometry>
     </collision>
     <collision name="fine/part32">
-      <origin xyz="0 0.0419 -0.088" rpy="0 0 0"/>
-      <geometry><box size="0.0322 0.0026 0.0172"/></geometry>
+      <origin xyz="-0.03405 0.0361 -0.0537" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.002 0.0178"/></geometry>
     </collision>
     <collision name="fine/part33">
-      <origin xyz="0 0.04585 -0.08535" rpy="0 0 0"/>
-      <geometry><box size="0.0322 0.0055 0.0119"/></geometry>
+      <origin xyz="-0.0162 -0.0166 -0.10255" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0028 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part34">
+      <origin xyz="-0.01965 0.0095 -0.1099" rpy="0 0 0"/>
+      <geometry><box size="0.0095 0.004 0.0052"/></geometry>
+    </collision>
+    <collision name="fine/part35">
+      <origin xyz="-0.025 0.00535 -0.0895" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0045 0.0374"/></geometry>
+    </collision>
+    <collision name="fine/part36">
+      <origin xyz="-0.03405 -0.00655 -0.06085" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0091 0.0155"/></geometry>
+    </collision>
+    <collision name="fine/part37">
+      <origin xyz="0 0.04265 -0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0041 0.0087"/></geometry>
+    </collision>
+    <collision name="fine/part38">
+      <origin xyz="0 0.04845 -0.0646" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0157 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part39">
+      <origin xyz="0 0.022 0" rpy="0 0 0"/>
+      <geometry><box size="0.0232 0.0016 0.0232"/></geometry>
+    </collision>
+    <collision name="fine/part40">
+      <origin xyz="0 0.05065 -0.05525" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0201 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part41">
+      <origin xyz="0.02595 0.03055 -0.0595" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0043 0.0398"/></geometry>
+    </collision>
+    <collision name="fine/part42">
+      <origin xyz="0 0.0211 -0.10555" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.0036 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part43">
+      <origin xyz="-0.0228 0.0349 -0.05765" rpy="0 0 0"/>
+      <geometry><box size="0.0086 0.0044 0.0323"/></geometry>
+    </collision>
+    <collision name="fine/part44">
+      <origin xyz="-0.0228 0.02365 -0.08065" rpy="0 0 0"/>
+      <geometry><box size="0.0086 0.0185 0.0149"/></geometry>
+    </collision>
+    <collision name="fine/part45">
+      <origin xyz="0.00325 0.0095 -0.0561" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.004 0.0332"/></geometry>
+    </collision>
+    <collision name="fine/part46">
+      <origin xyz="0.00015 -0.0222 -0.0899" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0026 0.032"/></geometry>
+    </collision>
+    <collision name="fine/part47">
+      <origin xyz="0.02595 -0.00445 -0.0843" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0065 0.0574"/></geometry>
+    </collision>
+    <collision name="fine/part48">
+      <origin xyz="-0.0002 0.06475 0.02265" rpy="0 0 0"/>
+      <geometry><box size="0.025 0.0131 0.0037"/></geometry>
+    </collision>
+    <collision name="fine/part49">
+      <origin xyz="0.02435 -0.01945 -0.08985" rpy="0 0 0"/>
+      <geometry><box size="0.0185 0.0033 0.0295"/></geometry>
+    </collision>
+    <collision name="fine/part50">
+      <origin xyz="0.02435 -0.01255 -0.0887" rpy="0 0 0"/>
+      <geometry><box size="0.0185 0.0029 0.0432"/></geometry>
+    </collision>
+    <collision name="fine/part51">
+      <origin xyz="0 0.034 0.0173" rpy="0 0 0"/>
+      <geometry><box size="0.0306 0.0222 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part52">
+      <origin xyz="0 0.0336 -0.02585" rpy="0 0 0"/>
+      <geometry><box size="0.0356 0.023 0.0051"/></geometry>
+    </collision>
+    <collision name="fine/part53">
+      <origin xyz="0 0.0568 -0.04565" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0166 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part54">
+      <origin xyz="-0.0001 0.0181 -0.03485" rpy="0 0 0"/>
+      <geometry><box size="0.037 0.0026 0.0073"/></geometry>
+    </collision>
+    <collision name="fine/part55">
+      <origin xyz="-0.0003 0.06345 -0.03045" rpy="0 0 0"/>
+      <geometry><box size="0.0338 0.0157 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part56">
+      <origin xyz="0.00165 -0.00445 -0.1138" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0065 0.005"/></geometry>
+    </collision>
+    <collision name="fine/part57">
+      <origin xyz="-0.00435 -0.00285 -0.0545" rpy="0 0 0"/>
+      <geometry><box size="0.0455 0.0033 0.004"/></geometry>
+    </collision>
+    <collision name="fine/part58">
+      <origin xyz="-0.00015 0.06475 0.01865" rpy="0 0 0"/>
+      <geometry><box size="0.0361 0.0131 0.0047"/></geometry>
+    </collision>
+    <collision name="fine/part59">
+      <origin xyz="-0.021 -0.00445 -0.06925" rpy="0 0 0"/>
+      <geometry><box size="0.0122 0.0065 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part60">
+      <origin xyz="-0.02 -0.00645 -0.0904" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0025 0.0398"/></geometry>
+    </collision>
+    <collision name="fine/part61">
+      <origin xyz="-0.03405 0.02555 -0.0835" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0121 0.0072"/></geometry>
+    </collision>
+    <collision name="fine/part62">
+      <origin xyz="0 0.0331 -0.10715" rpy="0 0 0"/>
+      <geometry><box size="0.0172 0.0068 0.0027"/></geometry>
+    </collision>
+    <collision name="fine/part63">
+      <origin xyz="0.00005 0.06475 -0.01515" rpy="0 0 0"/>
+      <geometry><box size="0.0431 0.0131 0.0067"/></geometry>
+    </collision>
+    <collision name="fine/part64">
+      <origin xyz="-0.00715 -0.00605 -0.05745" rpy="0 0 0"/>
+      <geometry><box size="0.0399 0.0033 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part65">
+      <origin xyz="0 0.0141 0.00965" rpy="0 0 0"/>
+      <geometry><box size="0.017 0.0144 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part66">
+      <origin xyz="0 0.04285 -0.04805" rpy="0 0 0"/>
+      <geometry><box size="0.0314 0.0045 0.0097"/></geometry>
+    </collision>
+    <collision name="fine/part67">
+      <origin xyz="0 0.0546 -0.05045" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0166 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part68">
+      <origin xyz="-0.02125 -0.0159 -0.0899" rpy="0 0 0"/>
+      <geometry><box size="0.0077 0.0042 0.0314"/></geometry>
+    </collision>
+    <collision name="fine/part69">
+      <origin xyz="0.01435 -0.0159 -0.0707" rpy="0 0 0"/>
+      <geometry><box size="0.0019 0.0042 0.0092"/></geometry>
+    </collision>
+    <collision name="fine/part70">
+      <origin xyz="-0.0154 -0.0159 -0.07265" rpy="0 0 0"/>
+      <geometry><box size="0.0042 0.0042 0.0131"/></geometry>
+    </collision>
+    <collision name="fine/part71">
+      <origin xyz="0.00005 -0.0159 -0.06825" rpy="0 0 0"/>
+      <geometry><box size="0.0269 0.0042 0.0043"/></geometry>
+    </collision>
+    <collision name="fine/part72">
+      <origin xyz="-0.0011 -0.0159 -0.1083" rpy="0 0 0"/>
+      <geometry><box size="0.0328 0.0042 0.008"/></geometry>
+    </collision>
+    <collision name="fine/part73">
+      <origin xyz="-0.0001 0.06475 0.01375" rpy="0 0 0"/>
+      <geometry><box size="0.0434 0.0131 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part74">
+      <origin xyz="-0.0001 0.06205 -0.03415" rpy="0 0 0"/>
+      <geometry><box size="0.0328 0.0159 0.0035"/></geometry>
+    </collision>
+    <collision name="fine/part75">
+      <origin xyz="-0.02125 -0.0194 -0.08995" rpy="0 0 0"/>
+      <geometry><box size="0.0077 0.0032 0.0217"/></geometry>
+    </collision>
+    <collision name="fine/part76">
+      <origin xyz="-0.025 0.0009 -0.09005" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0046 0.0411"/></geometry>
+    </collision>
+    <collision name="fine/part77">
+      <origin xyz="0 0.05875 -0.04135" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0161 0.0039"/></geometry>
+    </collision>
+    <collision name="fine/part78">
+      <origin xyz="0.01665 -0.00315 -0.0579" rpy="0 0 0"/>
+      <geometry><box size="0.0035 0.0027 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part79">
+      <origin xyz="0.02595 0.03575 -0.05385" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0023 0.0161"/></geometry>
+    </collision>
+    <collision name="fine/part80">
+      <origin xyz="0 0.0394 -0.07225" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0028 0.0603"/></geometry>
+    </collision>
+    <collision name="fine/part81">
+      <origin xyz="-0.0165 0.0394 -0.0353" rpy="0 0 0"/>
+      <geometry><box size="0.0016 0.0028 0.014"/></geometry>
+    </collision>
+    <collision name="fine/part82">
+      <origin xyz="-0.0228 0.0219 -0.03785" rpy="0 0 0"/>
+      <geometry><box size="0.0086 0.015 0.0023"/></geometry>
+    </collision>
+    <collision name="fine/part83">
+      <origin xyz="-0.03405 0.00505 -0.0571" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0041 0.0242"/></geometry>
+    </collision>
+    <collision name="fine/part84">
+      <origin xyz="0.00015 0.06475 -0.0004" rpy="0 0 0"/>
+      <geometry><box size="0.0489 0.0131 0.0232"/></geometry>
+    </collision>
+    <collision name="fine/part85">
+      <origin xyz="0 0.0009 -0.11475" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.0046 0.0031"/></geometry>
+    </collision>
+    <collision name="fine/part86">
+      <origin xyz="0.0335 0.0009 -0.09005" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0046 0.0411"/></geometry>
+    </collision>
+    <collision name="fine/part87">
+      <origin xyz="0.02425 0.0009 -0.11195" rpy="0 0 0"/>
+      <geometry><box size="0.0187 0.0046 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part88">
+      <origin xyz="-0.02 0.0009 -0.11195" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0046 0.0029"/></geometry>
+    </collision>
+    <collision name="fine/part89">
+      <origin xyz="0 0.00535 -0.1148" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.0045 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part90">
+      <origin xyz="0.0335 0.00535 -0.0908" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.0045 0.04"/></geometry>
+    </collision>
+    <collision name="fine/part91">
+      <origin xyz="0.02425 0.00535 -0.1121" rpy="0 0 0"/>
+      <geometry><box size="0.0187 0.0045 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part92">
+      <origin xyz="-0.02 0.00535 -0.11075" rpy="0 0 0"/>
+      <geometry><box size="0.0102 0.0045 0.0055"/></geometry>
+    </collision>
+    <collision name="fine/part93">
+      <origin xyz="0.02595 0.0169 -0.0729" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.005 0.0702"/></geometry>
+    </collision>
+    <collision name="fine/part94">
+      <origin xyz="0 0.0141 -0.0101" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.0144 0.003"/></geometry>
+    </collision>
+    <collision name="fine/part95">
+      <origin xyz="-0.0004 0.0644 -0.0268" rpy="0 0 0"/>
+      <geometry><box size="0.0348 0.0138 0.0032"/></geometry>
+    </collision>
+    <collision name="fine/part96">
+      <origin xyz="0 0.04955 -0.06005" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0179 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part97">
+      <origin xyz="0.02595 0.0271 -0.06255" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0028 0.0483"/></geometry>
+    </collision>
+    <collision name="fine/part98">
+      <origin xyz="0 0.0339 -0.01045" rpy="0 0 0"/>
+      <geometry><box size="0.0406 0.0224 0.0045"/></geometry>
+    </collision>
+    <collision name="fine/part99">
+      <origin xyz="0 0.0141 -0.00045" rpy="0 0 0"/>
+      <geometry><box size="0.0232 0.0144 0.0165"/></geometry>
+    </collision>
+    <collision name="fine/part100">
+      <origin xyz="0.0001 -0.01255 -0.06705" rpy="0 0 0"/>
+      <geometry><box size="0.0304 0.0029 0.0077"/></geometry>
+    </collision>
+    <collision name="fine/part101">
+      <origin xyz="-0.00335 -0.00935 -0.11225" rpy="0 0 0"/>
+      <geometry><box size="0.0435 0.0037 0.0059"/></geometry>
+    </collision>
+    <collision name="fine/part102">
+      <origin xyz="0.00325 0.0009 -0.06025" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0046 0.0187"/></geometry>
+    </collision>
+    <collision name="fine/part103">
+      <origin xyz="0.00325 0.00535 -0.0581" rpy="0 0 0"/>
+      <geometry><box size="0.0607 0.0045 0.0256"/></geometry>
+    </collision>
+    <collision name="fine/part104">
+      <origin xyz="-0.03405 0.0005 -0.0584" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0052 0.0196"/></geometry>
+    </collision>
+    <collision name="fine/part105">
+      <origin xyz="-0.02125 -0.01255 -0.09005" rpy="0 0 0"/>
+      <geometry><box size="0.0077 0.0029 0.0355"/></geometry>
+    </collision>
+    <collision name="fine/part106">
+      <origin xyz="-0.0011 -0.01255 -0.10975" rpy="0 0 0"/>
+      <geometry><box size="0.0328 0.0029 0.0087"/></geometry>
+    </collision>
+    <collision name="fine/part107">
+      <origin xyz="-0.0162 -0.01255 -0.0726" rpy="0 0 0"/>
+      <geometry><box size="0.0026 0.0029 0.0036"/></geometry>
+    </collision>
+    <collision name="fine/part108">
+      <origin xyz="-0.01995 -0.00935 -0.0635" rpy="0 0 0"/>
+      <geometry><box size="0.0143 0.0037 0.0108"/></geometry>
+    </collision>
+    <collision name="fine/part109">
+      <origin xyz="0.0008 -0.00935 -0.0614" rpy="0 0 0"/>
+      <geometry><box size="0.0274 0.0037 0.0038"/></geometry>
+    </collision>
+    <collision name="fine/part110">
+      <origin xyz="0.02595 0.01295 -0.0746" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0031 0.0706"/></geometry>
+    </collision>
+    <collision name="fine/part111">
+      <origin xyz="-0.00435 0.01295 -0.0388" rpy="0 0 0"/>
+      <geometry><box size="0.0455 0.0031 0.005"/></geometry>
+    </collision>
+    <collision name="fine/part112">
+      <origin xyz="-0.021 0.01295 -0.0885" rpy="0 0 0"/>
+      <geometry><box size="0.0122 0.0031 0.0348"/></geometry>
+    </collision>
+    <collision name="fine/part113">
+      <origin xyz="0.00165 0.01295 -0.11085" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0031 0.0061"/></geometry>
+    </collision>
+    <collision name="fine/part114">
+      <origin xyz="-0.0001 0.0157 -0.03655" rpy="0 0 0"/>
+      <geometry><box size="0.037 0.0026 0.0057"/></geometry>
+    </collision>
+    <collision name="fine/part115">
+      <origin xyz="0.00165 0.0287 -0.10105" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0188 0.0049"/></geometry>
+    </collision>
+    <collision name="fine/part116">
+      <origin xyz="-0.01675 0.01815 -0.1" rpy="0 0 0"/>
+      <geometry><box size="0.0037 0.0025 0.0046"/></geometry>
+    </collision>
+    <collision name="fine/part117">
+      <origin xyz="0.02595 0.0245 -0.06595" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0028 0.0561"/></geometry>
+    </collision>
+    <collision name="fine/part118">
+      <origin xyz="0 0.0095 -0.1138" rpy="0 0 0"/>
+      <geometry><box size="0.0302 0.004 0.0028"/></geometry>
+    </collision>
+    <collision name="fine/part119">
+      <origin xyz="0.0335 0.0095 -0.0901" rpy="0 0 0"/>
+      <geometry><box size="0.0002 0.004 0.035"/></geometry>
+    </collision>
+    <collision name="fine/part120">
+      <origin xyz="0.02425 0.0095 -0.10995" rpy="0 0 0"/>
+      <geometry><box size="0.0187 0.004 0.0051"/></geometry>
+    </collision>
+    <collision name="fine/part121">
+      <origin xyz="-0.0247 0.0095 -0.09105" rpy="0 0 0"/>
+      <geometry><box size="0.0008 0.004 0.0369"/></geometry>
+    </collision>
+    <collision name="fine/part122">
+      <origin xyz="0.02595 0.0337 -0.05535" rpy="0 0 0"/>
+      <geometry><box size="0.0153 0.0022 0.0249"/></geometry>
+    </collision>
+    <collision name="fine/part123">
+      <origin xyz="-0.03405 0.02185 -0.0724" rpy="0 0 0"/>
+      <geometry><box size="0.0141 0.0235 0.0042"/></geometry>
+    </collision>
+    <collision name="fine/part124">
+      <origin xyz="0 0.0475 -0.0688" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0138 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part125">
+      <origin xyz="0 0.04555 -0.0773" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.0099 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part126">
+      <origin xyz="0 0.0436 -0.0859" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.006 0.0044"/></geometry>
+    </collision>
+    <collision name="fine/part127">
+      <origin xyz="0 0.0446 -0.0816" rpy="0 0 0"/>
+      <geometry><box size="0.0322 0.008 0.0044"/></geometry>
     </collision>
 </link>
   <link name="LARM_JOINT5_Link">

@@ -488,7 +488,7 @@ fn a_blocked_approach_is_walked_with_the_self_motion_or_beside_the_line() {
     let cases = [
         (ReachSet::Condition2, 15_039, true, false),
         (ReachSet::Anywhere, 15_055, true, false),
-        (ReachSet::Anywhere, 15_049, false, true),
+        (ReachSet::Anywhere, 15_076, false, true),
     ];
     for (set, seed, drifted, sidestepped) in cases {
         let c = eval::goalgen::draw(&sc, &robot, set, seed, 1, 0.005)

@@ -75,6 +75,9 @@ pub struct GraspOptions {
     /// keeps its margin. Empty: the object is grown like any obstacle.
     pub grasped_prefixes: Vec<String>,
     /// See [`GraspOptions::grasped_prefixes`] (metres; in (0, `approach_resolution / 2`]).
+    /// 0.2 mm by default: with 0.1 mm, a reach-benchmark answer free on our model touched the
+    /// reference's convex hull of a finger (our primitives enclose the finger mesh's surface, not
+    /// its hull; docs/EVALUATION.md).
     pub grasped_margin: f64,
     /// When every length of an approach's plain walk fails (a fixed approach, or no pre-grasp
     /// with an exit), try the walks that drift along the arm's self-motion too (see
@@ -116,7 +119,7 @@ impl Default for GraspOptions {
             approach_angle_tolerance: 1f64.to_radians(),
             approach_resolution: 0.001,
             grasped_prefixes: Vec::new(),
-            grasped_margin: 0.0001,
+            grasped_margin: 0.0002,
             drift_when_blocked: false,
             // 30 % of the transit's samples grow the goal tree about itself: a pre-grasp in
             // a pocket (the reach benchmark's far-side goals, the chest against its limit) is
@@ -162,6 +165,35 @@ const DRIFT_MARGIN: f64 = 0.002;
 /// Exits searched as a tree ([`crate::escape::exit_search`]) per approach: each costs
 /// milliseconds, and a blocked approach tries many lengths.
 const EXIT_SEARCHES_PER_APPROACH: usize = 2;
+
+/// Of the walks `walk(0..n)` (a chain and its free steps, `None` when it could not be walked),
+/// computed in order until one is free all `steps` or the deadline passes, the one free for
+/// longest if that is longer than `than`.
+fn longest_walk(
+    n: usize,
+    than: usize,
+    steps: usize,
+    deadline: Instant,
+    mut walk: impl FnMut(usize) -> Option<(Vec<Vec<f64>>, usize)>,
+) -> Option<(Vec<Vec<f64>>, usize)> {
+    let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
+    for i in 0..n {
+        if Instant::now() >= deadline {
+            break;
+        }
+        let Some((c, free)) = walk(i) else {
+            continue;
+        };
+        if free > best.as_ref().map_or(than, |b| b.1) {
+            let whole = free == steps;
+            best = Some((c, free));
+            if whole {
+                break;
+            }
+        }
+    }
+    best
+}
 
 /// Largest joint change (radians) between consecutive states of an approach walk: more is IK
 /// jumping to another branch.
@@ -1188,39 +1220,13 @@ impl GraspPlanner {
         let mut walks: Vec<(Vec<Vec<f64>>, usize, bool, usize)> = Vec::new();
         let blocked_short = min_steps < steps && plain_walked < steps;
         if blocked_short {
-            let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
-            for &drift in &drifts {
-                if Instant::now() >= deadline {
-                    break;
-                }
-                let Some((c, free)) = drifted(drift, stats) else {
-                    continue;
-                };
-                if free > best.as_ref().map_or(plain_walked, |b| b.1) {
-                    let whole = free == steps;
-                    best = Some((c, free));
-                    if whole {
-                        break;
-                    }
-                }
-            }
+            let best = longest_walk(drifts.len(), plain_walked, steps, deadline, |i| {
+                drifted(drifts[i], stats)
+            });
             walks.extend(best.map(|(c, free)| (c, free, true, 0)));
-            let mut best: Option<(Vec<Vec<f64>>, usize)> = None;
-            for u in &sides {
-                if Instant::now() >= deadline {
-                    break;
-                }
-                let Some((c, free)) = sidestepped(u, stats) else {
-                    continue;
-                };
-                if free > best.as_ref().map_or(plain_walked, |b| b.1) {
-                    let whole = free == steps;
-                    best = Some((c, free));
-                    if whole {
-                        break;
-                    }
-                }
-            }
+            let best = longest_walk(sides.len(), plain_walked, steps, deadline, |i| {
+                sidestepped(&sides[i], stats)
+            });
             walks.extend(best.map(|(c, free)| (c, free, false, 1)));
         }
         walks.push((plain, plain_walked, false, 0));

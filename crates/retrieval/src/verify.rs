@@ -130,9 +130,10 @@ impl Default for VerifyOptions {
                 // NO_IK_SOLUTION without it in the reference-goals test, 4 had collision-free
                 // solutions that 512 restarts found with each of 20 seeds (docs/EVALUATION.md).
                 ik_retry_attempts: 512,
-                // The goal object: the fingers close in to 0.1 mm of it (a grasp needs them
-                // nearer than the approach's 0.5 mm; 38 of the reach benchmark's 600 goals had
-                // the reference hand within 1 mm of the mug, docs/EVALUATION.md).
+                // The goal object: the fingers close in to 0.2 mm of it (`GraspOptions::
+                // grasped_margin`; a grasp needs them nearer than the approach's 0.5 mm: 38 of
+                // the reach benchmark's 600 goals had the reference hand within 1 mm of the mug,
+                // docs/EVALUATION.md).
                 grasped_prefixes: vec![scene::GOAL_PREFIX.to_string()],
                 // A robot's goal is worth the self-motion drifts of a blocked fixed approach too
                 // (the reach benchmark's 5 cm run: 163/149/149 -> 167/150/150 solved,
