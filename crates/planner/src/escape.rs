@@ -27,7 +27,7 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use robot::{CollisionWorld, Environment, Penetration, Robot, RobotError};
 
@@ -197,20 +197,6 @@ pub fn fix_start(
 
 /// `samples` states drawn uniformly in the joint-space box of half-width `r` about `q` (clamped
 /// to `limits`), nearest first, each with its distance from `q` (radians).
-/// A state drawn uniformly in the joint-space box of half-width `r` about `q`, clamped to the
-/// limits.
-fn draw_near(
-    q: &[f64],
-    limits: &[robot::model::JointLimits],
-    r: f64,
-    rng: &mut ChaCha8Rng,
-) -> Vec<f64> {
-    q.iter()
-        .zip(limits)
-        .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
-        .collect()
-}
-
 fn candidates(
     q: &[f64],
     limits: &[robot::model::JointLimits],
@@ -220,7 +206,7 @@ fn candidates(
 ) -> Vec<(f64, Vec<f64>)> {
     let mut out: Vec<(f64, Vec<f64>)> = (0..samples)
         .map(|_| {
-            let c = draw_near(q, limits, r, rng);
+            let c = crate::rrt::draw_near(q, limits, r, rng);
             let d = c
                 .iter()
                 .zip(q)
@@ -296,7 +282,7 @@ pub fn exit_search(
         if Instant::now() >= deadline {
             break;
         }
-        let sample = draw_near(q, limits, EXIT_SEARCH_RADIUS, &mut rng);
+        let sample = crate::rrt::draw_near(q, limits, EXIT_SEARCH_RADIUS, &mut rng);
         let dist = |a: &[f64]| -> f64 {
             a.iter()
                 .zip(&sample)

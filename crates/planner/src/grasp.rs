@@ -1146,10 +1146,7 @@ impl GraspPlanner {
         // and in the drift world (`None` when IK fails outright).
         let drifted = |drift: f64, stats: &mut GraspStats| -> Option<(Vec<Vec<f64>>, usize)> {
             let (c, _) = self.walk_back(grasp, steps, &along, Some(drift)).ok()?;
-            let free = match self.first_collision(&c, stats) {
-                Some((k, _)) => k,
-                None => c.len() - 1,
-            };
+            let free = self.free_motions(&c, stats);
             let free = free.min(self.drift_clear(&c[..=free], stats));
             Some((c, free))
         };
@@ -1181,17 +1178,15 @@ impl GraspPlanner {
                         back * (d * k as f64 / steps as f64) + u * APPROACH_SIDESTEP,
                     )
             };
-            let ik = IkOptions {
-                max_solutions: 1,
-                attempts: 1,
-                iterations: self.opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
-                initial: Some(grasp.to_vec()),
-                ..self.opts.ik.clone()
-            };
-            let beside = solve(&self.robot, &shifted(0), &ik, None)
-                .ok()?
-                .into_iter()
-                .next()?;
+            let beside = solve(
+                &self.robot,
+                &shifted(0),
+                &self.step_ik(grasp.to_vec()),
+                None,
+            )
+            .ok()?
+            .into_iter()
+            .next()?;
             // One branch, as along the walk.
             if joint_jump(&beside.joints, grasp) > MAX_APPROACH_JUMP {
                 return None;
@@ -1199,10 +1194,7 @@ impl GraspPlanner {
             let (c, _) = self.walk_back(&beside.joints, steps, &shifted, None).ok()?;
             let mut chain = vec![grasp.to_vec()];
             chain.extend(c);
-            let free = match self.first_collision(&chain, stats) {
-                Some((k, _)) => k,
-                None => chain.len() - 1,
-            };
+            let free = self.free_motions(&chain, stats);
             let free = free.min(self.sidestep_clear(&chain[..=free], stats));
             Some((chain, free.saturating_sub(1)))
         };
@@ -1370,7 +1362,6 @@ impl GraspPlanner {
         drift: Option<f64>,
     ) -> Result<(Vec<Vec<f64>>, Option<String>), String> {
         let robot = &*self.robot;
-        let opts = &self.opts;
         let mut chain = vec![grasp.to_vec()];
         let mut sign: Option<nalgebra::DVector<f64>> = None;
         for k in 1..=steps {
@@ -1385,16 +1376,7 @@ impl GraspPlanner {
                 }
                 sign = Some(n);
             }
-            // Seeded with the previous step, a few more iterations than a search from afar
-            // (near a wrist singularity the strict tolerances converge slowly).
-            let ik = IkOptions {
-                max_solutions: 1,
-                attempts: 1,
-                iterations: opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
-                initial: Some(seed),
-                ..opts.ik.clone()
-            };
-            let Some(sol) = solve(robot, &along(k), &ik, None)
+            let Some(sol) = solve(robot, &along(k), &self.step_ik(seed), None)
                 .map_err(|e| e.to_string())?
                 .into_iter()
                 .next()
@@ -1500,6 +1482,28 @@ impl GraspPlanner {
         };
         self.environment_blocked_at(w, chain, stats)
             .unwrap_or(chain.len() - 1)
+    }
+
+    /// IK of one step along an approach, seeded with `seed` (the previous step's configuration):
+    /// one solution, a few more iterations than a search from afar (near a wrist singularity
+    /// the strict tolerances converge slowly).
+    fn step_ik(&self, seed: Vec<f64>) -> IkOptions {
+        IkOptions {
+            max_solutions: 1,
+            attempts: 1,
+            iterations: self.opts.ik.iterations.max(APPROACH_IK_ITERATIONS),
+            initial: Some(seed),
+            ..self.opts.ik.clone()
+        }
+    }
+
+    /// How many motions of `chain` from its start are free in the approach world
+    /// ([`GraspPlanner::first_collision`]): `chain.len() - 1` when all are.
+    fn free_motions(&self, chain: &[Vec<f64>], stats: &mut GraspStats) -> usize {
+        match self.first_collision(chain, stats) {
+            Some((k, _)) => k,
+            None => chain.len() - 1,
+        }
     }
 
     /// The first step `k` of `chain` whose motion to step `k + 1` collides in the approach

@@ -133,6 +133,20 @@ enum Extend {
     Trapped,
 }
 
+/// A state drawn uniformly in the joint-space box of half-width `r` about `q`, clamped to the
+/// limits (one draw per joint, in order).
+pub(crate) fn draw_near(
+    q: &[f64],
+    limits: &[robot::model::JointLimits],
+    r: f64,
+    rng: &mut impl Rng,
+) -> Vec<f64> {
+    q.iter()
+        .zip(limits)
+        .map(|(v, l)| (v + rng.random_range(-r..=r)).clamp(l.lower, l.upper))
+        .collect()
+}
+
 /// Plans a collision-free joint-space path from `start` to `goal` in `world`.
 pub fn rrt_connect(
     world: &CollisionWorld,
@@ -247,6 +261,20 @@ pub fn rrt_connect_any(
             Extend::Advanced(id)
         }
     };
+    // Connect: extend `tree` towards `target` until blocked (`None`) or reached (the node).
+    let connect = |tree: &mut Tree,
+                   target: &[f64],
+                   stats: &mut PlanStats,
+                   scratch: &mut robot::Scratch|
+     -> Option<usize> {
+        loop {
+            match extend(tree, target, stats, scratch) {
+                Extend::Advanced(_) => continue,
+                Extend::Trapped => return None,
+                Extend::Reached(met) => return Some(met),
+            }
+        }
+    };
     // The path through the meeting of start-tree node `s` and goal-tree node `g` (equal
     // configurations).
     let join = |start_tree: &Tree, s: usize, goal_tree: &Tree, g: usize| -> Vec<Vec<f64>> {
@@ -270,27 +298,17 @@ pub fn rrt_connect_any(
             } else {
                 (&mut b, &mut a)
             };
-            let about = goal_tree.nodes[rng.random_range(0..goal_tree.nodes.len())].clone();
-            let sample: Vec<f64> = about
-                .iter()
-                .zip(limits)
-                .map(|(v, l)| (v + rng.random_range(-radius..=radius)).clamp(l.lower, l.upper))
-                .collect();
+            let about = &goal_tree.nodes[rng.random_range(0..goal_tree.nodes.len())];
+            let sample = draw_near(about, limits, radius, &mut rng);
             if let Extend::Advanced(new) | Extend::Reached(new) =
                 extend(goal_tree, &sample, &mut stats, &mut scratch)
             {
                 let target = goal_tree.nodes[new].clone();
-                loop {
-                    match extend(start_tree, &target, &mut stats, &mut scratch) {
-                        Extend::Advanced(_) => continue,
-                        Extend::Trapped => break,
-                        Extend::Reached(met) => {
-                            let path = join(start_tree, met, goal_tree, new);
-                            stats.nodes = a.nodes.len() + b.nodes.len();
-                            stats.elapsed = t0.elapsed();
-                            return Ok(Planned { path, stats });
-                        }
-                    }
+                if let Some(met) = connect(start_tree, &target, &mut stats, &mut scratch) {
+                    let path = join(start_tree, met, goal_tree, new);
+                    stats.nodes = a.nodes.len() + b.nodes.len();
+                    stats.elapsed = t0.elapsed();
+                    return Ok(Planned { path, stats });
                 }
             }
             continue;
@@ -300,23 +318,17 @@ pub fn rrt_connect_any(
             extend(&mut a, &sample, &mut stats, &mut scratch)
         {
             let target = a.nodes[new].clone();
-            // Connect: extend the other tree towards the new node until blocked or reached.
-            loop {
-                match extend(&mut b, &target, &mut stats, &mut scratch) {
-                    Extend::Advanced(_) => continue,
-                    Extend::Trapped => break,
-                    Extend::Reached(met) => {
-                        // `b`'s meeting node equals `target`, `a`'s node `new`.
-                        let path = if a_is_start {
-                            join(&a, new, &b, met)
-                        } else {
-                            join(&b, met, &a, new)
-                        };
-                        stats.nodes = a.nodes.len() + b.nodes.len();
-                        stats.elapsed = t0.elapsed();
-                        return Ok(Planned { path, stats });
-                    }
-                }
+            // The other tree towards the new node: `b`'s meeting node equals `target`, `a`'s
+            // node `new`.
+            if let Some(met) = connect(&mut b, &target, &mut stats, &mut scratch) {
+                let path = if a_is_start {
+                    join(&a, new, &b, met)
+                } else {
+                    join(&b, met, &a, new)
+                };
+                stats.nodes = a.nodes.len() + b.nodes.len();
+                stats.elapsed = t0.elapsed();
+                return Ok(Planned { path, stats });
             }
         }
         std::mem::swap(&mut a, &mut b);

@@ -77,21 +77,14 @@ fn main() {
             for part in ps {
                 parts += 1;
                 for t in &part.triangles {
-                    let v = t.map(|i| nalgebra::Point3::from(part.points[i as usize]));
-                    let n = 8;
-                    for a in 0..=n {
-                        for b in 0..=(n - a) {
-                            let (wa, wb) = (a as f64 / n as f64, b as f64 / n as f64);
-                            let p =
-                                v[0].coords * (1.0 - wa - wb) + v[1].coords * wa + v[2].coords * wb;
-                            let p = origin * nalgebra::Point3::from(p);
-                            let (d1, d2) = (outside(&levels[0], &p), outside(&levels[1], &p));
-                            o1.push(d1);
-                            if d2.is_finite() {
-                                o2.push(d2);
-                            }
-                            oe.push(if d2.is_finite() { d1.max(d2) } else { d1 });
+                    let v = t.map(|i| origin * nalgebra::Point3::from(part.points[i as usize]));
+                    for p in triangle_samples(&v) {
+                        let (d1, d2) = (outside(&levels[0], &p), outside(&levels[1], &p));
+                        o1.push(d1);
+                        if d2.is_finite() {
+                            o2.push(d2);
                         }
+                        oe.push(if d2.is_finite() { d1.max(d2) } else { d1 });
                     }
                 }
             }
@@ -99,16 +92,9 @@ fn main() {
         // The same on the mesh's own triangles (our primitives enclose those: about 0).
         let mut om = Vec::new();
         for t in reference::link_triangles(&theirs, link).unwrap_or_default() {
-            let v = t.map(nalgebra::Point3::from);
-            let n = 8;
-            for a in 0..=n {
-                for b in 0..=(n - a) {
-                    let (wa, wb) = (a as f64 / n as f64, b as f64 / n as f64);
-                    let p = v[0].coords * (1.0 - wa - wb) + v[1].coords * wa + v[2].coords * wb;
-                    let p = nalgebra::Point3::from(p);
-                    let (d1, d2) = (outside(&levels[0], &p), outside(&levels[1], &p));
-                    om.push(if d2.is_finite() { d1.max(d2) } else { d1 });
-                }
+            for p in triangle_samples(&t.map(nalgebra::Point3::from)) {
+                let (d1, d2) = (outside(&levels[0], &p), outside(&levels[1], &p));
+                om.push(if d2.is_finite() { d1.max(d2) } else { d1 });
             }
         }
         let stat = |v: &mut Vec<f64>| -> String {
@@ -128,4 +114,19 @@ fn main() {
             stat(&mut om)
         );
     }
+}
+
+/// Points of triangle `v`: the barycentric grid with 8 steps per edge (45 points).
+fn triangle_samples(v: &[nalgebra::Point3<f64>; 3]) -> Vec<nalgebra::Point3<f64>> {
+    let n = 8;
+    let mut out = Vec::new();
+    for a in 0..=n {
+        for b in 0..=(n - a) {
+            let (wa, wb) = (a as f64 / n as f64, b as f64 / n as f64);
+            out.push(nalgebra::Point3::from(
+                v[0].coords * (1.0 - wa - wb) + v[1].coords * wa + v[2].coords * wb,
+            ));
+        }
+    }
+    out
 }
